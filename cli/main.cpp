@@ -1,0 +1,6 @@
+#include <cstdio>
+
+int main() {
+    std::puts("eulerlab: not yet");
+    return 0;
+}

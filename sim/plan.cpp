@@ -1,0 +1,142 @@
+#include "sim/plan.h"
+
+#include <cmath>
+
+#include "sim/forces.h"
+#include "sim/rng.h"
+
+namespace eulerlab {
+
+namespace {
+
+// The book's GetRandomNumber(min, max) gives integers in [min, max]; the real-valued
+// variant is uniform in [min, max).
+double spawn_coordinate(Rng& rng, double lo, double hi, bool integer) {
+    if (integer) {
+        return static_cast<double>(rng.uniform_int(static_cast<std::int64_t>(std::ceil(lo)),
+                                                   static_cast<std::int64_t>(std::floor(hi))));
+    }
+    return rng.uniform_real(lo, hi);
+}
+
+}  // namespace
+
+Layout make_layout(const Scene& scene) {
+    Layout out;
+    for (const ParticleDef& p : scene.particle) {
+        out.particle_position.push_back(p.position);
+        out.particle_velocity.push_back(p.velocity);
+        out.particle_mass.push_back(p.mass);
+        out.particle_radius.push_back(p.radius);
+    }
+    if (scene.particles) {
+        const ParticleGroupDef& g = *scene.particles;
+        Rng rng = make_rng(scene.run.seed, RngStream::particles);
+        for (int i = 0; i < g.count; ++i) {
+            // x first, then y, as the book's Initialize does.
+            const double x = spawn_coordinate(rng, g.spawn_min.x, g.spawn_max.x, g.integer_spawn);
+            const double y = spawn_coordinate(rng, g.spawn_min.y, g.spawn_max.y, g.integer_spawn);
+            out.particle_position.push_back({x, y});
+            out.particle_velocity.push_back(g.velocity);
+            out.particle_mass.push_back(g.mass);
+            out.particle_radius.push_back(g.radius);
+        }
+    }
+    for (const ObstacleDef& o : scene.obstacle) {
+        out.obstacle_center.push_back(o.center);
+        out.obstacle_radius.push_back(o.radius);
+        out.obstacle_mass.push_back(o.mass);
+        out.obstacle_restitution.push_back(o.restitution);
+        out.obstacle_tolerance.push_back(o.overlap_tolerance);
+    }
+    if (scene.obstacles) {
+        const ObstacleGroupDef& g = *scene.obstacles;
+        Rng rng = make_rng(scene.run.seed, RngStream::obstacles);
+        for (int i = 0; i < g.count; ++i) {
+            const double x = spawn_coordinate(rng, g.region_min.x, g.region_max.x, g.integer_spawn);
+            const double y = spawn_coordinate(rng, g.region_min.y, g.region_max.y, g.integer_spawn);
+            out.obstacle_center.push_back({x, y});
+            out.obstacle_radius.push_back(g.radius);
+            out.obstacle_mass.push_back(g.mass);
+            out.obstacle_restitution.push_back(g.restitution);
+            out.obstacle_tolerance.push_back(g.overlap_tolerance);
+        }
+    }
+    return out;
+}
+
+template <class T>
+Plan<T> compile_plan(const Scene& scene) {
+    const Layout layout = make_layout(scene);
+    Plan<T> plan;
+    plan.world = scene.world;
+    plan.run = scene.run;
+    plan.response = effective_response(scene.run);
+
+    const std::size_t n = layout.particle_position.size();
+    plan.initial.resize(n);
+    plan.props.mass.resize(n);
+    plan.props.inv_mass.resize(n);
+    plan.props.radius.resize(n);
+    plan.props.area.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        plan.initial.x[i] = static_cast<T>(layout.particle_position[i].x);
+        plan.initial.y[i] = static_cast<T>(layout.particle_position[i].y);
+        plan.initial.vx[i] = static_cast<T>(layout.particle_velocity[i].x);
+        plan.initial.vy[i] = static_cast<T>(layout.particle_velocity[i].y);
+        const T m = static_cast<T>(layout.particle_mass[i]);
+        const T r = static_cast<T>(layout.particle_radius[i]);
+        plan.props.mass[i] = m;
+        plan.props.inv_mass[i] = T(1) / m;
+        plan.props.radius[i] = r;
+        plan.props.area[i] = projected_area(r);
+    }
+
+    // Air properties are shared by drag and wind (the book uses one _AIRDENSITY and one
+    // _DRAGCOEFFICIENT for both); the defaults are the book's when [drag] is absent.
+    const DragDef air = scene.drag.value_or(DragDef{});
+    const T half_rho = static_cast<T>(0.5) * static_cast<T>(air.air_density);
+    const T cd = static_cast<T>(air.coefficient);
+
+    if (scene.gravity) {
+        plan.gravity = GravityEffect<T>{static_cast<T>(scene.gravity->acceleration.x),
+                                        static_cast<T>(scene.gravity->acceleration.y)};
+    }
+    if (scene.drag) plan.drag = DragEffect<T>{half_rho, cd};
+    if (scene.wind) {
+        WindEffect<T> w;
+        w.model = scene.wind->model;
+        w.speed = static_cast<T>(scene.wind->speed);
+        const double dl = std::hypot(scene.wind->direction.x, scene.wind->direction.y);
+        w.dir_x = static_cast<T>(scene.wind->direction.x / dl);
+        w.dir_y = static_cast<T>(scene.wind->direction.y / dl);
+        w.half_rho = half_rho;
+        w.cd = cd;
+        if (w.model == WindModel::book) {
+            w.force.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                w.force[i] = book_wind_magnitude(half_rho, w.speed, plan.props.area[i], cd);
+        }
+        plan.wind = std::move(w);
+    }
+    if (scene.ground) {
+        plan.ground = GroundEffect<T>{static_cast<T>(scene.ground->y),
+                                      static_cast<T>(scene.ground->restitution)};
+    }
+    const std::size_t no = layout.obstacle_center.size();
+    for (std::size_t k = 0; k < no; ++k) {
+        plan.obstacles.cx.push_back(static_cast<T>(layout.obstacle_center[k].x));
+        plan.obstacles.cy.push_back(static_cast<T>(layout.obstacle_center[k].y));
+        plan.obstacles.radius.push_back(static_cast<T>(layout.obstacle_radius[k]));
+        // 1/inf = 0: an infinitely heavy obstacle drops out of the impulse denominator.
+        plan.obstacles.inv_mass.push_back(T(1) / static_cast<T>(layout.obstacle_mass[k]));
+        plan.obstacles.restitution.push_back(static_cast<T>(layout.obstacle_restitution[k]));
+        plan.obstacles.tolerance.push_back(static_cast<T>(layout.obstacle_tolerance[k]));
+    }
+    return plan;
+}
+
+template Plan<float> compile_plan<float>(const Scene&);
+template Plan<double> compile_plan<double>(const Scene&);
+
+}  // namespace eulerlab

@@ -1,0 +1,101 @@
+// A scene compiled into a plan: the particles and obstacles laid out (from the seeded
+// generator), and only the effects the scene asked for. The step loop runs the plan's
+// stages and nothing else, so an absent effect is never computed or tested per particle.
+// The same plan (in double) drives the reference solver.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace eulerlab {
+
+// Hot state, structure of arrays so that the stages vectorise. Index = particle id.
+template <class T>
+struct State {
+    std::vector<T> x, y;     // m
+    std::vector<T> vx, vy;   // m/s
+    std::size_t size() const { return x.size(); }
+    void resize(std::size_t n) { x.resize(n); y.resize(n); vx.resize(n); vy.resize(n); }
+};
+
+// Per-particle properties, beside the state and never written by a step.
+template <class T>
+struct Properties {
+    std::vector<T> mass;      // kg
+    std::vector<T> inv_mass;  // 1/kg
+    std::vector<T> radius;    // m
+    std::vector<T> area;      // m², pi r² as the book forms it
+    std::size_t size() const { return mass.size(); }
+};
+
+// Static circular obstacles (they never move; their mass enters only the impulse).
+template <class T>
+struct Obstacles {
+    std::vector<T> cx, cy;        // m
+    std::vector<T> radius;        // m
+    std::vector<T> inv_mass;      // 1/kg (0 for mass = inf)
+    std::vector<T> restitution;
+    std::vector<T> tolerance;     // m: overlap test is s <= tolerance
+    std::size_t size() const { return cx.size(); }
+};
+
+template <class T>
+struct GravityEffect { T gx, gy; };            // m/s²
+
+template <class T>
+struct DragEffect { T half_rho, cd; };          // ½ρ (kg/m³), Cd
+
+template <class T>
+struct WindEffect {
+    WindModel model;
+    T speed;                                    // m/s
+    T dir_x, dir_y;                             // unit vector
+    T half_rho, cd;
+    std::vector<T> force;                       // book model: ½ρW²ACd per particle (N)
+};
+
+template <class T>
+struct GroundEffect { T y, restitution; };      // m, -
+
+template <class T>
+struct Plan {
+    WorldDef world;
+    RunDef run;
+    ResponseMode response = ResponseMode::force;
+    Properties<T> props;
+    State<T> initial;
+    std::optional<GravityEffect<T>> gravity;
+    std::optional<DragEffect<T>> drag;
+    std::optional<WindEffect<T>> wind;
+    std::optional<GroundEffect<T>> ground;
+    Obstacles<T> obstacles;
+
+    std::size_t particle_count() const { return props.size(); }
+    bool has_contacts() const { return ground.has_value() || obstacles.size() > 0; }
+    // Aerodynamic drag acts (still air, or relative wind which is drag on v - w).
+    bool has_aero_drag() const {
+        return drag.has_value() || (wind && wind->model == WindModel::relative);
+    }
+};
+
+// Positions drawn from the seeded generator, in double, so that the float and double
+// plans of one scene hold the same layout.
+struct Layout {
+    std::vector<Vec2d> particle_position, particle_velocity;
+    std::vector<double> particle_mass, particle_radius;
+    std::vector<Vec2d> obstacle_center;
+    std::vector<double> obstacle_radius, obstacle_mass, obstacle_restitution, obstacle_tolerance;
+};
+
+Layout make_layout(const Scene& scene);
+
+template <class T>
+Plan<T> compile_plan(const Scene& scene);
+
+extern template Plan<float> compile_plan<float>(const Scene&);
+extern template Plan<double> compile_plan<double>(const Scene&);
+
+}  // namespace eulerlab
