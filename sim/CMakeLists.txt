@@ -1,6 +1,18 @@
 add_library(eulerlab_sim STATIC
   scene.cpp
   plan.cpp
+  scene_toml.cpp
+  force_stages.cpp
+  world.cpp
+  contacts.cpp
+  integrators.cpp
+  drag_scale.cpp
+  step.cpp
+  stability.cpp
+  run.cpp
+  csv.cpp
+  book_port.cpp
 )
 target_include_directories(eulerlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eulerlab_sim PRIVATE eulerlab_flags)
+target_link_libraries(eulerlab_sim PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,253 @@
+#include "sim/contacts.h"
+
+#include <cmath>
+
+#include "sim/forces.h"
+
+namespace eulerlab {
+
+namespace {
+
+template <class T>
+void note_contact(World<T>& w, std::size_t i, EventKind kind, int target, T nx, T ny, T vn) {
+    if (w.record_events) w.pending.push_back({i, kind, target, nx, ny, vn});
+}
+
+// Ground plane y = G with normal +y. The book writes the impulse as -(v·n)(e+1)m,
+// the infinite-mass case of the general law.
+template <class T, ResponseMode R>
+void ground_contacts(World<T>& w, T h, bool book_quirks) {
+    const GroundEffect<T>& g = *w.plan->ground;
+    const Properties<T>& pr = w.plan->props;
+    State<T>& s = w.state;
+    StepScratch<T>& sc = w.scratch;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const T contact_y = g.y + pr.radius[i];
+        if (!(s.y[i] <= contact_y)) continue;
+        const T vn = s.vx[i] * T(0) + s.vy[i];  // v·n with n = (0, 1), as the listing forms it
+        if (!(vn < T(0))) continue;
+        const T J = -vn * (g.restitution + T(1)) * pr.mass[i];
+        if constexpr (R == ResponseMode::force) sc.iy[i] += J / h;
+        else sc.iy[i] += J;
+        sc.hit[i] = 1;
+        s.y[i] = contact_y;
+        if (book_quirks) {
+            // The listing then "interpolates" x between the previous and the current
+            // position at the snapped y. But y is already snapped, so numerator and
+            // denominator are the same number: the ratio is 1 and x only picks up the
+            // rounding of (x - px) + px. A particle whose previous y was exactly on the
+            // contact line makes the listing divide 0 by 0; we take the ratio as 1 there.
+            const T num = contact_y - w.py[i];
+            const T den = s.y[i] - w.py[i];
+            const T ratio = den != T(0) ? num / den : T(1);
+            s.x[i] = ratio * (s.x[i] - w.px[i]) + w.px[i];
+        }
+        note_contact(w, i, EventKind::ground, -1, T(0), T(1), vn);
+    }
+}
+
+template <class T, ResponseMode R>
+void obstacle_contacts(World<T>& w, T h) {
+    const Obstacles<T>& ob = w.plan->obstacles;
+    const Properties<T>& pr = w.plan->props;
+    State<T>& s = w.state;
+    StepScratch<T>& sc = w.scratch;
+    const std::size_t n = s.size(), m = ob.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < m; ++k) {
+            const T reach = pr.radius[i] + ob.radius[k];
+            const T dx = s.x[i] - ob.cx[k], dy = s.y[i] - ob.cy[k];
+            const T d = std::sqrt(dx * dx + dy * dy);
+            const T sep = d - reach;
+            if (!(sep <= ob.tolerance[k])) continue;
+            // A centre exactly on the obstacle's centre has no normal: the book's
+            // Normalize leaves the zero vector, v·n = 0 and nothing responds.
+            const T norm = d > T(0) ? d : T(1);
+            const T nx = dx / norm, ny = dy / norm;
+            const T vn = s.vx[i] * nx + s.vy[i] * ny;
+            if (!(vn < T(0))) continue;
+            const T J = contact_impulse(vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
+            if constexpr (R == ResponseMode::force) {
+                const T f = J / h;
+                sc.ix[i] += nx * f;
+                sc.iy[i] += ny * f;
+            } else {
+                sc.ix[i] += nx * J;
+                sc.iy[i] += ny * J;
+            }
+            sc.hit[i] = 1;
+            // Back along the normal by the separation (with the code preset's tolerance
+            // a positive s pulls the particle in to touching).
+            s.x[i] -= nx * sep;
+            s.y[i] -= ny * sep;
+            note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
+        }
+    }
+}
+
+template <class T>
+T normal_velocity(const State<T>& s, std::size_t i, T nx, T ny) {
+    return s.vx[i] * nx + s.vy[i] * ny;
+}
+
+}  // namespace
+
+template <class T>
+void finish_contact_events(World<T>& w, double t) {
+    for (const PendingContact<T>& c : w.pending) {
+        w.events.push_back({t, c.id, c.kind, c.target, static_cast<double>(c.vn_in),
+                            static_cast<double>(normal_velocity(w.state, c.id, c.nx, c.ny))});
+    }
+    w.pending.clear();
+}
+
+template <class T>
+void discrete_contacts(World<T>& w, double t, T h, bool book_quirks) {
+    StepScratch<T>& sc = w.scratch;
+    const std::size_t n = w.state.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        sc.ix[i] = T(0);
+        sc.iy[i] = T(0);
+        sc.hit[i] = 0;
+    }
+    w.pending.clear();
+    const bool force = w.plan->response == ResponseMode::force;
+    if (w.plan->ground) {
+        if (force) ground_contacts<T, ResponseMode::force>(w, h, book_quirks);
+        else ground_contacts<T, ResponseMode::impulse>(w, h, book_quirks);
+    }
+    if (w.plan->obstacles.size() > 0) {
+        if (force) obstacle_contacts<T, ResponseMode::force>(w, h);
+        else obstacle_contacts<T, ResponseMode::impulse>(w, h);
+    }
+    if (!force) {
+        const T* inv_m = w.plan->props.inv_mass.data();
+        State<T>& s = w.state;
+        for (std::size_t i = 0; i < n; ++i) {
+            s.vx[i] += sc.ix[i] * inv_m[i];
+            s.vy[i] += sc.iy[i] * inv_m[i];
+        }
+        // The jump is the whole impact: its events are complete now.
+        finish_contact_events(w, t);
+    }
+}
+
+namespace {
+
+// Earliest fraction tau in [0, 1] of the segment p0 + tau*d at which a particle of
+// radius r reaches the contact surface while approaching it; returns false if none.
+// Ground: the line y = G + r. Obstacle: the circle |p - c| = R + r.
+template <class T>
+bool ground_toi(T y0, T dy, T contact_y, T& tau) {
+    if (!(dy < T(0))) return false;            // not moving down
+    if (y0 <= contact_y) { tau = T(0); return true; }  // touching or inside already
+    const T t = (y0 - contact_y) / -dy;
+    if (t > T(1)) return false;
+    tau = t;
+    return true;
+}
+
+template <class T>
+bool circle_toi(T x0, T y0, T dx, T dy, T cx, T cy, T reach, T& tau) {
+    const T ox = x0 - cx, oy = y0 - cy;
+    const T b = ox * dx + oy * dy;             // half the linear coefficient
+    if (!(b < T(0))) return false;             // moving away or tangentially
+    const T c = ox * ox + oy * oy - reach * reach;
+    if (c <= T(0)) { tau = T(0); return true; }  // touching or inside already
+    const T a = dx * dx + dy * dy;
+    const T disc = b * b - a * c;
+    if (disc < T(0)) return false;             // the line misses the circle
+    // Smaller root of a tau² + 2 b tau + c = 0 in the cancellation-free form.
+    const T t = c / (-b + std::sqrt(disc));
+    if (t > T(1)) return false;
+    tau = t;
+    return true;
+}
+
+}  // namespace
+
+template <class T>
+void swept_contacts(World<T>& w, double t, T h) {
+    constexpr int max_contacts_per_step = 16;
+    const Plan<T>& p = *w.plan;
+    const Properties<T>& pr = p.props;
+    const Obstacles<T>& ob = p.obstacles;
+    State<T>& s = w.state;
+    StepScratch<T>& sc = w.scratch;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        T x0 = sc.x0[i], y0 = sc.y0[i];
+        T dx = s.x[i] - x0, dy = s.y[i] - y0;
+        T left = T(1);   // fraction of the step still to travel
+        bool settled = false;
+        for (int hitcount = 0; hitcount < max_contacts_per_step && !settled; ++hitcount) {
+            T best = T(2);
+            int target = -2;  // -1 ground, k obstacle
+            T tau;
+            if (p.ground && ground_toi(y0, dy, p.ground->y + pr.radius[i], tau) && tau < best) {
+                best = tau;
+                target = -1;
+            }
+            for (std::size_t k = 0; k < ob.size(); ++k) {
+                if (circle_toi(x0, y0, dx, dy, ob.cx[k], ob.cy[k], pr.radius[i] + ob.radius[k], tau) &&
+                    tau < best) {
+                    best = tau;
+                    target = static_cast<int>(k);
+                }
+            }
+            if (target == -2) { settled = true; break; }
+            T hx = x0 + best * dx, hy = y0 + best * dy;
+            T nx, ny, e, inv_m_other;
+            if (target == -1) {
+                nx = T(0); ny = T(1);
+                hy = p.ground->y + pr.radius[i];
+                e = p.ground->restitution;
+                inv_m_other = T(0);
+            } else {
+                const std::size_t k = static_cast<std::size_t>(target);
+                const T ox = hx - ob.cx[k], oy = hy - ob.cy[k];
+                const T d = std::sqrt(ox * ox + oy * oy);
+                const T reach = pr.radius[i] + ob.radius[k];
+                nx = d > T(0) ? ox / d : T(0);
+                ny = d > T(0) ? oy / d : T(1);
+                hx = ob.cx[k] + nx * reach;     // exactly on the surface, never inside
+                hy = ob.cy[k] + ny * reach;
+                e = ob.restitution[k];
+                inv_m_other = ob.inv_mass[k];
+            }
+            const T vn = s.vx[i] * nx + s.vy[i] * ny;
+            if (vn < T(0)) {
+                const T J = contact_impulse(vn, e, pr.inv_mass[i], inv_m_other);
+                s.vx[i] += nx * J * pr.inv_mass[i];
+                s.vy[i] += ny * J * pr.inv_mass[i];
+            }
+            left -= left * best;
+            if (w.record_events) {
+                const double th = t + static_cast<double>(h) * static_cast<double>(T(1) - left);
+                w.events.push_back({th, i, target == -1 ? EventKind::ground : EventKind::obstacle,
+                                    target, static_cast<double>(vn),
+                                    static_cast<double>(s.vx[i] * nx + s.vy[i] * ny)});
+            }
+            // The rest of the step continues from the contact with the new velocity.
+            x0 = hx; y0 = hy;
+            dx = s.vx[i] * h * left;
+            dy = s.vy[i] * h * left;
+            s.x[i] = x0 + dx;
+            s.y[i] = y0 + dy;
+            if (left <= T(0)) settled = true;
+        }
+        // Still hitting after the last contact allowed (wedged between surfaces): stay
+        // at the last contact point rather than travel into a surface.
+        if (!settled) { s.x[i] = x0; s.y[i] = y0; }
+    }
+}
+
+template void discrete_contacts(World<float>&, double, float, bool);
+template void discrete_contacts(World<double>&, double, double, bool);
+template void finish_contact_events(World<float>&, double);
+template void finish_contact_events(World<double>&, double);
+template void swept_contacts(World<float>&, double, float);
+template void swept_contacts(World<double>&, double, double);
+
+}  // namespace eulerlab

@@ -1,0 +1,82 @@
+#include "sim/force_stages.h"
+
+#include "sim/forces.h"
+
+namespace eulerlab {
+
+namespace {
+
+// The book's CalcLoads starts from zero and adds the weight m·g; 0 + m·g is m·g exactly,
+// so assigning the weight directly gives the same numbers with one pass less.
+template <class T>
+void assign_weight(const ForceArgs<T>& a) {
+    const T gx = a.plan->gravity->gx, gy = a.plan->gravity->gy;
+    const T* m = a.plan->props.mass.data();
+    for (std::size_t i = 0; i < a.n; ++i) {
+        a.fx[i] = m[i] * gx;
+        a.fy[i] = m[i] * gy;
+    }
+}
+
+template <class T>
+void assign_zero(const ForceArgs<T>& a) {
+    for (std::size_t i = 0; i < a.n; ++i) {
+        a.fx[i] = T(0);
+        a.fy[i] = T(0);
+    }
+}
+
+template <class T>
+void add_still_air_drag(const ForceArgs<T>& a) {
+    const T half_rho = a.plan->drag->half_rho, cd = a.plan->drag->cd;
+    const T* area = a.plan->props.area.data();
+    for (std::size_t i = 0; i < a.n; ++i) {
+        T dx, dy;
+        drag_force(a.vx[i], a.vy[i], half_rho, area[i], cd, dx, dy);
+        a.fx[i] += dx;
+        a.fy[i] += dy;
+    }
+}
+
+template <class T>
+void add_book_wind(const ForceArgs<T>& a) {
+    const WindEffect<T>& w = *a.plan->wind;
+    const T* f = w.force.data();
+    for (std::size_t i = 0; i < a.n; ++i) {
+        a.fx[i] += f[i] * w.dir_x;
+        a.fy[i] += f[i] * w.dir_y;
+    }
+}
+
+// Drag on the velocity relative to the moving air; it replaces still-air drag.
+template <class T>
+void add_relative_wind(const ForceArgs<T>& a) {
+    const WindEffect<T>& w = *a.plan->wind;
+    const T wx = w.speed * w.dir_x, wy = w.speed * w.dir_y;
+    const T* area = a.plan->props.area.data();
+    for (std::size_t i = 0; i < a.n; ++i) {
+        T dx, dy;
+        drag_force(a.vx[i] - wx, a.vy[i] - wy, w.half_rho, area[i], w.cd, dx, dy);
+        a.fx[i] += dx;
+        a.fy[i] += dy;
+    }
+}
+
+}  // namespace
+
+template <class T>
+ForcePipeline<T> build_force_pipeline(const Plan<T>& plan, bool include_aero) {
+    ForcePipeline<T> p;
+    // Order as in the book's CalcLoads: weight, still-air drag, wind.
+    p.stages.push_back(plan.gravity ? &assign_weight<T> : &assign_zero<T>);
+    const bool relative_wind = plan.wind && plan.wind->model == WindModel::relative;
+    if (include_aero && plan.drag && !relative_wind) p.stages.push_back(&add_still_air_drag<T>);
+    if (plan.wind && !relative_wind) p.stages.push_back(&add_book_wind<T>);
+    if (include_aero && relative_wind) p.stages.push_back(&add_relative_wind<T>);
+    return p;
+}
+
+template ForcePipeline<float> build_force_pipeline(const Plan<float>&, bool);
+template ForcePipeline<double> build_force_pipeline(const Plan<double>&, bool);
+
+}  // namespace eulerlab

@@ -1,0 +1,72 @@
+#include "sim/stability.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/drag_scale.h"
+
+namespace eulerlab {
+
+template <class T>
+std::optional<Instability> find_instability(const World<T>& w) {
+    const State<T>& s = w.state;
+    const std::size_t n = s.size();
+    // One branch-free pass (vectorises): |v| <= bound and |x| <= bound are false for NaN.
+    bool bad = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool ok = std::fabs(s.x[i]) <= T(unstable_position) && std::fabs(s.y[i]) <= T(unstable_position) &&
+                        std::fabs(s.vx[i]) <= T(unstable_speed) && std::fabs(s.vy[i]) <= T(unstable_speed);
+        bad |= !ok;
+    }
+    if (!bad) return std::nullopt;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool ok = std::fabs(s.x[i]) <= T(unstable_position) && std::fabs(s.y[i]) <= T(unstable_position) &&
+                        std::fabs(s.vx[i]) <= T(unstable_speed) && std::fabs(s.vy[i]) <= T(unstable_speed);
+        if (!ok) {
+            Instability u;
+            u.id = i;
+            u.t = w.t;
+            u.x = double(s.x[i]); u.y = double(s.y[i]); u.vx = double(s.vx[i]); u.vy = double(s.vy[i]);
+            u.cause = likely_cause(*w.plan, i);
+            return u;
+        }
+    }
+    return std::nullopt;
+}
+
+template <class T>
+std::string likely_cause(const Plan<T>& plan, std::size_t id) {
+    char buf[512];
+    const double dt = plan.run.dt;
+    if (!plan.has_aero_drag()) {
+        std::snprintf(buf, sizeof buf,
+                      "no drag in the scene; look for an impact force J/dt at dt = %g s or an "
+                      "overlap that the contacts cannot resolve", dt);
+        return buf;
+    }
+    const AeroDrag<T> air = aero_drag(plan);
+    const double m = double(plan.props.mass[id]);
+    const double k = drag_constant_of(plan, air, id);
+    const double v_eq = equilibrium_speed(plan, air, id);
+    // See drag_scale.h: explicit stages need dt < m/(k v_eq).
+    const double limit = m / (k * v_eq);
+    if (dt > limit) {
+        std::snprintf(buf, sizeof buf,
+                      "dt = %g s is above the drag stability limit m/(k v) = %.4g s at the "
+                      "equilibrium speed v = %.4g m/s (m = %g kg, k = %.4g kg/m); use a smaller dt, "
+                      "--integrator implicit or --integrator substep", dt, limit, v_eq, m, k);
+    } else {
+        std::snprintf(buf, sizeof buf,
+                      "dt = %g s is within the drag stability limit %.4g s at the equilibrium speed; "
+                      "a speed far above it (impact force J/dt, a throw) breaks the limit m/(k|v|)",
+                      dt, limit);
+    }
+    return buf;
+}
+
+template std::optional<Instability> find_instability(const World<float>&);
+template std::optional<Instability> find_instability(const World<double>&);
+template std::string likely_cause(const Plan<float>&, std::size_t);
+template std::string likely_cause(const Plan<double>&, std::size_t);
+
+}  // namespace eulerlab

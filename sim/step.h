@@ -1,0 +1,24 @@
+// One step of the simulator, as a fixed sequence of named stages:
+//   1. contacts   discrete test and response (the book's CheckForCollisions), if the
+//                 scene has a ground or obstacles and collisions are discrete;
+//   2. loads      the present force stages (the book's CalcLoads), with the one-step
+//                 impact force replacing them on collided particles (force response);
+//   3. integrate  the integrator's free-flight update (the book's UpdateBodyEuler);
+//   4. sweep      the continuous contact test over the step (swept collisions);
+//   5. wrap       positions that left the window re-enter at the opposite edge;
+//   6. events     contacts of stage 1 reported with their normal velocity after the step.
+// substep and adaptive repeat stages 1-6 at a smaller step inside one outer step.
+#pragma once
+
+#include "sim/world.h"
+
+namespace eulerlab {
+
+// Advance by one outer step of plan.run.dt.
+template <class T>
+void step(World<T>& w);
+
+extern template void step(World<float>&);
+extern template void step(World<double>&);
+
+}  // namespace eulerlab

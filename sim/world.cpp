@@ -1,0 +1,34 @@
+#include "sim/world.h"
+
+namespace eulerlab {
+
+template <class T>
+void StepScratch<T>::resize(std::size_t n) {
+    for (std::vector<T>* v : {&fx, &fy, &ix, &iy, &vx0, &vy0, &x0, &y0, &svx, &svy, &ax_sum,
+                              &ay_sum, &vx_sum, &vy_sum})
+        v->assign(n, T(0));
+    hit.assign(n, 0);
+}
+
+template <class T>
+World<T> make_world(const Plan<T>& plan, bool record_events) {
+    World<T> w;
+    w.plan = &plan;
+    w.state = plan.initial;
+    // The book's previous position starts where the particle starts.
+    w.px = plan.initial.x;
+    w.py = plan.initial.y;
+    w.scratch.resize(plan.particle_count());
+    w.forces = build_force_pipeline(plan, true);
+    w.explicit_forces = build_force_pipeline(plan, false);
+    w.adaptive_h = static_cast<T>(plan.run.dt);
+    w.record_events = record_events;
+    return w;
+}
+
+template struct StepScratch<float>;
+template struct StepScratch<double>;
+template World<float> make_world(const Plan<float>&, bool);
+template World<double> make_world(const Plan<double>&, bool);
+
+}  // namespace eulerlab

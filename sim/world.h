@@ -1,0 +1,60 @@
+// A running simulation: the plan it follows, the hot state, and the scratch arrays the
+// stages of a step share. Built once per run; stepping allocates nothing.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sim/events.h"
+#include "sim/force_stages.h"
+#include "sim/plan.h"
+
+namespace eulerlab {
+
+// A contact found by the discrete test this step, kept until the step ends so that its
+// event can carry the normal velocity after the step (CONTRACT.md, "Events CSV").
+template <class T>
+struct PendingContact {
+    std::size_t id;
+    EventKind kind;
+    int target;
+    T nx, ny;
+    T vn_in;
+};
+
+template <class T>
+struct StepScratch {
+    std::vector<T> fx, fy;             // N: force sum of the stage being evaluated
+    std::vector<T> ix, iy;             // N: impact forces (force) or impulses (impulse)
+    std::vector<unsigned char> hit;    // 1 where a contact responded this step
+    std::vector<T> vx0, vy0, x0, y0;   // multi-stage integrators: state at step start
+    std::vector<T> svx, svy;           // trial velocities
+    std::vector<T> ax_sum, ay_sum;     // weighted acceleration sums (heun, rk4)
+    std::vector<T> vx_sum, vy_sum;     // weighted velocity sums (rk4)
+    void resize(std::size_t n);
+};
+
+template <class T>
+struct World {
+    const Plan<T>* plan = nullptr;
+    State<T> state;
+    std::vector<T> px, py;             // previous positions: the book's vPreviousPosition
+    StepScratch<T> scratch;
+    ForcePipeline<T> forces;           // every present force
+    ForcePipeline<T> explicit_forces;  // without the aerodynamic drag (implicit integrator)
+    std::vector<PendingContact<T>> pending;
+    double t = 0.0;                    // s
+    long long steps = 0;               // outer steps taken
+    long long substeps = 0;            // inner steps (substep, adaptive), for the cost
+    T adaptive_h = T(0);               // adaptive: step carried to the next outer step
+    bool record_events = false;
+    EventLog events;
+};
+
+template <class T>
+World<T> make_world(const Plan<T>& plan, bool record_events);
+
+extern template World<float> make_world(const Plan<float>&, bool);
+extern template World<double> make_world(const Plan<double>&, bool);
+
+}  // namespace eulerlab
