@@ -27,5 +27,6 @@ find_package(GTest REQUIRED)
 enable_testing()
 
 add_subdirectory(sim)
+add_subdirectory(studies)
 add_subdirectory(cli)
 add_subdirectory(tests)

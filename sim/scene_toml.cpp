@@ -721,10 +721,12 @@ std::string read_file(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "cannot read scene file: is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path, 0, 0, std::string("cannot read scene file: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
+    // istream::read, unlike operator<<(streambuf*), reports a failing read as badbit.
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (in.bad()) throw SceneError(path, 0, 0, "cannot read scene file: read error");
-    return text.str();
+    return text;
 }
 
 }  // namespace

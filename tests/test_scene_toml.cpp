@@ -532,7 +532,7 @@ const ErrorCase error_cases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, SceneTomlError, ::testing::ValuesIn(error_cases),
-                         [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<ErrorCase>& param) { return std::string(param.param.name); });
 
 // Which message toml++ gives for a syntax error is its business; where it points is ours.
 TEST(SceneToml, SyntaxErrorHasFileLineAndColumn) {
@@ -667,6 +667,13 @@ TEST(SceneToml, UnreadableFileIsASceneError) {
         FAIL() << "no error";
     } catch (const SceneError& e) {
         EXPECT_EQ(std::string(e.what()), scenes_dir + ": cannot read scene file: is a directory");
+    }
+    // Opens, but reading from offset 0 fails (unmapped): a read error, not an empty scene.
+    try {
+        load_scene_file("/proc/self/mem");
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()), "/proc/self/mem: cannot read scene file: read error");
     }
 }
 

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# The command line's exit statuses and its promise to write nothing on failure
+# (CONTRACT.md: 0 success, 2 bad input or usage, 3 unstable, FILE:LINE:COL messages).
+# Usage: cli_exit_codes.sh EULERLAB SCENES_DIR
+set -u
+exe=$1
+scenes=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+passes=0
+
+expect() {  # expect STATUS DESCRIPTION -- COMMAND...
+    local want=$1 what=$2
+    shift 3
+    "$@" >"$work/out" 2>"$work/err"
+    local got=$?
+    if [ "$got" != "$want" ]; then
+        echo "FAIL: $what: exit $got, want $want"; sed 's/^/  stderr: /' "$work/err"; fails=$((fails + 1))
+    else
+        passes=$((passes + 1))
+    fi
+}
+expect_no_file() {
+    if [ -e "$1" ] || compgen -G "$1.tmp.*" >/dev/null; then
+        echo "FAIL: $2: $1 was written"; fails=$((fails + 1))
+    else
+        passes=$((passes + 1))
+    fi
+}
+expect_stderr() {
+    if grep -q -- "$1" "$work/err"; then passes=$((passes + 1))
+    else echo "FAIL: $2: stderr lacks '$1'"; sed 's/^/  stderr: /' "$work/err"; fails=$((fails + 1)); fi
+}
+
+expect 0 "run a preset" -- "$exe" run "$scenes/book-code.toml" --t-end 1 -o "$work/ok.csv" --events "$work/ok-ev.csv"
+[ "$(head -1 "$work/ok.csv")" = "t,id,x,y,vx,vy" ] && passes=$((passes + 1)) || { echo "FAIL: trajectory header"; fails=$((fails + 1)); }
+[ "$(head -1 "$work/ok-ev.csv")" = "t,id,kind,target,vn_in,vn_out" ] && passes=$((passes + 1)) || { echo "FAIL: events header"; fails=$((fails + 1)); }
+# 1000 particles x (10 steps + initial state) + header
+[ "$(wc -l <"$work/ok.csv")" = 11001 ] && passes=$((passes + 1)) || { echo "FAIL: row count $(wc -l <"$work/ok.csv")"; fails=$((fails + 1)); }
+
+printf '[world]\nwidth = 10.0\n[run]\ndt = "fast"\n' >"$work/bad.toml"
+expect 2 "wrong type in a scene" -- "$exe" run "$work/bad.toml" -o "$work/bad.csv"
+expect_stderr "bad.toml:4:6:" "FILE:LINE:COL of a wrong type"
+expect_no_file "$work/bad.csv" "bad scene"
+
+expect 2 "bad --set" -- "$exe" run "$scenes/book-code.toml" --set ground.restitution=2 -o "$work/set.csv"
+expect_stderr "ground.restitution" "override named"
+expect_no_file "$work/set.csv" "bad override"
+
+expect 2 "missing scene file" -- "$exe" run "$work/none.toml" -o "$work/none.csv"
+expect_no_file "$work/none.csv" "missing scene"
+expect 2 "unknown option" -- "$exe" run "$scenes/book-code.toml" --no-such-option
+expect 2 "no subcommand" -- "$exe"
+expect 2 "swept with the force response" -- "$exe" run "$scenes/book-code.toml" --collisions swept --response force -o "$work/sw.csv"
+expect_no_file "$work/sw.csv" "swept+force"
+expect 2 "t_end not a whole number of steps" -- "$exe" run "$scenes/book-code.toml" --t-end 1.05 -o "$work/te.csv"
+expect 2 "sample-dt not a multiple of dt" -- "$exe" run "$scenes/book-code.toml" --sample-dt 0.15 -o "$work/sd.csv"
+expect_no_file "$work/sd.csv" "bad sample-dt"
+
+# Smoke in the book's 10 m/s wind at dt = 0.1 s: explicit drag is unstable (exit 3).
+expect 3 "unstable run" -- "$exe" run "$scenes/smoke.toml" --set wind.speed=10 --set run.integrator=book -o "$work/smoke.csv" --events "$work/smoke-ev.csv"
+expect_stderr "unstable: particle" "names the particle"
+expect_stderr "drag stability limit" "names the cause"
+expect_no_file "$work/smoke.csv" "unstable run trajectory"
+expect_no_file "$work/smoke-ev.csv" "unstable run events"
+expect 0 "the same scene with the implicit drag update" -- "$exe" run "$scenes/smoke.toml" --set wind.speed=10 --integrator implicit -o "$work/smoke-ok.csv"
+
+echo "cli_exit_codes: $passes passed, $fails failed"
+[ "$fails" = 0 ]
