@@ -6,6 +6,7 @@ add_executable(eulerlab_tests
   test_contacts.cpp
   test_book_port.cpp
   test_run.cpp
+  test_forces.cpp
   test_scene_toml.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)

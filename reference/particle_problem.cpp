@@ -1,0 +1,197 @@
+#include "reference/particle_problem.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "reference/loads.h"
+
+namespace eulerlab {
+
+namespace {
+
+std::string describe_state(double t, const ParticleState& s) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "t = %.17g s, x = %.17g, y = %.17g, vx = %.17g, vy = %.17g",
+                  t, s.x, s.y, s.vx, s.vy);
+    return buf;
+}
+
+void record_failure(ParticleProblem& p, double t, const double* y, const char* what) {
+    if (p.failed) return;  // keep the first one
+    p.failed = true;
+    p.fail_t = t;
+    p.fail_what = std::string(what) + " at " + describe_state(t, absolute_state(p, y));
+}
+
+// Geometry of an active contact from the segment's offsets (no cancellation).
+ContactGeometry active_geometry(const ParticleProblem& p, int contact, const double* y) {
+    ContactGeometry g;
+    if (contact == kGroundContact) return g;  // n = +y, kappa = 0, gap unused
+    const int b = contact;  // obstacles are boundaries 0..K-1
+    const double px = p.ax[b] + y[0];
+    const double py = p.ay[b] + y[1];
+    const double d = std::sqrt(px * px + py * py);
+    g.gap = d - (p.plan->props.radius[p.id] + p.plan->obstacles.radius[b]);
+    if (d > 0.0) {
+        g.nx = px / d;
+        g.ny = py / d;
+        g.curvature = 1.0 / d;  // the particle's current circle: no drift of |p - c|
+    }
+    return g;
+}
+
+}  // namespace
+
+ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries) {
+    ParticleProblem p;
+    p.plan = &plan;
+    p.id = id;
+    p.boundaries = &boundaries;
+    const std::size_t nb = boundaries.size();
+    p.ax.assign(nb, 0.0);
+    p.ay.assign(nb, 0.0);
+    p.masked.assign(nb, 0);
+    p.turning_masked.assign(nb, 0);
+    return p;
+}
+
+void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& active, double* y0) {
+    const Plan<double>& plan = *p.plan;
+    const double r = plan.props.radius[p.id];
+    p.x0 = s.x;
+    p.y0 = s.y;
+    p.active = active;
+    const bool stuck = active.n == 2;  // held in a corner: v = 0, nothing turns
+    bool on_ground = active.has(kGroundContact);
+    for (int b = 0; b < p.boundary_count(); ++b) {
+        const Boundary& bd = (*p.boundaries)[b];
+        switch (bd.kind) {
+            case BoundaryKind::obstacle:
+                p.ax[b] = s.x - plan.obstacles.cx[bd.contact];
+                p.ay[b] = s.y - plan.obstacles.cy[bd.contact];
+                break;
+            case BoundaryKind::ground: p.ay[b] = s.y - (plan.ground->y + r); break;
+            case BoundaryKind::x_high: p.ax[b] = plan.world.width - s.x; break;
+            case BoundaryKind::x_low: p.ax[b] = s.x; break;
+            case BoundaryKind::y_high: p.ay[b] = plan.world.height - s.y; break;
+            case BoundaryKind::y_low: p.ay[b] = s.y; break;
+        }
+        const bool own = bd.is_contact() && active.has(bd.contact);
+        const bool y_edge = bd.kind == BoundaryKind::y_high || bd.kind == BoundaryKind::y_low;
+        p.masked[b] = own;
+        // On the ground vy is identically zero: its y turning points would be a root
+        // function that is zero everywhere.
+        p.turning_masked[b] = own || stuck || (on_ground && y_edge);
+    }
+    y0[0] = 0.0;
+    y0[1] = 0.0;
+    y0[2] = s.vx;
+    y0[3] = s.vy;
+}
+
+ParticleState absolute_state(const ParticleProblem& p, const double* y) {
+    return {p.x0 + y[0], p.y0 + y[1], y[2], y[3]};
+}
+
+bool particle_rhs(ParticleProblem& p, double t, const double* y, double* dydt) {
+    ++p.rhs_calls;
+    const Plan<double>& plan = *p.plan;
+    const double m = plan.props.mass[p.id];
+    const double vx = y[2], vy = y[3];
+    if (p.active.n == 2) {
+        // Held in a corner: the reactions balance the force (checked by the lift-off roots).
+        dydt[0] = dydt[1] = dydt[2] = dydt[3] = 0.0;
+    } else {
+        Force2 f = net_force(plan, p.id, vx, vy);
+        if (p.active.n == 1) {
+            const ContactGeometry g = active_geometry(p, p.active.contact[0], y);
+            double N[2];
+            reaction_forces(1, &g, m, vx, vy, f.x, f.y, N);
+            f.x += N[0] * g.nx;
+            f.y += N[0] * g.ny;
+        }
+        dydt[0] = vx;
+        dydt[1] = vy;
+        dydt[2] = f.x / m;
+        dydt[3] = f.y / m;
+    }
+    for (int i = 0; i < 4; ++i) {
+        if (!std::isfinite(dydt[i]) || !std::isfinite(y[i])) {
+            record_failure(p, t, y, "non-finite right-hand side");
+            return false;
+        }
+    }
+    return true;
+}
+
+double boundary_value(const ParticleProblem& p, int b, const double* y) {
+    const Boundary& bd = (*p.boundaries)[b];
+    switch (bd.kind) {
+        case BoundaryKind::obstacle: {
+            const double px = p.ax[b] + y[0];
+            const double py = p.ay[b] + y[1];
+            const double rho = p.plan->props.radius[p.id] + p.plan->obstacles.radius[bd.contact];
+            return std::sqrt(px * px + py * py) - rho;
+        }
+        case BoundaryKind::ground: return p.ay[b] + y[1];
+        case BoundaryKind::x_high: return p.ax[b] - y[0];
+        case BoundaryKind::x_low: return p.ax[b] + y[0];
+        case BoundaryKind::y_high: return p.ay[b] - y[1];
+        case BoundaryKind::y_low: return p.ay[b] + y[1];
+    }
+    return 1.0;
+}
+
+double turning_value(const ParticleProblem& p, int b, const double* y) {
+    const Boundary& bd = (*p.boundaries)[b];
+    switch (bd.kind) {
+        case BoundaryKind::obstacle: {
+            // d|p - c|/dt = (p - c).v / |p - c|: a velocity, like the other entries.
+            const double px = p.ax[b] + y[0];
+            const double py = p.ay[b] + y[1];
+            const double d = std::sqrt(px * px + py * py);
+            return d > 0.0 ? (px * y[2] + py * y[3]) / d : 0.0;
+        }
+        case BoundaryKind::ground: return y[3];
+        case BoundaryKind::x_high: return -y[2];
+        case BoundaryKind::x_low: return y[2];
+        case BoundaryKind::y_high: return -y[3];
+        case BoundaryKind::y_low: return y[3];
+    }
+    return 1.0;
+}
+
+bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
+    ++p.root_calls;
+    const int nb = p.boundary_count();
+    for (int b = 0; b < nb; ++b) {
+        g[b] = p.masked[b] ? 1.0 : boundary_value(p, b, y);
+        g[nb + b] = p.turning_masked[b] ? 1.0 : turning_value(p, b, y);
+    }
+    g[2 * nb] = g[2 * nb + 1] = 1.0;
+    if (p.active.n > 0) {
+        const Plan<double>& plan = *p.plan;
+        const double m = plan.props.mass[p.id];
+        ContactGeometry geo[2];
+        for (int j = 0; j < p.active.n; ++j) geo[j] = active_geometry(p, p.active.contact[j], y);
+        const Force2 f = p.active.n == 2 ? net_force(plan, p.id, 0.0, 0.0) : net_force(plan, p.id, y[2], y[3]);
+        double N[2];
+        reaction_forces(p.active.n, geo, m, y[2], y[3], f.x, f.y, N);
+        for (int j = 0; j < p.active.n; ++j) g[2 * nb + j] = N[j] / m;
+    }
+    for (int i = 0; i < p.root_count(); ++i) {
+        if (!std::isfinite(g[i])) {
+            record_failure(p, t, y, "non-finite root (event) function");
+            return false;
+        }
+    }
+    return true;
+}
+
+std::vector<int> root_directions(int boundary_count) {
+    std::vector<int> dir(2 * boundary_count + 2, -1);
+    for (int b = 0; b < boundary_count; ++b) dir[boundary_count + b] = +1;
+    return dir;
+}
+
+}  // namespace eulerlab

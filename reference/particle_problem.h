@@ -1,0 +1,79 @@
+// One particle's initial-value problem between two events: the user data the solvers
+// hand to the right-hand side and to the root functions.
+//
+// The state vector is y = (dx, dy, vx, vy): the displacement from the segment's origin
+// (the particle's position at the last event) and the velocity. Integrating the
+// displacement keeps the relative tolerance meaningful for small motions (a bounce of
+// 1e-9 m at y = 100 m) and lets every distance be formed without cancellation:
+// gap = (origin - anchor) + displacement, the first term computed once per segment.
+//
+// Root functions, in this order (B = number of boundaries, see geometry.h):
+//   [0, B)      boundary b: its distance (ground, obstacle) or the distance to the edge
+//               (wraps); an event when it crosses zero downwards (direction -1);
+//   [B, 2B)     turning point of boundary b: its rate of change, a root at a minimum of
+//               the distance (direction +1). A grazing pass that enters and leaves a
+//               boundary within one step gives no sign change of b, but its minimum is
+//               always found: at that root the driver checks b < 0 (see driver.cpp);
+//   [2B, 2B+2)  lift-off from active contact j: the reaction N_j / m crossing zero
+//               downwards (direction -1).
+// A disabled root function (an active contact's own boundary, an unused lift-off slot)
+// returns the constant 1, which never changes sign.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "reference/geometry.h"
+#include "sim/plan.h"
+
+namespace eulerlab {
+
+struct ParticleState {
+    double x = 0.0, y = 0.0;    // m
+    double vx = 0.0, vy = 0.0;  // m/s
+};
+
+struct ParticleProblem {
+    const Plan<double>* plan = nullptr;
+    std::size_t id = 0;
+    const std::vector<Boundary>* boundaries = nullptr;
+
+    // The segment: origin, per-boundary offsets (origin - anchor), active contacts.
+    double x0 = 0.0, y0 = 0.0;
+    std::vector<double> ax, ay;
+    ActiveSet active;
+    std::vector<char> masked;          // boundary disabled (an active contact)
+    std::vector<char> turning_masked;  // its turning-point function disabled
+
+    // Our own count of right-hand side calls, and the first non-finite evaluation.
+    long rhs_calls = 0;
+    long root_calls = 0;
+    bool failed = false;
+    double fail_t = 0.0;
+    std::string fail_what;
+
+    int boundary_count() const { return static_cast<int>(boundaries->size()); }
+    int root_count() const { return 2 * boundary_count() + 2; }
+};
+
+ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries);
+
+// Starts a segment at absolute state s with the given active contacts; y0 receives the
+// initial state vector (0, 0, vx, vy).
+void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& active, double* y0);
+
+ParticleState absolute_state(const ParticleProblem& p, const double* y);
+
+// dy/dt. Returns false (and records the failure) when the result is not finite.
+bool particle_rhs(ParticleProblem& p, double t, const double* y, double* dydt);
+// All root functions. Returns false (and records the failure) when one is not finite.
+bool particle_roots(ParticleProblem& p, double t, const double* y, double* g);
+
+double boundary_value(const ParticleProblem& p, int b, const double* y);
+double turning_value(const ParticleProblem& p, int b, const double* y);
+
+// Directions for the solvers' root finding, in the order above.
+std::vector<int> root_directions(int boundary_count);
+
+}  // namespace eulerlab
