@@ -6,6 +6,7 @@
 #include "cli/cli_common.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
+#include "cli/study_command.h"
 
 int main(int argc, char** argv) {
     using namespace eulerlab::cli;
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     int exit_code = exit_ok;
     register_run_command(app, exit_code);
     register_report_command(app, exit_code);
+    register_study_commands(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

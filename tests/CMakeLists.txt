@@ -15,3 +15,20 @@ gtest_discover_tests(eulerlab_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+
+# Quick studies and their regression thresholds: each study runs at its quick size into
+# one results folder; the check then compares every summary with tests/thresholds.toml.
+set(EULERLAB_QUICK_RESULTS ${CMAKE_BINARY_DIR}/quick-results)
+function(eulerlab_quick_study name)
+  add_test(NAME study.${name}
+           COMMAND $<TARGET_FILE:eulerlab> study ${name} --quick --out ${EULERLAB_QUICK_RESULTS})
+  set_tests_properties(study.${name} PROPERTIES FIXTURES_SETUP quick_studies TIMEOUT 300)
+endfunction()
+# (one eulerlab_quick_study(NAME) line per study, in tests/quick_studies.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/quick_studies.cmake)
+add_test(NAME study.thresholds
+         COMMAND $<TARGET_FILE:eulerlab> check ${CMAKE_CURRENT_SOURCE_DIR}/thresholds.toml ${EULERLAB_QUICK_RESULTS})
+set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies)
+
+add_test(NAME cli.check_fails_out_of_bounds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)

@@ -1,0 +1,248 @@
+#include "reference/contact_resolution.h"
+
+#include <cmath>
+#include <vector>
+
+#include "reference/loads.h"
+#include "sim/forces.h"
+
+namespace eulerlab {
+
+namespace {
+
+constexpr int kImpulsePasses = 16;
+constexpr int kProjectionPasses = 64;
+constexpr double kPlacementTolerance = 1e-13;  // m
+constexpr double kParallel = 1e-9;             // |n1 x n2| below it: the normals are parallel
+constexpr double kAccelerationSlack = 1e-12;   // m/s², rounding in the resting test
+
+struct Touch {
+    int contact;
+    ContactGeometry g;
+    int event = -1;     // index in the event log of this resolution's impact, -1 none
+    bool candidate = false;
+};
+
+double normal_speed(const ParticleState& s, const ContactGeometry& g) { return s.vx * g.nx + s.vy * g.ny; }
+
+void refresh(const Plan<double>& plan, std::size_t id, const ParticleState& s, std::vector<Touch>& touch) {
+    for (Touch& c : touch) c.g = contact_geometry(plan, id, c.contact, s.x, s.y);
+}
+
+// The impulse law of the scene, per unit mass along n.
+double impulse_per_mass(const Plan<double>& plan, std::size_t id, int contact, double vn) {
+    if (contact == kGroundContact) {
+        const double J = -vn * (plan.ground->restitution + 1.0) * plan.props.mass[id];
+        return J * plan.props.inv_mass[id];
+    }
+    const std::size_t k = static_cast<std::size_t>(contact);
+    const double J = contact_impulse(vn, plan.obstacles.restitution[k], plan.props.inv_mass[id],
+                                     plan.obstacles.inv_mass[k]);
+    return J * plan.props.inv_mass[id];
+}
+
+bool any_approaching(const ParticleState& s, const std::vector<Touch>& touch) {
+    for (const Touch& c : touch)
+        if (normal_speed(s, c.g) < -kApproachSpeed) return true;
+    return false;
+}
+
+// Step 1. Returns false when the impulses alone did not separate the contacts.
+bool apply_impulses(const Plan<double>& plan, std::size_t id, double t, ParticleState& s,
+                    std::vector<Touch>& touch, EventLog& events, int& impacts) {
+    for (int pass = 0; pass < kImpulsePasses; ++pass) {
+        double dvx = 0.0, dvy = 0.0;
+        bool any = false;
+        for (Touch& c : touch) {
+            const double vn = normal_speed(s, c.g);
+            if (vn >= -kApproachSpeed) continue;
+            any = true;
+            const double dv = impulse_per_mass(plan, id, c.contact, vn);
+            dvx += dv * c.g.nx;
+            dvy += dv * c.g.ny;
+            if (c.event < 0) {
+                ImpactEvent e;
+                e.t = t;
+                e.id = id;
+                e.kind = c.contact == kGroundContact ? EventKind::ground : EventKind::obstacle;
+                e.target = c.contact;  // -1 is the ground
+                e.vn_in = vn;
+                c.event = static_cast<int>(events.size());
+                events.push_back(e);
+                ++impacts;
+            }
+        }
+        if (!any) return true;
+        s.vx += dvx;
+        s.vy += dvy;
+    }
+    return !any_approaching(s, touch);
+}
+
+// The inelastic fallback: remove the approaching normal components one contact at a
+// time (projection onto the cone of admissible velocities), then v = 0 if that fails.
+void project_inelastic(ParticleState& s, const std::vector<Touch>& touch) {
+    for (int pass = 0; pass < kProjectionPasses && any_approaching(s, touch); ++pass) {
+        for (const Touch& c : touch) {
+            const double vn = normal_speed(s, c.g);
+            if (vn < 0.0) {
+                s.vx -= vn * c.g.nx;
+                s.vy -= vn * c.g.ny;
+            }
+        }
+    }
+    if (any_approaching(s, touch)) s.vx = s.vy = 0.0;
+}
+
+// Puts the particle on one contact surface, on its outer side (the computed gap >= 0, so
+// that the next segment's root function starts on the allowed side).
+void place_on(const Plan<double>& plan, std::size_t id, ParticleState& s, int contact) {
+    const double r = plan.props.radius[id];
+    if (contact == kGroundContact) {
+        s.y = plan.ground->y + r;
+        return;
+    }
+    const std::size_t k = static_cast<std::size_t>(contact);
+    const double rho = r + plan.obstacles.radius[k];
+    const ContactGeometry g = contact_geometry(plan, id, contact, s.x, s.y);
+    double dist = rho;
+    for (int i = 0; i < 8; ++i) {
+        s.x = plan.obstacles.cx[k] + g.nx * dist;
+        s.y = plan.obstacles.cy[k] + g.ny * dist;
+        const double gap = contact_geometry(plan, id, contact, s.x, s.y).gap;
+        if (gap >= 0.0) break;
+        dist += std::max(-gap, 4.0 * rho * 2.220446049250313e-16);
+    }
+}
+
+// Step 2: alternating projections onto the surfaces of `touch` entries selected by `use`
+// (one surface: exact; a corner: converges to the intersection).
+template <class Pred>
+void place(const Plan<double>& plan, std::size_t id, ParticleState& s, std::vector<Touch>& touch, Pred use) {
+    for (int pass = 0; pass < 100; ++pass) {
+        double worst = 0.0;
+        for (Touch& c : touch) {
+            if (!use(c)) continue;
+            const double gap = contact_geometry(plan, id, c.contact, s.x, s.y).gap;
+            if (gap < 0.0 || gap > kPlacementTolerance) place_on(plan, id, s, c.contact);
+            worst = std::max(worst, std::fabs(gap));
+        }
+        if (worst <= kPlacementTolerance) break;
+    }
+    refresh(plan, id, s, touch);
+}
+
+bool independent(const ContactGeometry& a, const ContactGeometry& b) {
+    return std::fabs(a.nx * b.ny - a.ny * b.nx) > kParallel;
+}
+
+// Normal "acceleration" of the gap of an inactive touching contact: a.n + kappa |v_t|².
+double gap_acceleration(const ContactGeometry& g, double ax, double ay, const ParticleState& s) {
+    const double vn = normal_speed(s, g);
+    return ax * g.nx + ay * g.ny + g.curvature * (s.vx * s.vx + s.vy * s.vy - vn * vn);
+}
+
+// Is resting on the candidates listed in `set` (indices into cand) consistent: every
+// reaction pushes, and no other candidate is pushed into?
+bool consistent(const std::vector<const Touch*>& cand, const std::vector<int>& set, double m,
+                const ParticleState& s, const Force2& f) {
+    ContactGeometry g[2];
+    for (std::size_t j = 0; j < set.size(); ++j) g[j] = cand[set[j]]->g;
+    if (set.size() == 2 && !independent(g[0], g[1])) return false;
+    double N[2] = {0.0, 0.0};
+    reaction_forces(static_cast<int>(set.size()), g, m, s.vx, s.vy, f.x, f.y, N);
+    double fx = f.x, fy = f.y;
+    for (std::size_t j = 0; j < set.size(); ++j) {
+        if (N[j] < 0.0) return false;
+        fx += N[j] * g[j].nx;
+        fy += N[j] * g[j].ny;
+    }
+    if (set.size() == 2) return true;  // held: a = 0, v = 0
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+        bool in = false;
+        for (int j : set) in |= static_cast<std::size_t>(j) == i;
+        if (!in && gap_acceleration(cand[i]->g, fx / m, fy / m, s) < -kAccelerationSlack) return false;
+    }
+    return true;
+}
+
+// Step 3. Returns the active set.
+ActiveSet choose_resting(const Plan<double>& plan, std::size_t id, ParticleState& s, std::vector<Touch>& touch) {
+    std::vector<const Touch*> cand;
+    for (const Touch& c : touch)
+        if (c.candidate) cand.push_back(&c);
+    ActiveSet out;
+    if (cand.empty()) return out;
+    // Zero normal velocity on every candidate: one surface leaves the tangential motion;
+    // two independent normals (a corner) leave none.
+    bool corner = false;
+    for (std::size_t i = 0; i < cand.size(); ++i)
+        for (std::size_t j = i + 1; j < cand.size(); ++j) corner |= independent(cand[i]->g, cand[j]->g);
+    if (corner) {
+        s.vx = s.vy = 0.0;
+    } else {
+        const double vn = normal_speed(s, cand[0]->g);
+        s.vx -= vn * cand[0]->g.nx;
+        s.vy -= vn * cand[0]->g.ny;
+    }
+    const double m = plan.props.mass[id];
+    const Force2 f = net_force(plan, id, s.vx, s.vy);
+    const int nc = static_cast<int>(cand.size());
+    if (consistent(cand, {}, m, s, f)) return out;
+    for (int i = 0; i < nc; ++i) {
+        if (consistent(cand, {i}, m, s, f)) {
+            out.add(cand[i]->contact);
+            return out;
+        }
+    }
+    for (int i = 0; i < nc; ++i) {
+        for (int j = i + 1; j < nc; ++j) {
+            if (consistent(cand, {i, j}, m, s, f)) {
+                s.vx = s.vy = 0.0;
+                out.add(cand[i]->contact);
+                out.add(cand[j]->contact);
+                return out;
+            }
+        }
+    }
+    // No consistent set (rounding at a degenerate corner): hold the particle where it is.
+    s.vx = s.vy = 0.0;
+    out.add(cand[0]->contact);
+    for (int i = 1; i < nc && out.n < 2; ++i)
+        if (independent(cand[0]->g, cand[i]->g)) out.add(cand[i]->contact);
+    return out;
+}
+
+}  // namespace
+
+ResolveOutcome resolve_contacts(const Plan<double>& plan, std::size_t id, double t, ParticleState s,
+                                const ActiveSet& active, const ActiveSet& released, double rest_speed,
+                                EventLog& events) {
+    ResolveOutcome out;
+    std::vector<Touch> touch;
+    for (int c : plan_contacts(plan)) {
+        const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+        // Overlapping and separating (spawned inside, or below the ground after a y wrap):
+        // not a contact, the particle leaves as it would in the book.
+        const bool near = g.gap <= kTouchDistance && (g.gap >= -kTouchDistance || normal_speed(s, g) < 0.0);
+        if (active.has(c) || near) touch.push_back({c, g});
+    }
+    if (touch.empty()) {
+        out.state = s;
+        return out;
+    }
+    if (!apply_impulses(plan, id, t, s, touch, events, out.impacts)) {
+        project_inelastic(s, touch);
+        out.fallback = true;
+    }
+    for (Touch& c : touch)
+        c.candidate = !released.has(c.contact) && std::fabs(normal_speed(s, c.g)) < rest_speed;
+    place(plan, id, s, touch, [](const Touch& c) { return c.event >= 0 || c.candidate; });
+    out.active = choose_resting(plan, id, s, touch);
+    for (const Touch& c : touch)
+        if (c.event >= 0) events[c.event].vn_out = normal_speed(s, c.g);
+    out.state = s;
+    return out;
+}
+
+}  // namespace eulerlab

@@ -1,0 +1,61 @@
+// What every study shares: its context (size, output folder), its summary of named
+// figures, and the registry that `eulerlab study` and `eulerlab report` walk.
+//
+// A study writes into DIR/NAME/: summary.json, the CSV tables behind it, the gnuplot
+// scripts it ran (copied from reports/) and their PNG and SVG plots (CONTRACT.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace eulerlab {
+
+struct StudyContext {
+    bool quick = false;          // quick size: seconds, run in CI against thresholds
+    std::string out_dir;         // DIR/NAME, created before the study runs
+    std::uint64_t seed = 1;      // for every random placement of the study
+};
+
+// One named figure: a number, its unit, and what it means (the key's documentation).
+struct Figure {
+    std::string name;            // snake_case, stable: thresholds refer to it
+    double value = 0.0;
+    std::string unit;            // "m", "m/s", "s", "1" (dimensionless), ...
+    std::string doc;
+};
+
+struct StudySummary {
+    std::string study;
+    bool quick = false;
+    std::vector<Figure> figures;
+    std::vector<std::string> files;   // what the study wrote, relative to its folder
+    nlohmann::json extra;             // tables too small for a CSV, notes for the report
+    void add(std::string name, double value, std::string unit, std::string doc);
+    const Figure* find(const std::string& name) const;
+};
+
+// summary.json: {"study", "quick", "figures": {name: value}, "units": {name: unit},
+// "docs": {name: doc}, "files": [...], "extra": {...}}.
+nlohmann::json to_json(const StudySummary& s);
+StudySummary summary_from_json(const nlohmann::json& j);
+void write_summary(const StudySummary& s, const std::string& path);
+
+using StudyFn = StudySummary (*)(const StudyContext&);
+
+struct StudyInfo {
+    const char* name;            // as on the command line
+    const char* title;           // for the report
+    StudyFn run;
+};
+
+// Every study, in report order.
+const std::vector<StudyInfo>& all_studies();
+const StudyInfo* find_study(const std::string& name);
+
+// Runs one study into out_root/NAME and writes its summary.json.
+StudySummary run_study(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed = 1);
+
+}  // namespace eulerlab

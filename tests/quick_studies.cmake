@@ -1,0 +1,1 @@
+# One line per study that has a quick size; see tests/CMakeLists.txt.
