@@ -1,0 +1,139 @@
+// ARKODE backend: ERKStep with the Fehlberg 7(8) table (13 stages, order 8 with an
+// embedded order-7 error estimate), the order-8 explicit method SUNDIALS 6.4 provides
+// (Verner's 8(7) tables arrived in later releases). Dense output for rootfinding and
+// sampling is ARKODE's Hermite interpolant of the highest degree it offers (5).
+#include <arkode/arkode_erkstep.h>
+
+#include <cmath>
+
+#include "reference/backend.h"
+#include "reference/sundials_common.h"
+
+namespace eulerlab {
+
+namespace {
+
+using sundials::check_pointer;
+using sundials::check_setup;
+
+class ArkodeBackend final : public Backend {
+public:
+    explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(c.root_count, 0) {
+        y_ = N_VNew_Serial(4, ctx_.ctx);
+        check_pointer(y_, "N_VNew_Serial");
+        dky_ = N_VNew_Serial(4, ctx_.ctx);
+        check_pointer(dky_, "N_VNew_Serial");
+        N_VConst(0.0, y_);
+        mem_ = ERKStepCreate(sundials::rhs, 0.0, y_, ctx_.ctx);
+        check_pointer(mem_, "ERKStepCreate");
+        check_setup(ERKStepSetErrHandlerFn(mem_, sundials::error_handler, &sink_), "ERKStepSetErrHandlerFn");
+        check_setup(ERKStepSetTableNum(mem_, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum");
+        check_setup(ERKStepSetInterpolantType(mem_, ARK_INTERP_HERMITE), "ERKStepSetInterpolantType");
+        check_setup(ERKStepSetInterpolantDegree(mem_, ARK_INTERP_MAX_DEGREE), "ERKStepSetInterpolantDegree");
+        configure();
+    }
+
+    ~ArkodeBackend() override {
+        ERKStepFree(&mem_);
+        N_VDestroy(y_);
+        N_VDestroy(dky_);
+    }
+
+    void start(ParticleProblem& p, double t0, const double* y0) override {
+        p_ = &p;
+        double* y = N_VGetArrayPointer(y_);
+        for (int i = 0; i < 4; ++i) y[i] = y0[i];
+        const int flag = ERKStepReInit(mem_, sundials::rhs, t0, y_);
+        if (flag < 0) fail_segment(p, t0, "ERKStepReInit failed: " + sundials::arkode_flag_name(flag));
+        check_setup(ERKStepSetUserData(mem_, &p), "ERKStepSetUserData");
+        read_counters(base_);
+        t_ = t0;
+    }
+
+    Advance advance(double tout) override {
+        Advance out;
+        double t = t_;
+        const int flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+        if (flag < 0) {
+            fail_segment(*p_, t, "ERKStepEvolve failed (" + sundials::arkode_flag_name(flag) + "): " + sink_.last);
+        }
+        t_ = t;
+        out.t = t;
+        const double* y = N_VGetArrayPointer(y_);
+        for (int i = 0; i < 4; ++i) out.y[i] = y[i];
+        if (flag == ARK_ROOT_RETURN) {
+            out.root = true;
+            check_run(ERKStepGetRootInfo(mem_, roots_found_.data()), "ERKStepGetRootInfo");
+            out.flags = roots_found_;
+        }
+        return out;
+    }
+
+    void state_at(double t, double* y) override {
+        check_run(ERKStepGetDky(mem_, t, 0, dky_), "ERKStepGetDky");
+        const double* d = N_VGetArrayPointer(dky_);
+        for (int i = 0; i < 4; ++i) y[i] = d[i];
+    }
+
+    double step_start() override {
+        double tn = 0.0, hu = 0.0;
+        check_run(ERKStepGetCurrentTime(mem_, &tn), "ERKStepGetCurrentTime");
+        check_run(ERKStepGetLastStep(mem_, &hu), "ERKStepGetLastStep");
+        return tn - hu;
+    }
+
+    void collect(ReferenceStats& s) override {
+        Counters now;
+        read_counters(now);
+        s.steps += now.steps - base_.steps;
+        s.rhs_evals += now.rhs - base_.rhs;
+        s.root_evals += now.roots - base_.roots;
+        base_ = now;
+    }
+
+private:
+    struct Counters {
+        long steps = 0, rhs = 0, roots = 0;
+    };
+
+    void configure() {
+        check_setup(ERKStepSStolerances(mem_, c_.rtol, c_.atol), "ERKStepSStolerances");
+        check_setup(ERKStepSetMaxNumSteps(mem_, c_.max_steps), "ERKStepSetMaxNumSteps");
+        if (std::isfinite(c_.max_step)) check_setup(ERKStepSetMaxStep(mem_, c_.max_step), "ERKStepSetMaxStep");
+        check_setup(ERKStepRootInit(mem_, c_.root_count, sundials::roots), "ERKStepRootInit");
+        std::vector<int> dir = c_.root_directions;
+        check_setup(ERKStepSetRootDirection(mem_, dir.data()), "ERKStepSetRootDirection");
+        check_setup(ERKStepSetNoInactiveRootWarn(mem_), "ERKStepSetNoInactiveRootWarn");
+    }
+
+    void read_counters(Counters& c) {
+        check_run(ERKStepGetNumSteps(mem_, &c.steps), "ERKStepGetNumSteps");
+        check_run(ERKStepGetNumRhsEvals(mem_, &c.rhs), "ERKStepGetNumRhsEvals");
+        check_run(ERKStepGetNumGEvals(mem_, &c.roots), "ERKStepGetNumGEvals");
+    }
+
+    void check_run(int flag, const char* call) {
+        if (flag < 0) {
+            if (p_) fail_segment(*p_, t_, std::string(call) + " failed: " + sundials::arkode_flag_name(flag));
+            check_setup(flag, call);
+        }
+    }
+
+    sundials::Context ctx_;
+    sundials::ErrorSink sink_;
+    BackendConfig c_;
+    N_Vector y_ = nullptr, dky_ = nullptr;
+    void* mem_ = nullptr;
+    ParticleProblem* p_ = nullptr;
+    std::vector<int> roots_found_;
+    Counters base_;
+    double t_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_arkode_backend(const BackendConfig& c) {
+    return std::make_unique<ArkodeBackend>(c);
+}
+
+}  // namespace eulerlab

@@ -1,0 +1,224 @@
+// GSL backend: rk8pd (Dormand-Prince 8(7)) stepped with gsl_odeiv2_evolve_apply under the
+// standard error control, and this library's own event location, independent of
+// SUNDIALS' rootfinding:
+//  - after every accepted step [ta, tb], each root function is compared at both ends; a
+//    sign change in the function's direction is an event in the step (a function that is
+//    exactly zero at a segment start takes the sign it has just after, as CVODE does);
+//  - the event time is located by Brent's method on g(y(t)), where y(t) is obtained by
+//    re-integrating from the step start (ta, ya) with one rk8pd step of size t - ta, to
+//    1e-13 s: the earliest root over all functions is reported, past the crossing.
+// The same re-integration is the dense output for samples between steps (none: steps end
+// exactly on each output time) and for the driver's missed-crossing checks.
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "reference/backend.h"
+#include "reference/bracket_root.h"
+
+namespace eulerlab {
+
+namespace {
+
+constexpr double kEventTimeTolerance = 1e-13;  // s
+
+int gsl_rhs(double t, const double y[], double dydt[], void* params) {
+    auto* p = static_cast<ParticleProblem*>(params);
+    return particle_rhs(*p, t, y, dydt) ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+
+// GSL's default error handler aborts the process; every GSL call here has its return
+// code checked instead. (Process-wide, set once.)
+void gsl_errors_as_codes() {
+    static std::once_flag once;
+    std::call_once(once, [] { gsl_set_error_handler_off(); });
+}
+
+class GslBackend final : public Backend {
+public:
+    explicit GslBackend(const BackendConfig& c)
+        : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0) {
+        gsl_errors_as_codes();
+        step_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
+        probe_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
+        control_ = gsl_odeiv2_control_standard_new(c.atol, c.rtol, 1.0, 0.0);
+        evolve_ = gsl_odeiv2_evolve_alloc(4);
+        if (!step_ || !probe_ || !control_ || !evolve_) throw std::runtime_error("reference solver set-up: GSL allocation failed");
+        sys_ = {gsl_rhs, nullptr, 4, nullptr};
+    }
+
+    ~GslBackend() override {
+        gsl_odeiv2_evolve_free(evolve_);
+        gsl_odeiv2_control_free(control_);
+        gsl_odeiv2_step_free(probe_);
+        gsl_odeiv2_step_free(step_);
+    }
+
+    void start(ParticleProblem& p, double t0, const double* y0) override {
+        if (p_ != &p || p.id != id_) h_ = 0.0;  // a new particle: forget the step size
+        p_ = &p;
+        id_ = p.id;
+        sys_.params = &p;
+        check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
+        check(gsl_odeiv2_step_reset(step_), "gsl_odeiv2_step_reset");
+        t_ = ta_ = t0;
+        std::copy(y0, y0 + 4, y_);
+        std::copy(y0, y0 + 4, ya_);
+        roots_at(y_, t_, ga_.data());
+        fresh_ = true;
+        if (h_ <= 0.0) h_ = 1e-3;
+    }
+
+    Advance advance(double tout) override {
+        for (long n = 0; n < c_.max_steps; ++n) {
+            // One accepted step from the current point (t_, y_).
+            ta_ = t_;
+            std::copy(y_, y_ + 4, ya_);
+            double t = t_;
+            double y[4];
+            std::copy(y_, y_ + 4, y);
+            const double h_before = std::min(h_, c_.max_step);
+            double h = h_before;
+            const int status = gsl_odeiv2_evolve_apply(evolve_, control_, step_, &sys_, &t, tout, &h, y);
+            if (status != GSL_SUCCESS)
+                fail_segment(*p_, t, std::string("gsl_odeiv2_evolve_apply failed: ") + gsl_strerror(status));
+            ++steps_;
+            // A step cut short to land on tout says nothing about the step size the
+            // solution allows: keep the previous suggestion.
+            h_ = (t == tout && tout - ta_ < h_before) ? std::max(h, h_before) : h;
+            roots_at(y, t, gb_.data());
+            if (fresh_) zero_start_signs(t);
+            fresh_ = false;
+            double t_root = 0.0;
+            if (locate_earliest(t, t_root)) {
+                Advance out;
+                out.t = t_root;
+                out.root = true;
+                probe(t_root, y_);
+                t_ = t_root;
+                std::copy(y_, y_ + 4, out.y.begin());
+                roots_at(y_, t_, ga_.data());
+                out.flags = flags_;
+                return out;
+            }
+            t_ = t;
+            std::copy(y, y + 4, y_);
+            ga_ = gb_;
+            if (t == tout) {
+                Advance out;
+                out.t = t;
+                std::copy(y, y + 4, out.y.begin());
+                return out;
+            }
+        }
+        fail_segment(*p_, t_, "GSL: too many steps between two outputs");
+    }
+
+    void state_at(double t, double* y) override { probe(t, y); }
+    double step_start() override { return ta_; }
+
+    void collect(ReferenceStats& s) override {
+        s.steps += steps_;
+        s.root_evals += root_evals_;
+        s.rhs_evals += p_ ? p_->rhs_calls - rhs_base_ : 0;
+        steps_ = root_evals_ = 0;
+        if (p_) rhs_base_ = p_->rhs_calls;
+    }
+
+private:
+    void check(int status, const char* call) {
+        if (status != GSL_SUCCESS) fail_segment(*p_, t_, std::string(call) + " failed: " + gsl_strerror(status));
+    }
+
+    void roots_at(const double* y, double t, double* g) {
+        ++root_evals_;
+        if (!particle_roots(*p_, t, y, g)) fail_segment(*p_, t, "non-finite root function");
+    }
+
+    // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya).
+    void probe(double t, double* y) {
+        std::copy(ya_, ya_ + 4, y);
+        const double h = t - ta_;
+        if (h == 0.0) return;
+        double yerr[4];
+        check(gsl_odeiv2_step_reset(probe_), "gsl_odeiv2_step_reset");
+        const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, nullptr, nullptr, &sys_);
+        if (status != GSL_SUCCESS) fail_segment(*p_, t, std::string("gsl_odeiv2_step_apply failed: ") + gsl_strerror(status));
+    }
+
+    double root_value(int i, double t) {
+        double y[4];
+        probe(t, y);
+        roots_at(y, t, gr_.data());
+        return gr_[i];
+    }
+
+    // A function exactly zero at a segment start (the particle placed on a surface) takes
+    // the sign it has a little later, so that its first crossing is not lost.
+    void zero_start_signs(double tb) {
+        const double dt = std::max(1e-9 * (tb - ta_), 4.0 * std::fabs(ta_) * 2.220446049250313e-16 + 1e-15);
+        bool probed = false;
+        for (int i = 0; i < c_.root_count; ++i) {
+            if (ga_[i] != 0.0) continue;
+            if (!probed) {
+                double y[4];
+                probe(std::min(ta_ + dt, tb), y);
+                roots_at(y, ta_ + dt, gr_.data());
+                probed = true;
+            }
+            ga_[i] = gr_[i];
+        }
+    }
+
+    bool crosses(int i) const {
+        const int dir = c_.root_directions[i];
+        if (dir < 0) return ga_[i] > 0.0 && gb_[i] <= 0.0;
+        if (dir > 0) return ga_[i] < 0.0 && gb_[i] >= 0.0;
+        return (ga_[i] > 0.0) != (gb_[i] > 0.0);
+    }
+
+    // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
+    // function whose root lies within the tolerance of it is flagged with it.
+    bool locate_earliest(double tb, double& t_root) {
+        std::vector<std::pair<int, double>> found;
+        for (int i = 0; i < c_.root_count; ++i) {
+            if (!crosses(i)) continue;
+            Bracket b{ta_, tb, ga_[i], gb_[i]};
+            b = brent_bracket([&](double t) { return root_value(i, t); }, b, kEventTimeTolerance);
+            found.emplace_back(i, b.hi);
+        }
+        if (found.empty()) return false;
+        t_root = tb;
+        for (const auto& f : found) t_root = std::min(t_root, f.second);
+        std::fill(flags_.begin(), flags_.end(), 0);
+        for (const auto& f : found)
+            if (f.second <= t_root + 2.0 * kEventTimeTolerance) flags_[f.first] = c_.root_directions[f.first] < 0 ? -1 : 1;
+        return true;
+    }
+
+    BackendConfig c_;
+    gsl_odeiv2_step* step_ = nullptr;
+    gsl_odeiv2_step* probe_ = nullptr;
+    gsl_odeiv2_control* control_ = nullptr;
+    gsl_odeiv2_evolve* evolve_ = nullptr;
+    gsl_odeiv2_system sys_{};
+    ParticleProblem* p_ = nullptr;
+    std::size_t id_ = static_cast<std::size_t>(-1);
+    double t_ = 0.0, ta_ = 0.0, h_ = 0.0;
+    double y_[4] = {0, 0, 0, 0}, ya_[4] = {0, 0, 0, 0};
+    std::vector<double> ga_, gb_, gr_;
+    std::vector<int> flags_;
+    bool fresh_ = false;
+    long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_gsl_backend(const BackendConfig& c) {
+    return std::make_unique<GslBackend>(c);
+}
+
+}  // namespace eulerlab
