@@ -13,16 +13,45 @@ namespace {
 // Forces of all present effects at velocities (vx, vy) into scratch (fx, fy); for a
 // particle that the one-step impact force acts on, that force replaces them.
 template <class T>
+void select_impacts(std::size_t n, const unsigned char* __restrict hit, const T* __restrict ix,
+                    const T* __restrict iy, T* __restrict fx, T* __restrict fy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        fx[i] = hit[i] ? ix[i] : fx[i];
+        fy[i] = hit[i] ? iy[i] : fy[i];
+    }
+}
+
+template <class T>
 void eval_forces(World<T>& w, const ForcePipeline<T>& pipe, const T* vx, const T* vy,
                  bool impacts_as_forces) {
     StepScratch<T>& sc = w.scratch;
     const std::size_t n = w.state.size();
     pipe.run({w.plan, vx, vy, sc.fx.data(), sc.fy.data(), n});
-    if (impacts_as_forces) {
-        for (std::size_t i = 0; i < n; ++i) {
-            sc.fx[i] = sc.hit[i] ? sc.ix[i] : sc.fx[i];
-            sc.fy[i] = sc.hit[i] ? sc.iy[i] : sc.fy[i];
-        }
+    if (impacts_as_forces) select_impacts(n, sc.hit.data(), sc.ix.data(), sc.iy.data(), sc.fx.data(), sc.fy.data());
+}
+
+// Loop kernels take their arrays as __restrict parameters: GCC honours restrict on
+// parameters, and without it a loop over seven arrays needs more run-time overlap checks
+// than it will emit, and stays scalar.
+template <class T>
+void kick_then_drift(std::size_t n, T h, const T* __restrict fx, const T* __restrict fy, const T* __restrict m,
+                     T* __restrict x, T* __restrict y, T* __restrict vx, T* __restrict vy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        vx[i] = vx[i] + (fx[i] / m[i]) * h;
+        vy[i] = vy[i] + (fy[i] / m[i]) * h;
+        x[i] = x[i] + vx[i] * h;
+        y[i] = y[i] + vy[i] * h;
+    }
+}
+
+template <class T>
+void drift_then_kick(std::size_t n, T h, const T* __restrict fx, const T* __restrict fy, const T* __restrict m,
+                     T* __restrict x, T* __restrict y, T* __restrict vx, T* __restrict vy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = x[i] + vx[i] * h;
+        y[i] = y[i] + vy[i] * h;
+        vx[i] = vx[i] + (fx[i] / m[i]) * h;
+        vy[i] = vy[i] + (fy[i] / m[i]) * h;
     }
 }
 
@@ -30,36 +59,22 @@ void eval_forces(World<T>& w, const ForcePipeline<T>& pipe, const T* vx, const T
 template <class T>
 void update_symplectic(World<T>& w, T h, bool imp, bool keep_previous) {
     State<T>& s = w.state;
-    StepScratch<T>& sc = w.scratch;
-    const T* m = w.plan->props.mass.data();
-    const std::size_t n = s.size();
     eval_forces(w, w.forces, s.vx.data(), s.vy.data(), imp);
     if (keep_previous) {
         std::copy(s.x.begin(), s.x.end(), w.px.begin());
         std::copy(s.y.begin(), s.y.end(), w.py.begin());
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        s.vx[i] = s.vx[i] + (sc.fx[i] / m[i]) * h;
-        s.vy[i] = s.vy[i] + (sc.fy[i] / m[i]) * h;
-        s.x[i] = s.x[i] + s.vx[i] * h;
-        s.y[i] = s.y[i] + s.vy[i] * h;
-    }
+    kick_then_drift(s.size(), h, w.scratch.fx.data(), w.scratch.fy.data(), w.plan->props.mass.data(), s.x.data(),
+                    s.y.data(), s.vx.data(), s.vy.data());
 }
 
 // Explicit Euler: the position moves with the velocity at the start of the step.
 template <class T>
 void update_explicit_euler(World<T>& w, T h, bool imp) {
     State<T>& s = w.state;
-    StepScratch<T>& sc = w.scratch;
-    const T* m = w.plan->props.mass.data();
-    const std::size_t n = s.size();
     eval_forces(w, w.forces, s.vx.data(), s.vy.data(), imp);
-    for (std::size_t i = 0; i < n; ++i) {
-        s.x[i] = s.x[i] + s.vx[i] * h;
-        s.y[i] = s.y[i] + s.vy[i] * h;
-        s.vx[i] = s.vx[i] + (sc.fx[i] / m[i]) * h;
-        s.vy[i] = s.vy[i] + (sc.fy[i] / m[i]) * h;
-    }
+    drift_then_kick(s.size(), h, w.scratch.fx.data(), w.scratch.fy.data(), w.plan->props.mass.data(), s.x.data(),
+                    s.y.data(), s.vx.data(), s.vy.data());
 }
 
 // Improved Euler (Heun): predictor with the start slope, corrector with the average.
