@@ -7,11 +7,19 @@ add_executable(eulerlab_tests
   test_book_port.cpp
   test_run.cpp
   test_forces.cpp
+  test_hard_cases.cpp
   test_scene_toml.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_tests DISCOVERY_TIMEOUT 60)
+
+# The reference solvers (reference/): closed forms, cross-checks, events.
+add_executable(eulerlab_reference_tests
+  test_closed_forms.cpp
+)
+target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
+gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
