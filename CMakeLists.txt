@@ -27,6 +27,7 @@ find_package(GTest REQUIRED)
 enable_testing()
 
 add_subdirectory(sim)
+add_subdirectory(reference)
 add_subdirectory(studies)
 add_subdirectory(cli)
 add_subdirectory(tests)

@@ -43,21 +43,35 @@ public:
         p_ = &p;
         double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) y[i] = y0[i];
-        const int flag = ERKStepReInit(mem_, sundials::rhs, t0, y_);
-        if (flag < 0) fail_segment(p, t0, "ERKStepReInit failed: " + sundials::arkode_flag_name(flag));
         check_setup(ERKStepSetUserData(mem_, &p), "ERKStepSetUserData");
-        read_counters(base_);
-        t_ = t0;
+        reinit(t0);
+        last_was_root_ = false;
     }
 
     Advance advance(double tout) override {
         Advance out;
         double t = t_;
-        const int flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+        int flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+        if (flag == ARK_ILL_INPUT && last_was_root_) {
+            // "Root found at and very near t" (ARKODE's rootfinding is CVODE's): a distance
+            // exactly zero at the root and a tiny time later. Restart at the root, as the
+            // CVODE backend does (see there).
+            ++recoveries_;
+            t = t_;
+            double* y = N_VGetArrayPointer(y_);
+            for (int i = 0; i < 4; ++i) y[i] = y_root_[i];
+            reinit(t_);
+            flag = ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+        }
         if (flag < 0) {
             fail_segment(*p_, t, "ERKStepEvolve failed (" + sundials::arkode_flag_name(flag) + "): " + sink_.last);
         }
         t_ = t;
+        last_was_root_ = flag == ARK_ROOT_RETURN;
+        if (last_was_root_) {
+            const double* yr = N_VGetArrayPointer(y_);
+            for (int i = 0; i < 4; ++i) y_root_[i] = yr[i];
+        }
         out.t = t;
         const double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) out.y[i] = y[i];
@@ -83,12 +97,13 @@ public:
     }
 
     void collect(ReferenceStats& s) override {
-        Counters now;
-        read_counters(now);
-        s.steps += now.steps - base_.steps;
-        s.rhs_evals += now.rhs - base_.rhs;
-        s.root_evals += now.roots - base_.roots;
-        base_ = now;
+        harvest();
+        s.steps += pending_.steps;
+        s.rhs_evals += pending_.rhs;
+        s.root_evals += pending_.roots;
+        s.reinits += recoveries_;
+        pending_ = Counters{};
+        recoveries_ = 0;
     }
 
 private:
@@ -104,6 +119,27 @@ private:
         std::vector<int> dir = c_.root_directions;
         check_setup(ERKStepSetRootDirection(mem_, dir.data()), "ERKStepSetRootDirection");
         check_setup(ERKStepSetNoInactiveRootWarn(mem_), "ERKStepSetNoInactiveRootWarn");
+    }
+
+    // ERKStepReInit resets ARKODE's step and right-hand side counters at once and the
+    // root-function counter when the first step after it starts (checked: 27 after a
+    // run, still 27 after ERKStepReInit, 11 after the next run of 11): add up what they
+    // hold before, and count from zero after.
+    void harvest() {
+        Counters now;
+        read_counters(now);
+        pending_.steps += now.steps - base_.steps;
+        pending_.rhs += now.rhs - base_.rhs;
+        pending_.roots += now.roots - base_.roots;
+        base_ = now;
+    }
+
+    void reinit(double t0) {
+        harvest();
+        const int flag = ERKStepReInit(mem_, sundials::rhs, t0, y_);
+        if (flag < 0) fail_segment(*p_, t0, "ERKStepReInit failed: " + sundials::arkode_flag_name(flag));
+        base_ = Counters{};
+        t_ = t0;
     }
 
     void read_counters(Counters& c) {
@@ -126,7 +162,10 @@ private:
     void* mem_ = nullptr;
     ParticleProblem* p_ = nullptr;
     std::vector<int> roots_found_;
-    Counters base_;
+    Counters base_, pending_;
+    long recoveries_ = 0;
+    bool last_was_root_ = false;
+    double y_root_[4] = {0, 0, 0, 0};  // the state at the last root return
     double t_ = 0.0;
 };
 

@@ -10,7 +10,10 @@ namespace eulerlab {
 
 namespace {
 
-constexpr int kImpulsePasses = 16;
+// Repeated impulses converge geometrically; a particle squeezed between nearly opposite
+// normals (the wedge under an obstacle that touches the ground, normals 172 degrees
+// apart) needs hundreds of passes (673 in the corner test) to stop.
+constexpr int kImpulsePasses = 1000;
 constexpr int kProjectionPasses = 64;
 constexpr double kPlacementTolerance = 1e-13;  // m
 constexpr double kParallel = 1e-9;             // |n1 x n2| below it: the normals are parallel

@@ -30,7 +30,9 @@ struct ResolveOutcome {
 //  1. impulses: each contact with v.n < 0 gets J = -(v.n)(e+1) / (1/m + 1/M) (ground:
 //     -(v.n)(e+1) m), all computed from the same velocity and added, as the book adds the
 //     impulses of the contacts it finds in one step; repeated while one still approaches
-//     (a wedge), up to 16 times, then an inelastic projection (and v = 0 as last resort);
+//     (a wedge, or an obstacle light enough, M < m/e, that one impulse does not separate
+//     the static obstacle from the particle), up to 1000 times, then an inelastic
+//     projection (and v = 0 as last resort);
 //  2. placement: the particle is put exactly on the surfaces it hit or rests on, outside;
 //  3. resting: a contact whose normal speed is below rest_speed gets zero normal velocity,
 //     and the particle stays on it if the surface has to push (reaction N >= 0, found by

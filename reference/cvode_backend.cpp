@@ -68,20 +68,37 @@ public:
         double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) y[i] = y0[i];
         check_setup(CVodeSetUserData(mem_, &p), "CVodeSetUserData");
-        const int flag = CVodeReInit(mem_, t0, y_);
-        if (flag < 0) fail_segment(p, t0, "CVodeReInit failed: " + sundials::cvode_flag_name(flag));
-        read_counters(base_);  // ReInit reset them; read rather than assume
-        t_ = t0;
+        reinit(t0);
+        last_was_root_ = false;
     }
 
     Advance advance(double tout) override {
         Advance out;
         double t = t_;
-        const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+        int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+        if (flag == CV_ILL_INPUT && last_was_root_) {
+            // "Root found at and very near t": after a root return CVODE checks whether a
+            // function that is exactly zero at the root is still zero a tiny time later, and
+            // stops if so. A distance with resolution ulp(|p - c|) ~ 4e-15 m at a slow
+            // contact (1e-4 m/s) can be exactly zero at both: not an error of the problem.
+            // Restarting at the root (its state is y_) clears CVODE's root history; at a
+            // start, a function that is zero is simply inactive until it moves away.
+            ++recoveries_;
+            t = t_;
+            double* y = N_VGetArrayPointer(y_);
+            for (int i = 0; i < 4; ++i) y[i] = y_root_[i];
+            reinit(t_);
+            flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+        }
         if (flag < 0) {
             fail_segment(*p_, t, "CVode failed (" + sundials::cvode_flag_name(flag) + "): " + sink_.last);
         }
         t_ = t;
+        last_was_root_ = flag == CV_ROOT_RETURN;
+        if (last_was_root_) {
+            const double* yr = N_VGetArrayPointer(y_);
+            for (int i = 0; i < 4; ++i) y_root_[i] = yr[i];
+        }
         out.t = t;
         const double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) out.y[i] = y[i];
@@ -107,18 +124,39 @@ public:
     }
 
     void collect(ReferenceStats& s) override {
-        Counters now;
-        read_counters(now);
-        s.steps += now.steps - base_.steps;
-        s.rhs_evals += now.rhs - base_.rhs;
-        s.root_evals += now.roots - base_.roots;
-        base_ = now;
+        harvest();
+        s.steps += pending_.steps;
+        s.rhs_evals += pending_.rhs;
+        s.root_evals += pending_.roots;
+        s.reinits += recoveries_;
+        pending_ = Counters{};
+        recoveries_ = 0;
     }
 
 private:
     struct Counters {
         long steps = 0, rhs = 0, roots = 0;
     };
+
+    // CVodeReInit resets CVODE's counters (steps, f and g evaluations at once; the linear
+    // solver's when the first step after it initialises the solver, before any new
+    // evaluation): add up what they hold before, and count from zero after.
+    void harvest() {
+        Counters now;
+        read_counters(now);
+        pending_.steps += now.steps - base_.steps;
+        pending_.rhs += now.rhs - base_.rhs;
+        pending_.roots += now.roots - base_.roots;
+        base_ = now;
+    }
+
+    void reinit(double t0) {
+        harvest();
+        const int flag = CVodeReInit(mem_, t0, y_);
+        if (flag < 0) fail_segment(*p_, t0, "CVodeReInit failed: " + sundials::cvode_flag_name(flag));
+        base_ = Counters{};
+        t_ = t0;
+    }
 
     void read_counters(Counters& c) {
         check_run(CVodeGetNumSteps(mem_, &c.steps), "CVodeGetNumSteps");
@@ -149,7 +187,10 @@ private:
     SUNLinearSolver ls_ = nullptr;
     ParticleProblem* p_ = nullptr;
     std::vector<int> roots_found_;
-    Counters base_;
+    Counters base_, pending_;
+    long recoveries_ = 0;
+    bool last_was_root_ = false;
+    double y_root_[4] = {0, 0, 0, 0};  // the state at the last root return
     double t_ = 0.0;
 };
 

@@ -2,8 +2,9 @@
 // standard error control, and this library's own event location, independent of
 // SUNDIALS' rootfinding:
 //  - after every accepted step [ta, tb], each root function is compared at both ends; a
-//    sign change in the function's direction is an event in the step (a function that is
-//    exactly zero at a segment start takes the sign it has just after, as CVODE does);
+//    sign change in the function's direction is an event in the step (zero counts as
+//    positive: a function that is exactly zero at a segment start, the particle placed on
+//    a surface, is found when it first becomes negative);
 //  - the event time is located by Brent's method on g(y(t)), where y(t) is obtained by
 //    re-integrating from the step start (ta, ya) with one rk8pd step of size t - ta, to
 //    1e-13 s: the earliest root over all functions is reported, past the crossing.
@@ -58,7 +59,11 @@ public:
     }
 
     void start(ParticleProblem& p, double t0, const double* y0) override {
-        if (p_ != &p || p.id != id_) h_ = 0.0;  // a new particle: forget the step size
+        if (p_ != &p || p.id != id_) {
+            h_ = 0.0;  // a new particle: forget the step size, so that results do not
+                       // depend on which particles this backend integrated before
+            rhs_base_ = p.rhs_calls;
+        }
         p_ = &p;
         id_ = p.id;
         sys_.params = &p;
@@ -68,7 +73,6 @@ public:
         std::copy(y0, y0 + 4, y_);
         std::copy(y0, y0 + 4, ya_);
         roots_at(y_, t_, ga_.data());
-        fresh_ = true;
         if (h_ <= 0.0) h_ = 1e-3;
     }
 
@@ -90,8 +94,6 @@ public:
             // solution allows: keep the previous suggestion.
             h_ = (t == tout && tout - ta_ < h_before) ? std::max(h, h_before) : h;
             roots_at(y, t, gb_.data());
-            if (fresh_) zero_start_signs(t);
-            fresh_ = false;
             double t_root = 0.0;
             if (locate_earliest(t, t_root)) {
                 Advance out;
@@ -156,28 +158,14 @@ private:
         return gr_[i];
     }
 
-    // A function exactly zero at a segment start (the particle placed on a surface) takes
-    // the sign it has a little later, so that its first crossing is not lost.
-    void zero_start_signs(double tb) {
-        const double dt = std::max(1e-9 * (tb - ta_), 4.0 * std::fabs(ta_) * 2.220446049250313e-16 + 1e-15);
-        bool probed = false;
-        for (int i = 0; i < c_.root_count; ++i) {
-            if (ga_[i] != 0.0) continue;
-            if (!probed) {
-                double y[4];
-                probe(std::min(ta_ + dt, tb), y);
-                roots_at(y, ta_ + dt, gr_.data());
-                probed = true;
-            }
-            ga_[i] = gr_[i];
-        }
-    }
-
+    // Zero is on the positive side (zero_as_positive): a function that is 0 at a segment
+    // start (the particle placed on a surface) is found when it first goes negative.
     bool crosses(int i) const {
+        const bool a = ga_[i] >= 0.0, b = gb_[i] >= 0.0;
         const int dir = c_.root_directions[i];
-        if (dir < 0) return ga_[i] > 0.0 && gb_[i] <= 0.0;
-        if (dir > 0) return ga_[i] < 0.0 && gb_[i] >= 0.0;
-        return (ga_[i] > 0.0) != (gb_[i] > 0.0);
+        if (dir < 0) return a && !b;
+        if (dir > 0) return !a && b;
+        return a != b;
     }
 
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
@@ -186,8 +174,8 @@ private:
         std::vector<std::pair<int, double>> found;
         for (int i = 0; i < c_.root_count; ++i) {
             if (!crosses(i)) continue;
-            Bracket b{ta_, tb, ga_[i], gb_[i]};
-            b = brent_bracket([&](double t) { return root_value(i, t); }, b, kEventTimeTolerance);
+            Bracket b{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
+            b = brent_bracket([&](double t) { return zero_as_positive(root_value(i, t)); }, b, kEventTimeTolerance);
             found.emplace_back(i, b.hi);
         }
         if (found.empty()) return false;
@@ -211,7 +199,6 @@ private:
     double y_[4] = {0, 0, 0, 0}, ya_[4] = {0, 0, 0, 0};
     std::vector<double> ga_, gb_, gr_;
     std::vector<int> flags_;
-    bool fresh_ = false;
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 

@@ -9,6 +9,10 @@ namespace eulerlab {
 
 namespace {
 
+// A segment that starts this close to an obstacle's surface starts on it (the placement
+// after an impact leaves |p - c| - rho within a few ulp of 0).
+constexpr double kOnSurface = 1e-12;  // m
+
 std::string describe_state(double t, const ParticleState& s) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "t = %.17g s, x = %.17g, y = %.17g, vx = %.17g, vy = %.17g",
@@ -50,6 +54,7 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     const std::size_t nb = boundaries.size();
     p.ax.assign(nb, 0.0);
     p.ay.assign(nb, 0.0);
+    p.c0.assign(nb, 0.0);
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
     return p;
@@ -66,10 +71,16 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
     for (int b = 0; b < p.boundary_count(); ++b) {
         const Boundary& bd = (*p.boundaries)[b];
         switch (bd.kind) {
-            case BoundaryKind::obstacle:
-                p.ax[b] = s.x - plan.obstacles.cx[bd.contact];
-                p.ay[b] = s.y - plan.obstacles.cy[bd.contact];
+            case BoundaryKind::obstacle: {
+                const double ax = s.x - plan.obstacles.cx[bd.contact];
+                const double ay = s.y - plan.obstacles.cy[bd.contact];
+                const double rho = r + plan.obstacles.radius[bd.contact];
+                p.ax[b] = ax;
+                p.ay[b] = ay;
+                const double d = std::sqrt(ax * ax + ay * ay);
+                p.c0[b] = std::fabs(d - rho) <= kOnSurface ? 0.0 : (d - rho) * (d + rho);
                 break;
+            }
             case BoundaryKind::ground: p.ay[b] = s.y - (plan.ground->y + r); break;
             case BoundaryKind::x_high: p.ax[b] = plan.world.width - s.x; break;
             case BoundaryKind::x_low: p.ax[b] = s.x; break;
@@ -128,10 +139,19 @@ double boundary_value(const ParticleProblem& p, int b, const double* y) {
     const Boundary& bd = (*p.boundaries)[b];
     switch (bd.kind) {
         case BoundaryKind::obstacle: {
-            const double px = p.ax[b] + y[0];
-            const double py = p.ay[b] + y[1];
+            const double ax = p.ax[b], ay = p.ay[b], dx = y[0], dy = y[1];
+            const double px = ax + dx, py = ay + dy;
             const double rho = p.plan->props.radius[p.id] + p.plan->obstacles.radius[bd.contact];
-            return std::sqrt(px * px + py * py) - rho;
+            const double dist = std::sqrt(px * px + py * py);
+            // Near the segment's origin (|d| < rho): |p - c| - rho = (|p - c|² - rho²) /
+            // (|p - c| + rho), the numerator expanded around the origin, exact to the
+            // rounding of d. Farther, the expansion's terms grow as |d| |a| and cancel;
+            // the direct difference is then the more accurate (rounding ulp(|p - c|)).
+            if (dx * dx + dy * dy < rho * rho) {
+                const double num = p.c0[b] + dx * (2.0 * ax + dx) + dy * (2.0 * ay + dy);
+                return num / (dist + rho);
+            }
+            return dist - rho;
         }
         case BoundaryKind::ground: return p.ay[b] + y[1];
         case BoundaryKind::x_high: return p.ax[b] - y[0];

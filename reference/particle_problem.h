@@ -42,6 +42,11 @@ struct ParticleProblem {
     // The segment: origin, per-boundary offsets (origin - anchor), active contacts.
     double x0 = 0.0, y0 = 0.0;
     std::vector<double> ax, ay;
+    // Obstacles: |origin - c|² - rho² (0 when the segment starts on that surface), so that
+    // near the origin the gap is formed as (c0 + d.(2a + d)) / (|a + d| + rho): its
+    // rounding is then relative to the displacement d, not ulp(|p - c|) ~ 4e-15 m, and a
+    // slow bounce (1e-4 m/s) has the right sign from its first femtosecond.
+    std::vector<double> c0;
     ActiveSet active;
     std::vector<char> masked;          // boundary disabled (an active contact)
     std::vector<char> turning_masked;  // its turning-point function disabled

@@ -217,13 +217,14 @@ void swept_contacts(World<T>& w, double t, T h) {
                 inv_m_other = ob.inv_mass[k];
             }
             const T vn = s.vx[i] * nx + s.vy[i] * ny;
-            if (vn < T(0)) {
+            const bool approaching = vn < T(0);
+            if (approaching) {
                 const T J = contact_impulse(vn, e, pr.inv_mass[i], inv_m_other);
                 s.vx[i] += nx * J * pr.inv_mass[i];
                 s.vy[i] += ny * J * pr.inv_mass[i];
             }
             left -= left * best;
-            if (w.record_events) {
+            if (approaching && w.record_events) {
                 const double th = t + static_cast<double>(h) * static_cast<double>(T(1) - left);
                 w.events.push_back({th, i, target == -1 ? EventKind::ground : EventKind::obstacle,
                                     target, static_cast<double>(vn),

@@ -5,6 +5,8 @@ add_library(eulerlab_studies STATIC
   progress.cpp
   registry.cpp
   thresholds.cpp
+  tunnelling.cpp
+  restitution.cpp
 )
 target_include_directories(eulerlab_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eulerlab_studies PRIVATE

@@ -1,10 +1,14 @@
 // The studies, in the order of DESIGN.md §4 and of the report.
 #include "studies/study.h"
+#include "studies/tunnelling.h"
+#include "studies/restitution.h"
 
 namespace eulerlab {
 
 const std::vector<StudyInfo>& all_studies() {
     static const std::vector<StudyInfo> studies = {
+        {"tunnelling", "Tunnelling through obstacles", &run_tunnelling_study},
+        {"restitution", "Restitution, bounces and resting contact", &run_restitution_study},
     };
     return studies;
 }

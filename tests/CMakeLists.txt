@@ -9,6 +9,7 @@ add_executable(eulerlab_tests
   test_forces.cpp
   test_hard_cases.cpp
   test_scene_toml.cpp
+  test_study_geometry.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
@@ -17,6 +18,8 @@ gtest_discover_tests(eulerlab_tests DISCOVERY_TIMEOUT 60)
 # The reference solvers (reference/): closed forms, cross-checks, events.
 add_executable(eulerlab_reference_tests
   test_closed_forms.cpp
+  test_reference_events.cpp
+  test_reference.cpp
 )
 target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)

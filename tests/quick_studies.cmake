@@ -1,1 +1,3 @@
 # One line per study that has a quick size; see tests/CMakeLists.txt.
+eulerlab_quick_study(tunnelling)
+eulerlab_quick_study(restitution)

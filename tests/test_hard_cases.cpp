@@ -123,13 +123,13 @@ TEST(HardCases, WedgedBetweenObstacles) {
 }
 
 // Grazing passes at 1 cm inside, tangent and 1 cm outside an obstacle at 50 m/s: the
-// discrete test never responds (its one overlapping sample has v·n = 0), swept finds
-// the inside pass and the tangent one.
+// discrete test never responds (its one overlapping sample has v·n = 0); swept finds
+// the inside pass, and the tangent pass touches with v·n = 0, which is no impact.
 TEST(HardCases, GrazingContacts) {
     const HardRun swept = run_hard_case("grazing", CollisionMode::swept);
     EXPECT_FALSE(swept.unstable);
     EXPECT_LE(swept.depth, 1e-9);
-    EXPECT_EQ(swept.events, 2u);
+    EXPECT_EQ(swept.events, 1u);
     const HardRun book = run_hard_case("grazing", CollisionMode::discrete);
     EXPECT_EQ(book.events, 0u);
     EXPECT_NEAR(book.depth, 0.01, 1e-6);  // the inside pass crosses 1 cm deep

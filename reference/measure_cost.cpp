@@ -1,0 +1,130 @@
+// eulerlab_reference_cost: what the reference costs per particle, and how well its
+// solvers agree, on a book-text-like scene (DESIGN.md §1: gravity, drag, book wind
+// 10 m/s, ground e = 0.6, 15 obstacles of radius 20 and mass 100 in x [312, 712],
+// y [120, 304], particles spawned at integer x [412, 612], y [384, 434], wrap x and y,
+// t_end 30 s, samples every 0.1 s).
+//
+//   eulerlab_reference_cost [--particles N] [--threads T] [--seed S]
+//
+// For each solver and rtol (atol 1e-12): CPU microseconds per particle (the whole
+// 30 s run), steps, right-hand side and root-function evaluations, re-initialisations
+// and events per particle; the maximum position error against the tightest run of the
+// other solver family (GSL rk8pd at rtol 1e-13 for CVODE, CVODE Adams at 1e-13 for GSL);
+// and the error estimate (the same solver at rtol/100, atol/100).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "sim/plan.h"
+#include "sim/scene.h"
+
+namespace {
+
+using namespace eulerlab;
+
+Scene book_text_like(int particles, std::uint64_t seed) {
+    Scene s;
+    s.world.wrap_x = true;
+    s.world.wrap_y = true;
+    s.run.seed = seed;
+    s.run.scalar = ScalarKind::f64;
+    s.run.t_end = 30.0;
+    ParticleGroupDef g;
+    g.count = particles;
+    g.spawn_min = {412.0, 384.0};
+    g.spawn_max = {612.0, 434.0};
+    g.integer_spawn = true;
+    s.particles = g;
+    s.gravity = GravityDef{};
+    s.drag = DragDef{};
+    s.wind = WindDef{};  // book model, 10 m/s along +x
+    s.ground = GroundDef{100.0, 0.6};
+    ObstacleGroupDef o;
+    o.count = 15;
+    o.radius = 20.0;
+    o.mass = 100.0;
+    o.restitution = 0.6;
+    o.region_min = {312.0, 120.0};
+    o.region_max = {712.0, 304.0};
+    o.integer_spawn = true;
+    s.obstacles = o;
+    return s;
+}
+
+struct Args {
+    int particles = 1000;
+    int threads = 1;
+    std::uint64_t seed = 1;
+};
+
+Args parse(int argc, char** argv) {
+    Args a;
+    for (int i = 1; i < argc; ++i) {
+        const bool has_value = i + 1 < argc;
+        if (!std::strcmp(argv[i], "--particles") && has_value) a.particles = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--threads") && has_value) a.threads = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--seed") && has_value) a.seed = std::strtoull(argv[++i], nullptr, 10);
+        else {
+            std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S]\n");
+            std::exit(2);
+        }
+    }
+    if (a.particles < 1 || a.threads < 1) {
+        std::fprintf(stderr, "eulerlab_reference_cost: --particles and --threads must be >= 1\n");
+        std::exit(2);
+    }
+    return a;
+}
+
+ReferenceOptions options(ReferenceSolver s, double rtol, int threads) {
+    ReferenceOptions o;
+    o.solver = s;
+    o.rtol = rtol;
+    o.atol = 1e-12;
+    o.threads = threads;
+    return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Args args = parse(argc, argv);
+    const Plan<double> plan = compile_plan<double>(book_text_like(args.particles, args.seed));
+    const std::vector<double> times = uniform_sample_times(30.0, 0.1);
+    const double n = static_cast<double>(plan.particle_count());
+    std::printf("book-text-like scene: %zu particles, %zu obstacles, t_end 30 s, %zu samples, automatic max step %.4f s\n",
+                plan.particle_count(), plan.obstacles.size(), times.size(), automatic_max_step(plan, 30.0));
+    try {
+        // The tightest runs, each the other family's yardstick.
+        const ReferenceResult cvode_ref = integrate_reference(plan, times, options(ReferenceSolver::cvode_adams, 1e-13, args.threads));
+        const ReferenceResult gsl_ref = integrate_reference(plan, times, options(ReferenceSolver::gsl_rk8pd, 1e-13, args.threads));
+        const TrajectoryError between = compare_trajectories(cvode_ref.trajectory, gsl_ref.trajectory, plan.world);
+        std::printf("cvode_adams vs gsl_rk8pd, both at rtol 1e-13: max %.3e m, rms %.3e m, max velocity %.3e m/s\n\n",
+                    between.max_position_error, between.rms_position_error, between.max_velocity_error);
+        std::printf("%-12s %7s %10s %8s %9s %9s %8s %7s %13s %13s\n", "solver", "rtol", "us/part", "steps", "rhs", "roots",
+                    "reinits", "events", "vs_other_m", "estimate_m");
+        for (ReferenceSolver s : {ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd, ReferenceSolver::arkode_erk,
+                                  ReferenceSolver::cvode_bdf}) {
+            const ReferenceResult& yardstick = s == ReferenceSolver::gsl_rk8pd ? cvode_ref : gsl_ref;
+            for (double rtol : {1e-8, 1e-10, 1e-12}) {
+                const ReferenceOptions o = options(s, rtol, args.threads);
+                const ReferenceResult r = integrate_reference(plan, times, o);
+                const TrajectoryError e = compare_trajectories(r.trajectory, yardstick.trajectory, plan.world);
+                const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
+                const ReferenceStats& st = r.stats;
+                std::printf("%-12s %7.0e %10.1f %8.0f %9.0f %9.0f %8.1f %7.1f %13.3e %13.3e\n", to_string(s), rtol,
+                            1e6 * st.cpu_seconds / n, st.steps / n, st.rhs_evals / n, st.root_evals / n, st.reinits / n,
+                            st.events / n, e.max_position_error, est.max_position_error);
+                std::fflush(stdout);
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "eulerlab_reference_cost: %s\n", e.what());
+        return 3;
+    }
+    return 0;
+}

@@ -1,0 +1,199 @@
+// Event location and the impulse law of the reference: grazing passes, obstacle mass,
+// wrap, resting on an obstacle and in a corner; nothing ever sinks into a surface.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "test_reference_scenes.h"
+
+namespace eulerlab {
+namespace {
+
+using testing::bare_scene;
+using testing::obstacle_at;
+using testing::options_for;
+using testing::particle_at;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+class Events : public ::testing::TestWithParam<ReferenceSolver> {};
+
+// A straight pass at 10 m/s past an obstacle of radius 0.5 m that it clips by 1e-6 m:
+// the contact lasts 2 sqrt(2 rho delta) / v = 0.22 ms. With no forces the solver's steps
+// grow without bound (the motion is exactly linear), so with max_step unlimited a step
+// jumps over the whole contact; the turning-point roots must find it anyway.
+TEST_P(Events, GrazingPassIsDetected) {
+    const double R = 0.5, r = 0.1, rho = R + r, delta = 1e-6, v = 10.0;
+    const double cy = 200.0 + rho - delta;  // particle at y = 200
+    for (double max_step : {0.0, kInf}) {
+        Scene sc = bare_scene();
+        sc.particle.push_back(particle_at(100.0, 200.0, v, 0.0));
+        sc.obstacle.push_back(obstacle_at(150.0, cy, R, kInf, 1.0));
+        const Plan<double> plan = compile_plan<double>(sc);
+        ReferenceOptions o = options_for(GetParam());
+        o.max_step = max_step;
+        const ReferenceResult res = integrate_reference(plan, {0.0, 10.0}, o);
+        ASSERT_EQ(res.trajectory.events.size(), 1u) << "max_step " << max_step;
+        const ImpactEvent& e = res.trajectory.events[0];
+        EXPECT_EQ(e.kind, EventKind::obstacle);
+        EXPECT_EQ(e.target, 0);
+        // Contact where the line y = 200 meets the circle of radius rho.
+        const double dy = 200.0 - cy;
+        const double t_contact = (50.0 - std::sqrt(rho * rho - dy * dy)) / v;
+        const double vn = v * (-std::sqrt(rho * rho - dy * dy) / rho);
+        std::printf("[measured] grazing %s max_step %g: t error %.3e s, vn error %.3e m/s, recovered %ld\n",
+                    to_string(GetParam()), max_step, e.t - t_contact, e.vn_in - vn, res.stats.recovered);
+        EXPECT_NEAR(e.t, t_contact, 1e-9);
+        EXPECT_NEAR(e.vn_in, vn, 1e-9);
+        EXPECT_NEAR(e.vn_out, -vn, 1e-9);  // e = 1, infinite mass
+    }
+}
+
+// Head-on impact on an obstacle: with infinite mass the rebound is -e vn exactly; with
+// mass M the impulse -(vn)(1+e)/(1/m + 1/M) leaves vn (1 - (1+e)/(1 + m/M)). Below
+// M = m/e that is still approaching the static obstacle: the impulses repeat (as the
+// book's would, step after step) and converge to vn = 0, the particle stops against it.
+TEST_P(Events, ObstacleMassInImpulse) {
+    const double e = 0.6, m = 1.0, vn = -5.0;
+    for (double M : {kInf, 100.0, 2.0, 1.0}) {
+        Scene sc = bare_scene();
+        sc.particle.push_back(particle_at(100.0, 300.0, 5.0, 0.0));
+        sc.obstacle.push_back(obstacle_at(120.0, 300.0, 2.0, M, e));
+        const Plan<double> plan = compile_plan<double>(sc);
+        const ReferenceResult res = integrate_reference(plan, {0.0, 5.0}, options_for(GetParam()));
+        ASSERT_EQ(res.trajectory.events.size(), 1u);
+        const ImpactEvent& ev = res.trajectory.events[0];
+        const double one = std::isinf(M) ? -e * vn : vn * (1.0 - (1.0 + e) / (1.0 + m / M));
+        const double expected = one > 0.0 ? one : 0.0;
+        EXPECT_NEAR(ev.t, (20.0 - 2.1) / 5.0, 1e-12);
+        EXPECT_NEAR(ev.vn_in, vn, 1e-12);
+        EXPECT_NEAR(ev.vn_out, expected, 1e-12) << "M = " << M;
+        // Afterwards the particle moves back along -x at the rebound speed.
+        EXPECT_NEAR(res.trajectory.samples.back().vx[0], -expected, 1e-12);
+        EXPECT_NEAR(res.trajectory.samples.back().x[0], 120.0 - 2.1 - expected * (5.0 - ev.t), 1e-9);
+    }
+}
+
+// x wraps at constant velocity; y wraps in free fall (wrap_y, no ground).
+TEST_P(Events, Wrap) {
+    Scene sc = bare_scene();
+    sc.world.wrap_x = true;
+    sc.world.wrap_y = true;
+    sc.particle.push_back(particle_at(1000.0, 400.0, 12.0, 0.0));  // reaches x = 1024 at t = 2
+    sc.particle.push_back(particle_at(50.0, 10.0, 0.0, 0.0));      // falls through y = 0
+    sc.gravity = GravityDef{};
+    sc.gravity->acceleration = {0.0, -9.8};
+    const Plan<double> plan = compile_plan<double>(sc);
+    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(3.0, 0.05), options_for(GetParam()));
+    const double t_y = std::sqrt(2.0 * 10.0 / 9.8);  // y = 0 reached
+    int wraps0 = 0, wraps1 = 0;
+    for (const ImpactEvent& e : res.trajectory.events) {
+        ASSERT_EQ(e.kind, EventKind::wrap);
+        EXPECT_EQ(e.target, -1);
+        if (e.id == 0) { ++wraps0; EXPECT_NEAR(e.t, 2.0, 1e-11); EXPECT_EQ(e.vn_in, 12.0); }
+        if (e.id == 1) { ++wraps1; EXPECT_NEAR(e.t, t_y, 1e-10); }
+    }
+    EXPECT_EQ(wraps0, 1);
+    EXPECT_EQ(wraps1, 1);
+    double err = 0.0;
+    for (std::size_t k = 0; k < res.trajectory.t.size(); ++k) {
+        const double t = res.trajectory.t[k];
+        const State<double>& s = res.trajectory.samples[k];
+        const double x0 = t < 2.0 ? 1000.0 + 12.0 * t : 12.0 * (t - 2.0);
+        const double y1 = t < t_y ? 10.0 - 4.9 * t * t : 768.0 + 10.0 - 4.9 * t * t;
+        err = std::max({err, std::fabs(s.x[0] - x0), std::fabs(s.y[1] - y1)});
+    }
+    std::printf("[measured] wrap %s: position error %.3e m\n", to_string(GetParam()), err);
+    EXPECT_LT(err, 1e-9);  // measured 2.3e-13 (adams), 1.1e-13 (gsl)
+}
+
+// A particle released at rest on an obstacle, 0.05 rad from the top, no drag: it slides
+// on the circle (the reaction keeps it there) and lifts off where the reaction vanishes,
+// cos(theta_L) = (2/3) cos(theta0) (energy: v² = 2 g rho (cos theta0 - cos theta);
+// lift-off: g cos theta = v² / rho). After that it flies freely with the horizontal
+// velocity it left with, v_L cos(theta_L), v_L² = 2 g rho cos(theta0) / 3: the final vx
+// measures where it lifted off. Energy is conserved throughout; it never sinks.
+TEST_P(Events, SlidesOffAnObstacleAndLiftsOffWhereTheReactionVanishes) {
+    const double R = 20.0, r = 0.1, rho = R + r, th0 = 0.05, g = 9.8;
+    const double cx = 500.0, cy = 300.0;
+    Scene sc = bare_scene();
+    sc.particle.push_back(particle_at(cx + rho * std::sin(th0), cy + rho * std::cos(th0)));
+    sc.obstacle.push_back(obstacle_at(cx, cy, R, kInf, 0.6));
+    sc.gravity = GravityDef{};
+    const Plan<double> plan = compile_plan<double>(sc);
+    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(6.0, 0.01), options_for(GetParam()));
+    const double cos_lift = 2.0 / 3.0 * std::cos(th0);
+    const double vx_free = std::sqrt(2.0 * g * rho * std::cos(th0) / 3.0) * cos_lift;
+    const double e0 = g * plan.initial.y[0];
+    double energy_err = 0.0, min_gap = kInf;
+    for (const State<double>& s : res.trajectory.samples) {
+        min_gap = std::min(min_gap, std::hypot(s.x[0] - cx, s.y[0] - cy) - rho);
+        energy_err = std::max(energy_err, std::fabs(0.5 * (s.vx[0] * s.vx[0] + s.vy[0] * s.vy[0]) + g * s.y[0] - e0));
+    }
+    const double vx_end = res.trajectory.samples.back().vx[0];
+    std::printf("[measured] obstacle slide %s: relative energy error %.3e, min gap %.3e m, final vx %.15f, "
+                "predicted %.15f (error %.3e m/s)\n",
+                to_string(GetParam()), energy_err / e0, min_gap, vx_end, vx_free, vx_end - vx_free);
+    EXPECT_TRUE(res.trajectory.events.empty());  // no impact: it starts at rest on the surface
+    EXPECT_GT(min_gap, -1e-9);                   // measured -1.6e-11 (adams), -1.1e-14 (gsl)
+    EXPECT_LT(energy_err / e0, 1e-9);            // measured 3.7e-11 (adams), 1.8e-15 (gsl)
+    EXPECT_NEAR(vx_end, vx_free, 1e-7);          // measured below 1e-8 for both
+    EXPECT_GT(res.trajectory.samples.back().y[0], cy + rho * cos_lift - 1000.0);  // fell freely, finite
+}
+
+// The wind pushes a particle resting on the ground into the wedge under an obstacle that
+// touches the ground. It ends at rest in the corner, exactly on both surfaces, after a
+// finite number of ever smaller impacts (no event storm, no sinking).
+TEST_P(Events, ComesToRestInACorner) {
+    Scene sc = bare_scene();
+    sc.particle.push_back(particle_at(480.0, 100.1));  // at rest on the ground
+    sc.obstacle.push_back(obstacle_at(500.0, 120.0, 20.0, 100.0, 0.6));  // touches y = 100
+    sc.gravity = GravityDef{};
+    sc.drag = DragDef{};
+    sc.wind = WindDef{};
+    sc.ground = GroundDef{100.0, 0.6};
+    const Plan<double> plan = compile_plan<double>(sc);
+    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(60.0, 0.1), options_for(GetParam()));
+    const State<double>& end = res.trajectory.samples.back();
+    const double corner_x = 500.0 - std::sqrt(20.1 * 20.1 - 19.9 * 19.9);
+    std::printf("[measured] corner %s: %zu events, end (%.12f, %.12f) v (%.3e, %.3e), corner x %.12f\n",
+                to_string(GetParam()), res.trajectory.events.size(), end.x[0], end.y[0], end.vx[0], end.vy[0], corner_x);
+    EXPECT_NEAR(end.x[0], corner_x, 1e-9);
+    EXPECT_NEAR(end.y[0], 100.1, 1e-12);
+    EXPECT_EQ(end.vx[0], 0.0);
+    EXPECT_EQ(end.vy[0], 0.0);
+    EXPECT_LT(res.trajectory.events.size(), 1000u);
+    for (const State<double>& s : res.trajectory.samples) {
+        ASSERT_GE(s.y[0] - 100.1, -1e-12);
+        ASSERT_GE(std::hypot(s.x[0] - 500.0, s.y[0] - 120.0) - 20.1, -1e-9);
+    }
+}
+
+// The book-text scene: at every sample, no particle is inside an obstacle or below the
+// ground (they all spawn well outside).
+TEST_P(Events, BookSceneNeverSinks) {
+    const Plan<double> plan = compile_plan<double>(testing::book_text_scene(40));
+    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(30.0, 0.1), options_for(GetParam()));
+    double worst = kInf;
+    for (const State<double>& s : res.trajectory.samples) {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            worst = std::min(worst, s.y[i] - (plan.ground->y + 0.1));
+            for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
+                worst = std::min(worst, std::hypot(s.x[i] - plan.obstacles.cx[k], s.y[i] - plan.obstacles.cy[k]) -
+                                            (plan.obstacles.radius[k] + 0.1));
+        }
+    }
+    std::printf("[measured] book scene %s: smallest gap at a sample %.3e m, %zu events\n", to_string(GetParam()), worst,
+                res.trajectory.events.size());
+    EXPECT_GT(worst, -1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, Events, ::testing::Values(ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd),
+                         [](const ::testing::TestParamInfo<ReferenceSolver>& p) { return std::string(to_string(p.param)); });
+
+}  // namespace
+}  // namespace eulerlab
