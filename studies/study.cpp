@@ -33,6 +33,9 @@ nlohmann::json to_json(const StudySummary& s) {
         j["docs"][f.name] = f.doc;
     }
     j["files"] = s.files;
+    j["plots"] = s.plots;
+    j["findings"] = s.findings;
+    j["explanation"] = s.explanation;
     j["extra"] = s.extra.is_null() ? nlohmann::json::object() : s.extra;
     return j;
 }
@@ -50,6 +53,9 @@ StudySummary summary_from_json(const nlohmann::json& j) {
         s.figures.push_back(std::move(f));
     }
     if (j.contains("files")) s.files = j["files"].get<std::vector<std::string>>();
+    if (j.contains("plots")) s.plots = j["plots"].get<std::vector<std::string>>();
+    if (j.contains("findings")) s.findings = j["findings"].get<std::vector<std::string>>();
+    s.explanation = j.value("explanation", std::string{});
     if (j.contains("extra")) s.extra = j["extra"];
     return s;
 }

@@ -32,13 +32,21 @@ struct StudySummary {
     bool quick = false;
     std::vector<Figure> figures;
     std::vector<std::string> files;   // what the study wrote, relative to its folder
+    std::vector<std::string> plots;   // PNG plots for the report, relative to its folder, in order
+    // Headline facts for the report's findings section: sentences built by the study
+    // from its measured numbers (never typed-in figures).
+    std::vector<std::string> findings;
+    // A few plain sentences for a student of game physics: what was measured, what it
+    // shows, what to choose; numbers in it come from the measurement too.
+    std::string explanation;
     nlohmann::json extra;             // tables too small for a CSV, notes for the report
     void add(std::string name, double value, std::string unit, std::string doc);
     const Figure* find(const std::string& name) const;
 };
 
 // summary.json: {"study", "quick", "figures": {name: value}, "units": {name: unit},
-// "docs": {name: doc}, "files": [...], "extra": {...}}.
+// "docs": {name: doc}, "files": [...], "plots": [...], "findings": [...],
+// "explanation": "...", "extra": {...}}.
 nlohmann::json to_json(const StudySummary& s);
 StudySummary summary_from_json(const nlohmann::json& j);
 void write_summary(const StudySummary& s, const std::string& path);

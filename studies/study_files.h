@@ -35,7 +35,8 @@ inline std::string table_path(const StudyContext& ctx, const std::string& name) 
 inline std::string num(double v) { return format_number(v); }
 
 // Copies reports/SCRIPT into the study folder (once) and runs it for png and svg with
-// the given variables plus out (ctx.out_dir/BASE) and fmt.
+// the given variables plus out (ctx.out_dir/BASE) and fmt; the PNG joins the summary's
+// plots, in the order drawn.
 inline void plot(const StudyContext& ctx, StudySummary& s, const std::string& script, const std::string& base,
                  GnuplotVars vars) {
     const std::string src = reports_source_dir() + "/" + script;
@@ -51,6 +52,7 @@ inline void plot(const StudyContext& ctx, StudySummary& s, const std::string& sc
         run_gnuplot(src, v);
         s.files.push_back(base + "." + fmt);
     }
+    s.plots.push_back(base + ".png");
 }
 
 }  // namespace eulerlab::study_files
