@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/cli_common.h"
+#include "cli/reference_command.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/study_command.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = exit_ok;
     register_run_command(app, exit_code);
+    register_reference_commands(app, exit_code);
     register_report_command(app, exit_code);
     register_study_commands(app, exit_code);
     try {

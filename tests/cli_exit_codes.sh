@@ -66,5 +66,20 @@ expect_no_file "$work/smoke.csv" "unstable run trajectory"
 expect_no_file "$work/smoke-ev.csv" "unstable run events"
 expect 0 "the same scene with the implicit drag update" -- "$exe" run "$scenes/smoke.toml" --set wind.speed=10 --integrator implicit -o "$work/smoke-ok.csv"
 
+# reference and compare (CONTRACT.md): same CSV formats; the summary's keys; bad options.
+expect 0 "reference" -- "$exe" reference "$scenes/drop-ground.toml" --t-end 3 -o "$work/ref.csv" --events "$work/ref-ev.csv" --summary "$work/ref.json"
+[ "$(head -1 "$work/ref.csv")" = "t,id,x,y,vx,vy" ] && passes=$((passes + 1)) || { echo "FAIL: reference header"; fails=$((fails + 1)); }
+[ "$(wc -l <"$work/ref.csv")" = 32 ] && passes=$((passes + 1)) || { echo "FAIL: reference rows $(wc -l <"$work/ref.csv")"; fails=$((fails + 1)); }
+expect 0 "compare" -- "$exe" compare "$scenes/drop-ground.toml" --t-end 3 --summary "$work/cmp.json" -o "$work/cmp.csv"
+for key in max_position_error rms_position_error final_position_error max_velocity_error events_sim \
+           events_reference first_event_time_error reference_error_estimate sim_seconds reference_seconds \
+           integrator dt scalar collisions response rtol solver; do
+    grep -q "\"$key\":" "$work/cmp.json" && passes=$((passes + 1)) || { echo "FAIL: compare summary lacks $key"; fails=$((fails + 1)); }
+done
+expect 2 "unknown solver" -- "$exe" compare "$scenes/drop-ground.toml" --solver nope --summary "$work/x.json"
+expect_no_file "$work/x.json" "unknown solver"
+expect 2 "negative rtol" -- "$exe" reference "$scenes/drop-ground.toml" --rtol -1 -o "$work/y.csv"
+expect_no_file "$work/y.csv" "negative rtol"
+
 echo "cli_exit_codes: $passes passed, $fails failed"
 [ "$fails" = 0 ]

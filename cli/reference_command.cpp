@@ -1,0 +1,320 @@
+#include "cli/reference_command.h"
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_common.h"
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "sim/csv.h"
+#include "sim/plan.h"
+#include "sim/run.h"
+#include "studies/gnuplot.h"
+
+namespace eulerlab::cli {
+
+namespace {
+
+struct SolverArgs {
+    double rtol = 1e-10, atol = 1e-12;
+    std::string solver = "cvode";
+};
+
+struct ReferenceArgs {
+    SceneOptions scene;
+    SolverArgs solver;
+    std::string output, events, summary;
+};
+
+struct CompareArgs {
+    SceneOptions scene;
+    SolverArgs solver;
+    std::string output, events, reference_events, summary, plot;
+    int plot_particles = 4;
+};
+
+void add_solver_options(CLI::App& cmd, SolverArgs& a) {
+    cmd.add_option("--rtol", a.rtol, "reference relative tolerance (default 1e-10)");
+    cmd.add_option("--atol", a.atol, "reference absolute tolerance, m and m/s (default 1e-12)");
+    cmd.add_option("--solver", a.solver, "cvode (Adams), cvode_bdf, arkode, gsl (rk8pd)");
+}
+
+ReferenceOptions reference_options(const SolverArgs& a) {
+    ReferenceOptions o;
+    const std::optional<ReferenceSolver> s = parse_reference_solver(a.solver);
+    if (!s) throw CommandError(exit_usage, "--solver " + a.solver + ": expected cvode, cvode_bdf, arkode or gsl");
+    if (!(a.rtol > 0.0) || !std::isfinite(a.rtol)) throw CommandError(exit_usage, "--rtol must be > 0");
+    if (!(a.atol > 0.0) || !std::isfinite(a.atol)) throw CommandError(exit_usage, "--atol must be > 0");
+    o.solver = *s;
+    o.rtol = a.rtol;
+    o.atol = a.atol;
+    return o;
+}
+
+// The simulator's sample times: every `every` steps and t_end.
+std::vector<double> sample_times(const Scene& scene, long long every) {
+    const long long n = step_count(scene.run.t_end, scene.run.dt).value();
+    std::vector<double> t{0.0};
+    for (long long k = every; k < n; k += every) t.push_back(step_time(k, scene.run.dt));
+    t.push_back(step_time(n, scene.run.dt));
+    return t;
+}
+
+ReferenceResult integrate(const Plan<double>& plan, const std::vector<double>& times, const ReferenceOptions& o) {
+    try {
+        return integrate_reference(plan, times, o);
+    } catch (const ReferenceFailure& e) {
+        throw CommandError(exit_failure, std::string("reference failed: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+        throw CommandError(exit_usage, std::string("reference: ") + e.what());
+    }
+}
+
+void write_trajectory(std::FILE* f, const Trajectory& tr, ScalarKind scalar) {
+    write_trajectory_header(f);
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+        if (scalar == ScalarKind::f32) {
+            State<float> s;
+            s.x.assign(tr.samples[k].x.begin(), tr.samples[k].x.end());
+            s.y.assign(tr.samples[k].y.begin(), tr.samples[k].y.end());
+            s.vx.assign(tr.samples[k].vx.begin(), tr.samples[k].vx.end());
+            s.vy.assign(tr.samples[k].vy.begin(), tr.samples[k].vy.end());
+            write_trajectory_rows(f, tr.t[k], s);
+        } else {
+            write_trajectory_rows(f, tr.t[k], tr.samples[k]);
+        }
+    }
+}
+
+nlohmann::json stats_json(const ReferenceStats& s, std::size_t particles, double t_end) {
+    const double work = double(particles) * t_end;
+    return {{"steps", s.steps},
+            {"rhs_evals", s.rhs_evals},
+            {"root_evals", s.root_evals},
+            {"reinits", s.reinits},
+            {"events", s.events},
+            {"cpu_seconds", s.cpu_seconds},
+            {"us_per_particle", particles ? 1e6 * s.cpu_seconds / double(particles) : 0.0},
+            {"rhs_evals_per_particle_second", work > 0 ? double(s.rhs_evals) / work : 0.0}};
+}
+
+void run_reference(const ReferenceArgs& a) {
+    Scene scene = load_scene(a.scene);
+    const long long every = steps_per_sample(scene, a.scene.sample_dt);
+    const ReferenceOptions opt = reference_options(a.solver);
+    const Plan<double> plan = compile_plan<double>(scene);
+    std::unique_ptr<OutputFile> out, ev, sum;
+    if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
+    if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
+    if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
+    const ReferenceResult r = integrate(plan, sample_times(scene, every), opt);
+    // The reference always computes in double; its CSV is written in double.
+    if (out) write_trajectory(out->get(), r.trajectory, ScalarKind::f64);
+    if (ev) write_events(ev->get(), r.trajectory.events, ScalarKind::f64);
+    if (sum) {
+        nlohmann::json j = stats_json(r.stats, plan.particle_count(), scene.run.t_end);
+        j["scene"] = scene.source;
+        j["solver"] = to_string(opt.solver);
+        j["rtol"] = opt.rtol;
+        j["atol"] = opt.atol;
+        j["rest_speed"] = opt.rest_speed;
+        std::fputs((j.dump(2) + "\n").c_str(), sum->get());
+    }
+    if (out) out->commit();
+    if (ev) ev->commit();
+    if (sum) sum->commit();
+}
+
+template <class T>
+RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
+    const Plan<T> plan = compile_plan<T>(scene);
+    RunOutcome r = run_simulation<T>(plan, RunOptions{every, true}, collect_into<T>(tr));
+    if (r.instability) {
+        const Instability& u = *r.instability;
+        char b[768];
+        std::snprintf(b, sizeof b, "unstable: particle %zu at t = %.6g s (x = %.6g, y = %.6g, vx = %.6g, vy = %.6g); "
+                      "likely cause: %s; nothing was written", u.id, u.t, u.x, u.y, u.vx, u.vy, u.cause.c_str());
+        throw CommandError(exit_unstable, scene.source + ": " + b);
+    }
+    tr.events = r.events;
+    return r;
+}
+
+// An error is reported as a number only when it is at least 10x the reference's own
+// error estimate; otherwise it is below what the reference can resolve.
+nlohmann::json resolved_or_null(double err, double ref_err, std::vector<std::string>& unresolved, const char* name) {
+    if (err >= 10.0 * ref_err) return err;
+    unresolved.push_back(name);
+    return nullptr;
+}
+
+void write_error_csv(std::FILE* f, const Trajectory& sim, const Trajectory& ref, const WorldDef& world) {
+    std::fputs("t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error\n", f);
+    for (std::size_t k = 0; k < sim.t.size(); ++k) {
+        const State<double>& a = sim.samples[k];
+        const State<double>& b = ref.samples[k];
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
+            // Wrap-aware, as compare_trajectories: the shorter way round a wrapping axis.
+            if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
+            if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
+            const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
+            std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(sim.t[k]).c_str(), i,
+                         format_number(a.x[i]).c_str(), format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(),
+                         format_number(b.y[i]).c_str(), format_number(std::hypot(dx, dy)).c_str(),
+                         format_number(dv).c_str());
+        }
+    }
+}
+
+void run_compare(const CompareArgs& a) {
+    Scene scene = load_scene(a.scene);
+    const long long every = steps_per_sample(scene, a.scene.sample_dt);
+    const ReferenceOptions opt = reference_options(a.solver);
+    if (a.plot_particles < 1) throw CommandError(exit_usage, "--plot-particles must be >= 1");
+    std::unique_ptr<OutputFile> out, ev, rev, sum;
+    if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
+    if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
+    if (!a.reference_events.empty()) rev = std::make_unique<OutputFile>(a.reference_events);
+    if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
+
+    Trajectory sim;
+    const RunOutcome so = scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, sim)
+                                                              : simulate<double>(scene, every, sim);
+    const Plan<double> plan = compile_plan<double>(scene);
+    const ReferenceResult ref = integrate(plan, sim.t, opt);
+    ReferenceErrorEstimate est;
+    try {
+        est = reference_error_estimate(plan, sim.t, opt, ref);
+    } catch (const ReferenceFailure& e) {
+        throw CommandError(exit_failure, std::string("reference (error estimate) failed: ") + e.what());
+    }
+    const TrajectoryError err = compare_trajectories(sim, ref.trajectory, scene.world);
+    const EventMatch em = match_events(sim, ref.trajectory, plan.particle_count());
+
+    const double ref_err = est.max_position_error;
+    std::vector<std::string> unresolved;
+    nlohmann::json j;
+    j["scene"] = scene.source;
+    j["max_position_error"] = resolved_or_null(err.max_position_error, ref_err, unresolved, "max_position_error");
+    j["rms_position_error"] = resolved_or_null(err.rms_position_error, ref_err, unresolved, "rms_position_error");
+    j["final_position_error"] = resolved_or_null(err.final_position_error, ref_err, unresolved, "final_position_error");
+    j["max_velocity_error"] =
+        resolved_or_null(err.max_velocity_error, est.max_velocity_error, unresolved, "max_velocity_error");
+    j["unresolved"] = unresolved;
+    j["raw_errors"] = {{"max_position_error", err.max_position_error}, {"rms_position_error", err.rms_position_error},
+                       {"final_position_error", err.final_position_error},
+                       {"max_velocity_error", err.max_velocity_error}};
+    j["events_sim"] = em.impacts_a;
+    j["events_reference"] = em.impacts_b;
+    j["wraps_sim"] = em.wraps_a;
+    j["wraps_reference"] = em.wraps_b;
+    j["first_event_time_error"] = em.first_impact_time_error_max;
+    j["first_event_time_error_mean"] = em.first_impact_time_error_mean;
+    j["first_event_particles_matched"] = em.particles_matched;
+    j["first_event_particles_unmatched"] = em.particles_unmatched;
+    j["first_event_target_mismatches"] = em.first_target_mismatches;
+    j["reference_error_estimate"] = ref_err;
+    j["reference_velocity_error_estimate"] = est.max_velocity_error;
+    j["sim_seconds"] = so.cpu_seconds;
+    j["reference_seconds"] = ref.stats.cpu_seconds;
+    j["reference"] = stats_json(ref.stats, plan.particle_count(), scene.run.t_end);
+    j["integrator"] = to_string(scene.run.integrator);
+    j["dt"] = scene.run.dt;
+    j["scalar"] = to_string(scene.run.scalar);
+    j["collisions"] = to_string(scene.run.collisions);
+    j["response"] = to_string(effective_response(scene.run));
+    j["rtol"] = opt.rtol;
+    j["atol"] = opt.atol;
+    j["solver"] = to_string(opt.solver);
+    j["particles"] = plan.particle_count();
+    j["samples"] = sim.t.size();
+
+    // A summary a reader can trust: the reference's own error first.
+    auto show = [&](const char* name, double v, const char* unit, double floor) {
+        if (v >= 10.0 * floor) std::printf("  %-24s %12.6g %s\n", name, v, unit);
+        else std::printf("  %-24s %12s (below 10x the reference's error estimate %.3g %s)\n", name, "unresolved",
+                         floor, unit);
+    };
+    std::printf("compare %s: %s, dt %g s, %s, %s collisions, %s response, %zu particles, %zu samples\n",
+                scene.source.c_str(), to_string(scene.run.integrator), scene.run.dt, to_string(scene.run.scalar),
+                to_string(scene.run.collisions), to_string(effective_response(scene.run)), plan.particle_count(),
+                sim.t.size());
+    std::printf("  reference: %s rtol %g atol %g; its error estimate (against rtol/100) %.3g m, %.3g m/s\n",
+                to_string(opt.solver), opt.rtol, opt.atol, ref_err, est.max_velocity_error);
+    show("max position error", err.max_position_error, "m", ref_err);
+    show("rms position error", err.rms_position_error, "m", ref_err);
+    show("final position error", err.final_position_error, "m", ref_err);
+    show("max velocity error", err.max_velocity_error, "m/s", est.max_velocity_error);
+    std::printf("  impacts: simulator %zu, reference %zu; first impact time error max %.4g s (mean %.4g s, %zu "
+                "particles matched, %zu in one run only)\n",
+                em.impacts_a, em.impacts_b, em.first_impact_time_error_max, em.first_impact_time_error_mean,
+                em.particles_matched, em.particles_unmatched);
+    std::printf("  cost: simulator %.4g s CPU, reference %.4g s CPU (%ld RHS evaluations, %.4g per particle-second)\n",
+                so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
+                j["reference"]["rhs_evals_per_particle_second"].get<double>());
+
+    if (out) write_error_csv(out->get(), sim, ref.trajectory, scene.world);
+    if (ev) write_events(ev->get(), sim.events, scene.run.scalar);
+    if (rev) write_events(rev->get(), ref.trajectory.events, ScalarKind::f64);
+    if (!a.plot.empty()) {
+        const std::string data = a.plot + "-compare.csv";
+        OutputFile f(data);
+        write_error_csv(f.get(), sim, ref.trajectory, scene.world);
+        f.commit();
+        std::string ids;
+        const std::size_t n = std::min<std::size_t>(plan.particle_count(), std::size_t(a.plot_particles));
+        for (std::size_t i = 0; i < n; ++i) ids += (i ? " " : "") + std::to_string(i);
+        for (const char* fmt : {"png", "svg"}) {
+            run_gnuplot(reports_source_dir() + "/compare.gp",
+                        {{"data", gp_string(data)},
+                         {"ids", gp_string(ids)},
+                         {"ref_error", format_number(std::max(10.0 * ref_err, 1e-300))},
+                         {"title", gp_string(scene.source + ": " + to_string(scene.run.integrator) + ", dt " +
+                                             format_number(scene.run.dt) + " s against " + to_string(opt.solver))},
+                         {"out", gp_string(a.plot)},
+                         {"fmt", gp_string(fmt)}});
+        }
+    }
+    if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum->get());
+    if (out) out->commit();
+    if (ev) ev->commit();
+    if (rev) rev->commit();
+    if (sum) sum->commit();
+}
+
+}  // namespace
+
+void register_reference_commands(CLI::App& app, int& exit_code) {
+    auto ra = std::make_shared<ReferenceArgs>();
+    CLI::App* ref = app.add_subcommand("reference", "integrate the same scene with the reference solver");
+    add_scene_options(*ref, ra->scene, false);
+    add_solver_options(*ref, ra->solver);
+    ref->add_option("-o", ra->output, "trajectory CSV (t,id,x,y,vx,vy; - for stdout)");
+    ref->add_option("--events", ra->events, "impact events CSV");
+    ref->add_option("--summary", ra->summary, "JSON: solver, tolerances, steps, RHS and root evaluations, CPU");
+    ref->callback([ra, &exit_code] {
+        run_reference(*ra);
+        exit_code = exit_ok;
+    });
+
+    auto ca = std::make_shared<CompareArgs>();
+    CLI::App* cmp = app.add_subcommand("compare", "simulator and reference side by side: errors, events, costs");
+    add_scene_options(*cmp, ca->scene, true);
+    add_solver_options(*cmp, ca->solver);
+    cmp->add_option("-o", ca->output, "error CSV: t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error");
+    cmp->add_option("--events", ca->events, "the simulator's impact events CSV");
+    cmp->add_option("--reference-events", ca->reference_events, "the reference's impact events CSV");
+    cmp->add_option("--summary", ca->summary, "JSON summary: errors, event matching, costs, settings");
+    cmp->add_option("--plot", ca->plot, "draw PREFIX.png/.svg (trajectories and error against time)");
+    cmp->add_option("--plot-particles", ca->plot_particles, "particles drawn by --plot (default 4)");
+    cmp->callback([ca, &exit_code] {
+        run_compare(*ca);
+        exit_code = exit_ok;
+    });
+}
+
+}  // namespace eulerlab::cli
