@@ -12,7 +12,7 @@
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "sim/run.h"
-#include "studies/gnuplot.h"
+#include "studies/comparison.h"
 
 namespace eulerlab::cli {
 
@@ -52,15 +52,6 @@ ReferenceOptions reference_options(const SolverArgs& a) {
     o.rtol = a.rtol;
     o.atol = a.atol;
     return o;
-}
-
-// The simulator's sample times: every `every` steps and t_end.
-std::vector<double> sample_times(const Scene& scene, long long every) {
-    const long long n = step_count(scene.run.t_end, scene.run.dt).value();
-    std::vector<double> t{0.0};
-    for (long long k = every; k < n; k += every) t.push_back(step_time(k, scene.run.dt));
-    t.push_back(step_time(n, scene.run.dt));
-    return t;
 }
 
 ReferenceResult integrate(const Plan<double>& plan, const std::vector<double>& times, const ReferenceOptions& o) {
@@ -110,7 +101,7 @@ void run_reference(const ReferenceArgs& a) {
     if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
     if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
     if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
-    const ReferenceResult r = integrate(plan, sample_times(scene, every), opt);
+    const ReferenceResult r = integrate(plan, run_sample_times(scene, every), opt);
     // The reference always computes in double; its CSV is written in double.
     if (out) write_trajectory(out->get(), r.trajectory, ScalarKind::f64);
     if (ev) write_events(ev->get(), r.trajectory.events, ScalarKind::f64);
@@ -128,46 +119,12 @@ void run_reference(const ReferenceArgs& a) {
     if (sum) sum->commit();
 }
 
-template <class T>
-RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
-    const Plan<T> plan = compile_plan<T>(scene);
-    RunOutcome r = run_simulation<T>(plan, RunOptions{every, true}, collect_into<T>(tr));
-    if (r.instability) {
-        const Instability& u = *r.instability;
-        char b[768];
-        std::snprintf(b, sizeof b, "unstable: particle %zu at t = %.6g s (x = %.6g, y = %.6g, vx = %.6g, vy = %.6g); "
-                      "likely cause: %s; nothing was written", u.id, u.t, u.x, u.y, u.vx, u.vy, u.cause.c_str());
-        throw CommandError(exit_unstable, scene.source + ": " + b);
-    }
-    tr.events = r.events;
-    return r;
-}
-
 // An error is reported as a number only when it is at least 10x the reference's own
 // error estimate; otherwise it is below what the reference can resolve.
 nlohmann::json resolved_or_null(double err, double ref_err, std::vector<std::string>& unresolved, const char* name) {
     if (err >= 10.0 * ref_err) return err;
     unresolved.push_back(name);
     return nullptr;
-}
-
-void write_error_csv(std::FILE* f, const Trajectory& sim, const Trajectory& ref, const WorldDef& world) {
-    std::fputs("t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error\n", f);
-    for (std::size_t k = 0; k < sim.t.size(); ++k) {
-        const State<double>& a = sim.samples[k];
-        const State<double>& b = ref.samples[k];
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
-            // Wrap-aware, as compare_trajectories: the shorter way round a wrapping axis.
-            if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
-            if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
-            const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
-            std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(sim.t[k]).c_str(), i,
-                         format_number(a.x[i]).c_str(), format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(),
-                         format_number(b.y[i]).c_str(), format_number(std::hypot(dx, dy)).c_str(),
-                         format_number(dv).c_str());
-        }
-    }
 }
 
 void run_compare(const CompareArgs& a) {
@@ -181,20 +138,28 @@ void run_compare(const CompareArgs& a) {
     if (!a.reference_events.empty()) rev = std::make_unique<OutputFile>(a.reference_events);
     if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
 
-    Trajectory sim;
-    const RunOutcome so = scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, sim)
-                                                              : simulate<double>(scene, every, sim);
-    const Plan<double> plan = compile_plan<double>(scene);
-    const ReferenceResult ref = integrate(plan, sim.t, opt);
-    ReferenceErrorEstimate est;
+    Comparison c;
     try {
-        est = reference_error_estimate(plan, sim.t, opt, ref);
+        c = compare_scene(scene, every, opt);
     } catch (const ReferenceFailure& e) {
-        throw CommandError(exit_failure, std::string("reference (error estimate) failed: ") + e.what());
+        throw CommandError(exit_failure, std::string("reference failed: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+        throw CommandError(exit_usage, std::string("reference: ") + e.what());
     }
-    const TrajectoryError err = compare_trajectories(sim, ref.trajectory, scene.world);
-    const EventMatch em = match_events(sim, ref.trajectory, plan.particle_count());
-
+    if (c.sim_run.instability) {
+        const Instability& u = *c.sim_run.instability;
+        char b[768];
+        std::snprintf(b, sizeof b, "unstable: particle %zu at t = %.6g s (x = %.6g, y = %.6g, vx = %.6g, vy = %.6g); "
+                      "likely cause: %s; nothing was written", u.id, u.t, u.x, u.y, u.vx, u.vy, u.cause.c_str());
+        throw CommandError(exit_unstable, scene.source + ": " + b);
+    }
+    const Trajectory& sim = c.sim;
+    const RunOutcome& so = c.sim_run;
+    const ReferenceResult& ref = c.reference;
+    const ReferenceErrorEstimate& est = c.estimate;
+    const TrajectoryError& err = c.error;
+    const EventMatch& em = c.events;
+    const std::size_t particles = c.particles;
     const double ref_err = est.max_position_error;
     std::vector<std::string> unresolved;
     nlohmann::json j;
@@ -221,7 +186,7 @@ void run_compare(const CompareArgs& a) {
     j["reference_velocity_error_estimate"] = est.max_velocity_error;
     j["sim_seconds"] = so.cpu_seconds;
     j["reference_seconds"] = ref.stats.cpu_seconds;
-    j["reference"] = stats_json(ref.stats, plan.particle_count(), scene.run.t_end);
+    j["reference"] = stats_json(ref.stats, particles, scene.run.t_end);
     j["integrator"] = to_string(scene.run.integrator);
     j["dt"] = scene.run.dt;
     j["scalar"] = to_string(scene.run.scalar);
@@ -230,7 +195,7 @@ void run_compare(const CompareArgs& a) {
     j["rtol"] = opt.rtol;
     j["atol"] = opt.atol;
     j["solver"] = to_string(opt.solver);
-    j["particles"] = plan.particle_count();
+    j["particles"] = particles;
     j["samples"] = sim.t.size();
 
     // A summary a reader can trust: the reference's own error first.
@@ -241,7 +206,7 @@ void run_compare(const CompareArgs& a) {
     };
     std::printf("compare %s: %s, dt %g s, %s, %s collisions, %s response, %zu particles, %zu samples\n",
                 scene.source.c_str(), to_string(scene.run.integrator), scene.run.dt, to_string(scene.run.scalar),
-                to_string(scene.run.collisions), to_string(effective_response(scene.run)), plan.particle_count(),
+                to_string(scene.run.collisions), to_string(effective_response(scene.run)), particles,
                 sim.t.size());
     std::printf("  reference: %s rtol %g atol %g; its error estimate (against rtol/100) %.3g m, %.3g m/s\n",
                 to_string(opt.solver), opt.rtol, opt.atol, ref_err, est.max_velocity_error);
@@ -257,28 +222,10 @@ void run_compare(const CompareArgs& a) {
                 so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
                 j["reference"]["rhs_evals_per_particle_second"].get<double>());
 
-    if (out) write_error_csv(out->get(), sim, ref.trajectory, scene.world);
+    if (out) write_comparison_csv(out->get(), c, scene.world);
     if (ev) write_events(ev->get(), sim.events, scene.run.scalar);
     if (rev) write_events(rev->get(), ref.trajectory.events, ScalarKind::f64);
-    if (!a.plot.empty()) {
-        const std::string data = a.plot + "-compare.csv";
-        OutputFile f(data);
-        write_error_csv(f.get(), sim, ref.trajectory, scene.world);
-        f.commit();
-        std::string ids;
-        const std::size_t n = std::min<std::size_t>(plan.particle_count(), std::size_t(a.plot_particles));
-        for (std::size_t i = 0; i < n; ++i) ids += (i ? " " : "") + std::to_string(i);
-        for (const char* fmt : {"png", "svg"}) {
-            run_gnuplot(reports_source_dir() + "/compare.gp",
-                        {{"data", gp_string(data)},
-                         {"ids", gp_string(ids)},
-                         {"ref_error", format_number(std::max(10.0 * ref_err, 1e-300))},
-                         {"title", gp_string(scene.source + ": " + to_string(scene.run.integrator) + ", dt " +
-                                             format_number(scene.run.dt) + " s against " + to_string(opt.solver))},
-                         {"out", gp_string(a.plot)},
-                         {"fmt", gp_string(fmt)}});
-        }
-    }
+    if (!a.plot.empty()) plot_comparison(a.plot, c, scene, to_string(opt.solver), a.plot_particles);
     if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum->get());
     if (out) out->commit();
     if (ev) ev->commit();

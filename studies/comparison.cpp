@@ -1,0 +1,99 @@
+#include "studies/comparison.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "sim/csv.h"
+#include "sim/plan.h"
+#include "studies/gnuplot.h"
+
+namespace eulerlab {
+
+std::vector<double> run_sample_times(const Scene& scene, long long every) {
+    const long long n = step_count(scene.run.t_end, scene.run.dt).value();
+    std::vector<double> t{0.0};
+    for (long long k = every; k < n; k += every) t.push_back(step_time(k, scene.run.dt));
+    t.push_back(step_time(n, scene.run.dt));
+    return t;
+}
+
+namespace {
+
+template <class T>
+RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
+    const Plan<T> plan = compile_plan<T>(scene);
+    RunOutcome r = run_simulation<T>(plan, RunOptions{every, true}, collect_into<T>(tr));
+    tr.events = r.events;
+    return r;
+}
+
+}  // namespace
+
+Comparison compare_scene(const Scene& scene, long long every, const ReferenceOptions& opt) {
+    Comparison c;
+    c.sim_run = scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, c.sim)
+                                                    : simulate<double>(scene, every, c.sim);
+    if (c.sim_run.instability) return c;
+    const Plan<double> plan = compile_plan<double>(scene);
+    c.particles = plan.particle_count();
+    c.reference = integrate_reference(plan, c.sim.t, opt);
+    c.estimate = reference_error_estimate(plan, c.sim.t, opt, c.reference);
+    c.error = compare_trajectories(c.sim, c.reference.trajectory, scene.world);
+    c.events = match_events(c.sim, c.reference.trajectory, plan.particle_count());
+    return c;
+}
+
+void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world) {
+    std::fputs("t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error\n", f);
+    const Trajectory& sim = c.sim;
+    const Trajectory& ref = c.reference.trajectory;
+    for (std::size_t k = 0; k < sim.t.size(); ++k) {
+        const State<double>& a = sim.samples[k];
+        const State<double>& b = ref.samples[k];
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
+            // The shorter way round a wrapping axis, as compare_trajectories measures it.
+            if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
+            if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
+            const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
+            std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(sim.t[k]).c_str(), i,
+                         format_number(a.x[i]).c_str(), format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(),
+                         format_number(b.y[i]).c_str(), format_number(std::hypot(dx, dy)).c_str(),
+                         format_number(dv).c_str());
+        }
+    }
+}
+
+std::vector<std::string> plot_comparison(const std::string& prefix, const Comparison& c, const Scene& scene,
+                                         const std::string& solver_name, int particles) {
+    const std::string data = prefix + "-compare.csv";
+    {
+        std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(data.c_str(), "w"), &std::fclose);
+        if (!f) throw std::runtime_error(data + ": cannot write");
+        write_comparison_csv(f.get(), c, scene.world);
+        if (std::ferror(f.get())) throw std::runtime_error(data + ": write failed");
+    }
+    std::string ids;
+    const std::size_t n = std::min<std::size_t>(c.particles, std::size_t(std::max(1, particles)));
+    for (std::size_t i = 0; i < n; ++i) ids += (i ? " " : "") + std::to_string(i);
+    std::vector<std::string> files{data};
+    std::string name = scene.source;
+    if (const std::size_t slash = name.find_last_of('/'); slash != std::string::npos) name = name.substr(slash + 1);
+    for (const char* fmt : {"png", "svg"}) {
+        run_gnuplot(reports_source_dir() + "/compare.gp",
+                    {{"data", gp_string(data)},
+                     {"ids", gp_string(ids)},
+                     {"ref_error", format_number(std::max(10.0 * c.estimate.max_position_error, 1e-300))},
+                     {"title", gp_string(name + ": " + to_string(scene.run.integrator) + ", dt " +
+                                         format_number(scene.run.dt) + " s, " + to_string(scene.run.scalar) +
+                                         ", against " + solver_name)},
+                     {"out", gp_string(prefix)},
+                     {"fmt", gp_string(fmt)}});
+        files.push_back(prefix + "." + fmt);
+    }
+    return files;
+}
+
+}  // namespace eulerlab
