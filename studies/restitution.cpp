@@ -782,6 +782,43 @@ const char* notes =
 
 }  // namespace
 
+namespace {
+
+void add_findings(StudySummary& s) {
+    s.findings.push_back("Both responses give exactly the nominal rebound ratio in the impact event (largest error " +
+                         s.text("ground_ratio_max_error_force", 2) + " for the book's force, " +
+                         s.text("ground_ratio_max_error_impulse", 2) + " for the impulse), but the flight after it "
+                         "does not: the speed ratio of the arcs before and after is off by up to " +
+                         s.text("ground_arc_ratio_max_error_force") + " (force) and " +
+                         s.text("ground_arc_ratio_max_error_impulse") + " (impulse) for dt up to 0.1 s, and by " +
+                         s.text("ground_arc_ratio_max_error_force_fine_dt", 2) + " and " +
+                         s.text("ground_arc_ratio_max_error_impulse_fine_dt", 2) + " at dt = 0.01 s.");
+    s.findings.push_back("Against obstacles of mass 100 kg the rebound ratio falls short of e by up to " +
+                         s.text("obstacle_m100_shortfall_max") + ", as (1 + e)/(1 + m/M) - 1 predicts: a model "
+                         "choice of the book (finite mass in the impulse, obstacles that never move), not an "
+                         "integration error.");
+    s.findings.push_back("At e = 1 and dt = 0.01 s over many bounces, the energy semi-implicit Euler conserves "
+                         "changes by " + s.text("energy_drift_e1_star_force") + " with the book's force, " +
+                         s.text("energy_drift_e1_star_swept") + " with swept impulses and " +
+                         s.text("energy_drift_e1_star_impulse") + " with discrete impulses (relative).");
+    s.findings.push_back("A particle resting on the ground under the book's force response jitters by " +
+                         s.text("resting_jitter_force") + " m at dt = 0.1 s and feels " +
+                         s.text("resting_wind_fraction_force") + " of the wind, because every contact step drops "
+                         "all other loads.");
+    s.explanation =
+        "The coefficient of restitution e is the ratio of the normal speed after an impact to the speed before it. "
+        "The book applies the impulse as a force J/dt for one step and drops gravity on that step; the impulse "
+        "response changes the velocity at once and keeps gravity. Both get e right in the impact itself, but the "
+        "particle's position is snapped to the surface and the step's gravity is either skipped or applied after "
+        "the jump, so the following flight is too high (force) or too low (impulse) by about g·dt/2 in speed. "
+        "That is why bounce heights differ from e² H, why the book's particles never quite come to rest at "
+        "dt = 0.1 s, and why energy drifts at e = 1. Swept collisions place the impact at its exact time on the "
+        "step's path and keep energy to a small bounded error. To choose: for convincing bounces use a small dt "
+        "or swept collisions; for resting piles, a rest threshold.";
+}
+
+}  // namespace
+
 StudySummary run_restitution_study(const StudyContext& ctx) {
     const Sizes z = sizes_for(ctx.quick);
     StudySummary s;
@@ -829,6 +866,7 @@ StudySummary run_restitution_study(const StudyContext& ctx) {
     s.extra["rest_rule"] = "rest: the first ground contact whose rebound height (apex of the parabola the samples "
                            "after it lie on, or the sample itself when that apex is behind) is below 1 mm above the "
                            "contact line; the ideal ball under the same rule: the first impact with e^(2n) H < 1 mm";
+    add_findings(s);
     plot_all(ctx, s);
     return s;
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -15,6 +16,17 @@ const Figure* StudySummary::find(const std::string& name) const {
     for (const Figure& f : figures)
         if (f.name == name) return &f;
     return nullptr;
+}
+
+double StudySummary::value(const std::string& name) const {
+    const Figure* f = find(name);
+    return f ? f->value : std::nan("");
+}
+
+std::string StudySummary::text(const std::string& name, int digits) const {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", digits, value(name));
+    return b;
 }
 
 nlohmann::json to_json(const StudySummary& s) {

@@ -42,6 +42,8 @@ struct StudySummary {
     nlohmann::json extra;             // tables too small for a CSV, notes for the report
     void add(std::string name, double value, std::string unit, std::string doc);
     const Figure* find(const std::string& name) const;
+    double value(const std::string& name) const;      // NaN when absent
+    std::string text(const std::string& name, int digits = 3) const;  // "%.{digits}g" of value()
 };
 
 // summary.json: {"study", "quick", "figures": {name: value}, "units": {name: unit},

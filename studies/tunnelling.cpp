@@ -380,6 +380,40 @@ const char* derivation_note =
 
 }  // namespace
 
+namespace {
+
+std::string g4(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+void add_findings(StudySummary& s, double onset_predicted, double ratio5_predicted) {
+    s.findings.push_back("Discrete collisions start to miss a head-on obstacle at a step ratio v·dt/(2R) of " +
+                         s.text("discrete_onset_ratio_head_on", 4) + " (predicted (R + r)/(2R) = " +
+                         g4(onset_predicted) + "); at a ratio of 5, " + s.text("discrete_tunnel_fraction_ratio5") +
+                         " of head-on particles pass straight through (predicted " + g4(ratio5_predicted) + ").");
+    s.findings.push_back("The geometric prediction from the first half-chord and the step length matches the measured "
+                         "tunnel fraction to " + s.text("discrete_max_abs_error", 2) +
+                         " at every speed and impact parameter; swept collisions never tunnel (largest fraction " +
+                         s.text("swept_tunnel_fraction_max") + ").");
+    s.findings.push_back("In the book-text preset " + s.text("book_text_rim_tunnels") +
+                         " particles pass through an obstacle's rim without a response and " +
+                         s.text("book_text_wedged") + " are left inside an obstacle after a contact (deepest overlap " +
+                         s.text("book_text_max_obstacle_penetration") + " m).");
+    s.explanation =
+        "A discrete collision test only looks at where a particle is at the start of each step. Between two "
+        "samples the particle moves v·dt; if that is longer than the part of the obstacle the test can see (the "
+        "half of the chord before the closest approach, because the test also requires the particle to be moving "
+        "towards the obstacle), some particles are never seen inside it and pass straight through. For a head-on "
+        "hit this starts when v·dt exceeds R + r, a step ratio v·dt/(2R) of " + s.text("discrete_onset_ratio_head_on", 3) +
+        " here; glancing hits tunnel earlier because their chord is shorter. To choose: keep v_max·dt below the "
+        "radius of the smallest obstacle plus the particle's, or use swept collisions, which find the exact time "
+        "of contact on the step's path and never tunnel at any speed.";
+}
+
+}  // namespace
+
 StudySummary run_tunnelling_study(const StudyContext& ctx) {
     const Sizes z = sizes_for(ctx.quick);
     Rng rng = make_rng(ctx.seed, RngStream::study);
@@ -448,6 +482,7 @@ StudySummary run_tunnelling_study(const StudyContext& ctx) {
     s.extra["onset_ratio_tol1_predicted"] = pred1;
     s.extra["ratio5_predicted"] = control.predicted;
 
+    add_findings(s, pred0, control.predicted);
     plot_all(ctx, s);
     return s;
 }

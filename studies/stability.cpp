@@ -1,0 +1,1006 @@
+// Study 1: stability and convergence (DESIGN.md §4).
+//
+// Three one-particle scenes (m = 1 kg, r = 0.1 m, double unless stated), each integrated
+// by every integrator at dt = 0.1/k (so that every dt divides the 0.1 s sample spacing)
+// and by the reference solver (CVODE Adams at rtol = atol = 1e-12) at the same samples:
+//   drag    fall from rest at the book's spawn height, gravity + still-air drag (no ground);
+//   free    the same without drag (gravity only);
+//   impact  a 10 m drop onto the ground y = 100 m, e = 0.6, no drag, a few bounces: the
+//           book keeps its one-step impact force, every other integrator the impulse.
+// The adaptive integrator is swept over its tolerance at the outer dt = 0.1 s instead.
+//
+// Errors: max, RMS and final position error against the reference (compare_trajectories).
+// The reference's own error estimate (the same run at 100x tighter tolerance) is stated
+// with every comparison; an error below 10x the estimate is not reported (NaN in the CSV,
+// the bound beside it) and never enters a fit. The reference itself is checked against
+// the closed forms of all three scenes (reference/closed_forms.h).
+//
+// Observed order, the asymptotic-range rule (stated in the summary too):
+//   1. candidates: stable runs whose max error is resolved (>= 10x the reference estimate)
+//      and above the round-off bound u N (Y + V T) (u the unit round-off, N the steps,
+//      Y the largest |coordinate|, V the largest speed, T the duration: every step's
+//      rounding of the position and of the velocity adding up in one direction);
+//   2. local slopes d log(err) / d log(dt) between neighbouring candidates, from the
+//      smallest dt up;
+//   3. the range starts at the first pair of successive local slopes that agree within
+//      0.1, and grows towards larger dt while each next local slope stays within 0.1 of
+//      the mean of the slopes already in the range;
+//   4. the order is the least-squares slope of log(err) on log(dt) over the range (at
+//      least 3 points), with its standard uncertainty sqrt(SSR/(n-2)/Sxx).
+//
+// Float floor: the book and symplectic schemes in float on the drag fall, dt down to
+// 1e-5 s (1e-6 s at full size): the smallest max error reached and the dt where it is
+// reached (below it float rounding grows faster than the truncation error shrinks).
+//
+// Stability limit of stiff drag: smoke (m = 1 g, r = 5 cm) in the book's 10 m/s wind and
+// falling in still air. Derivation: drag a = -(k/m)|v|v has the Jacobian
+// -(k/m)(|v| I + v v^T/|v|), eigenvalues -2k|v|/m along v and -k|v|/m across it. At the
+// equilibrium speed v_eq (sim/drag_scale.h) the stiffest rate is lambda = -2 k v_eq/m.
+// A one-stage explicit update of the velocity (explicit Euler, semi-implicit Euler = the
+// book: the velocity update is the same) multiplies a perturbation by R(z) = 1 + z,
+// z = dt lambda, stable while |R| <= 1, i.e. z >= -2: dt* = 2/|lambda| = m/(k v_eq)
+// (= vt/g for gravity alone). Heun: R = 1 + z + z²/2, |R| <= 1 for z in [-2, 0]: the same
+// dt*. RK4: R = 1 + z + z²/2 + z³/6 + z⁴/24, R(z) = 1 again where 1 + z/2 + z²/6 + z³/24 = 0,
+// z = -2.7853 (solved below): dt* = 2.7853/|lambda| = 1.3926 m/(k v_eq).
+// Measured: the largest dt at which a perturbation of 1e-6 v_eq along v_eq decays over the
+// probe (bisection), and the largest dt at which a run from rest stays bounded (the
+// simulator's own instability test), both against dt*.
+#include "studies/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "reference/closed_forms.h"
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "sim/drag_scale.h"
+#include "sim/forces.h"
+#include "sim/plan.h"
+#include "sim/run.h"
+#include "sim/stability.h"
+#include "sim/step.h"
+#include "sim/world.h"
+#include "studies/progress.h"
+#include "studies/study_files.h"
+
+namespace eulerlab {
+
+namespace {
+
+using study_files::num;
+
+constexpr double sample_dt = 0.1;      // s: every dt of the sweep divides it
+constexpr double g_abs = 9.8;          // m/s²
+constexpr double x_start = 512.0;      // m
+constexpr double y_start = 743.0;      // m: the middle of the book code's spawn band
+constexpr double ground_y = 100.0;     // m
+constexpr double drop = 10.0;          // m above the contact line (impact scene)
+constexpr double impact_e = 0.6;
+constexpr double reference_rtol = 1e-12;
+constexpr double resolution_factor = 10.0;  // errors below 10x the reference estimate are not reported
+constexpr double slope_agreement = 0.1;
+constexpr double smoke_mass = 0.001;   // kg
+constexpr double smoke_radius = 0.05;  // m
+constexpr double probe_perturbation = 1e-6;  // of v_eq
+const double nan_v = std::numeric_limits<double>::quiet_NaN();
+
+const std::vector<IntegratorKind> all_integrators = {
+    IntegratorKind::book, IntegratorKind::euler,    IntegratorKind::symplectic, IntegratorKind::heun,
+    IntegratorKind::rk4,  IntegratorKind::adaptive, IntegratorKind::implicit,   IntegratorKind::substep};
+const std::vector<IntegratorKind> limit_integrators = {IntegratorKind::book, IntegratorKind::euler,
+                                                       IntegratorKind::heun, IntegratorKind::rk4};
+
+std::string fmt(double v, int digits = 3) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+std::string fixed(double v, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+struct Sizes {
+    std::vector<int> ks;           // dt = 0.1/k, every integrator but adaptive
+    std::vector<int> float_ks;     // float sweep
+    std::vector<double> tolerances;  // adaptive, m/s per step
+    double t_drag, t_free, t_impact, t_smoke;  // s
+    long long probe_steps;         // linear probe of the equilibrium
+    long long blowup_steps;        // run from rest
+};
+
+Sizes sizes_for(bool quick) {
+    Sizes z;
+    if (quick) {
+        z.ks = {1, 2, 4, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000};
+        z.float_ks = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000};
+        z.tolerances = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6};
+        z.t_drag = 10.0;
+        z.t_free = 10.0;
+        z.t_impact = 4.5;
+        z.t_smoke = 10.0;
+        z.probe_steps = 4000;
+        z.blowup_steps = 2000;
+    } else {
+        z.ks = {1, 2, 4, 5, 8, 10, 16, 20, 25, 40, 50, 80, 100, 125, 200, 250, 400, 500, 1000, 2000, 5000, 10000};
+        z.float_ks = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
+        z.tolerances = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8};
+        z.t_drag = 30.0;
+        z.t_free = 30.0;
+        z.t_impact = 4.5;
+        z.t_smoke = 30.0;
+        z.probe_steps = 40000;
+        z.blowup_steps = 20000;
+    }
+    return z;
+}
+
+// ------------------------------------------------------------------------ scenes
+
+Scene one_particle(double m, double r, Vec2d position, Vec2d velocity) {
+    Scene s;
+    s.source = "stability study";
+    s.world.wrap_x = false;
+    s.world.wrap_y = false;
+    s.run.scalar = ScalarKind::f64;
+    ParticleDef p;
+    p.position = position;
+    p.velocity = velocity;
+    p.mass = m;
+    p.radius = r;
+    s.particle.push_back(p);
+    s.gravity = GravityDef{{0.0, -g_abs}};
+    return s;
+}
+
+struct Case {
+    std::string name;
+    Scene scene;
+    double t_end;
+};
+
+Case drag_case(double t_end) {
+    Case c{"drag", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end};
+    c.scene.drag = DragDef{};
+    return c;
+}
+
+Case free_case(double t_end) { return {"free", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end}; }
+
+Case impact_case(double t_end) {
+    Case c{"impact", one_particle(1.0, 0.1, {x_start, ground_y + 0.1 + drop}, {0.0, 0.0}), t_end};
+    c.scene.ground = GroundDef{ground_y, impact_e};
+    return c;
+}
+
+// Closed form of each scene's reference trajectory at time t (DESIGN.md §2).
+Vec2d closed_form_position(const Case& c, const Plan<double>& plan, double t) {
+    const double x0 = plan.initial.x[0], y0 = plan.initial.y[0];
+    if (c.name == "drag") {
+        const double k = drag_constant(plan.drag->half_rho, plan.props.area[0], plan.drag->cd);
+        const double vt = closed_form::terminal_speed(plan.props.mass[0], g_abs, k);
+        return {x0, closed_form::drag_fall_position(y0, vt, g_abs, t)};
+    }
+    if (c.name == "free") return {x0, closed_form::free_fall_position(y0, 0.0, -g_abs, t)};
+    const double line = ground_y + plan.props.radius[0];
+    return {x0, line + closed_form::bounce_height(y0 - line, g_abs, impact_e, t)};
+}
+
+double closed_form_error(const Case& c, const Plan<double>& plan, const Trajectory& tr) {
+    double e = 0.0;
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+        const Vec2d p = closed_form_position(c, plan, tr.t[k]);
+        e = std::max(e, std::hypot(tr.samples[k].x[0] - p.x, tr.samples[k].y[0] - p.y));
+    }
+    return e;
+}
+
+// ------------------------------------------------------------------------ reference
+
+struct ReferenceRun {
+    Trajectory traj;
+    double estimate = nan_v;           // m: max position error against the 100x tighter run
+    double estimate_velocity = nan_v;  // m/s
+    double closed_form = nan_v;        // m: max position error against the closed form
+    double y_scale = 0.0;              // m: largest |coordinate|
+    double v_scale = 0.0;              // m/s: largest speed
+    ReferenceStats stats;
+};
+
+ReferenceRun reference_for(const Case& c) {
+    Scene s = c.scene;
+    s.run.t_end = c.t_end;
+    const Plan<double> plan = compile_plan<double>(s);
+    const std::vector<double> times = uniform_sample_times(c.t_end, sample_dt);
+    ReferenceOptions o;
+    o.rtol = reference_rtol;
+    o.atol = 1e-12;
+    ReferenceResult r = integrate_reference(plan, times, o);
+    const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
+    ReferenceRun out;
+    out.estimate = est.max_position_error;
+    out.estimate_velocity = est.max_velocity_error;
+    out.closed_form = closed_form_error(c, plan, r.trajectory);
+    for (const State<double>& st : r.trajectory.samples) {
+        out.y_scale = std::max({out.y_scale, std::fabs(st.x[0]), std::fabs(st.y[0])});
+        out.v_scale = std::max(out.v_scale, std::hypot(st.vx[0], st.vy[0]));
+    }
+    out.stats = r.stats;
+    out.traj = std::move(r.trajectory);
+    return out;
+}
+
+// ------------------------------------------------------------------------ simulator runs
+
+struct Sampled {
+    Trajectory traj;
+    long long steps = 0, substeps = 0;
+    std::optional<Instability> bad;
+};
+
+// Steps the plan by hand (run_simulation's per-step CPU timer would cost more than a
+// one-particle step) and keeps every `every`-th state; stops at the first unstable sample.
+template <class T>
+Sampled sampled_run(const Plan<T>& plan, long long every) {
+    Sampled out;
+    World<T> w = make_world(plan, false);
+    const long long n = step_count(plan.run.t_end, plan.run.dt).value();
+    const SampleSink<T> sink = collect_into<T>(out.traj);
+    sink(0.0, w.state);
+    for (long long k = 1; k <= n; ++k) {
+        step(w);
+        if (k % every != 0 && k != n) continue;
+        out.bad = find_instability(w);
+        if (out.bad) break;
+        sink(w.t, w.state);
+    }
+    out.steps = w.steps;
+    out.substeps = w.substeps;
+    return out;
+}
+
+struct Point {
+    std::string scene;
+    IntegratorKind kind;
+    ScalarKind scalar;
+    double dt = nan_v;          // s: outer step
+    double tolerance = nan_v;   // adaptive only
+    double h = nan_v;           // s: the step of the x axis (dt; adaptive: t_end/attempts)
+    long long steps = 0, substeps = 0;
+    bool stable = true;
+    TrajectoryError err;
+    double closed_form = nan_v;  // m: max position error against the closed form
+    double floor = nan_v;        // m: 10x the reference estimate
+    double roundoff = nan_v;     // m: the round-off bound u N (Y + V T)
+    bool resolved = false, above_roundoff = false, in_fit = false;
+};
+
+double unit_roundoff(ScalarKind s) {
+    return s == ScalarKind::f32 ? 0.5 * std::numeric_limits<float>::epsilon()
+                                : 0.5 * std::numeric_limits<double>::epsilon();
+}
+
+template <class T>
+Point run_point(const Case& c, const ReferenceRun& ref, IntegratorKind kind, double dt, double tol, long long every) {
+    Scene s = c.scene;
+    s.run.integrator = kind;
+    s.run.dt = dt;
+    s.run.t_end = c.t_end;
+    s.run.scalar = std::is_same_v<T, float> ? ScalarKind::f32 : ScalarKind::f64;
+    if (!std::isnan(tol)) s.run.adaptive_tolerance = tol;
+    const Plan<T> plan = compile_plan<T>(s);
+    const Sampled r = sampled_run(plan, every);
+    Point p;
+    p.scene = c.name;
+    p.kind = kind;
+    p.scalar = s.run.scalar;
+    p.dt = dt;
+    p.tolerance = tol;
+    p.steps = r.steps;
+    p.substeps = r.substeps;
+    // Adaptive: each attempt is one step of h and two of h/2 (3 substeps); rejected
+    // attempts count, so h is the mean time advanced per attempt.
+    p.h = kind == IntegratorKind::adaptive && r.substeps > 0 ? c.t_end / (double(r.substeps) / 3.0) : dt;
+    p.floor = resolution_factor * ref.estimate;
+    p.stable = !r.bad && r.traj.t.size() == ref.traj.t.size();
+    if (!p.stable) return p;
+    p.err = compare_trajectories(r.traj, ref.traj, plan.world);
+    const Plan<double> dplan = compile_plan<double>(s);
+    p.closed_form = closed_form_error(c, dplan, r.traj);
+    const double n = double(r.substeps > 0 ? r.substeps : r.steps);
+    p.roundoff = unit_roundoff(p.scalar) * n * (ref.y_scale + ref.v_scale * c.t_end);
+    p.resolved = p.err.max_position_error >= p.floor;
+    p.above_roundoff = p.err.max_position_error >= p.roundoff;
+    return p;
+}
+
+// ------------------------------------------------------------------------ fits
+
+struct Line {
+    double slope = nan_v, intercept = nan_v, se = nan_v;
+};
+
+Line least_squares(const std::vector<double>& x, const std::vector<double>& y) {
+    Line l;
+    const std::size_t n = x.size();
+    if (n < 2) return l;
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < n; ++i) { mx += x[i] / double(n); my += y[i] / double(n); }
+    double sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < n; ++i) { sxx += (x[i] - mx) * (x[i] - mx); sxy += (x[i] - mx) * (y[i] - my); }
+    l.slope = sxy / sxx;
+    l.intercept = my - l.slope * mx;
+    double ssr = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = y[i] - l.intercept - l.slope * x[i];
+        ssr += r * r;
+    }
+    if (n > 2) l.se = std::sqrt(ssr / double(n - 2) / sxx);
+    return l;
+}
+
+struct OrderFit {
+    std::string scene, integrator, scalar, axis;  // axis: "dt" or "tolerance"
+    Line line;
+    int points = 0;
+    double x_min = nan_v, x_max = nan_v;
+    std::string note;
+};
+
+// The asymptotic-range rule of the file comment, over one series; x(p) is the step (or
+// the tolerance). Marks the points it fits.
+OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(const Point&)>& x, bool mark = true) {
+    OrderFit f;
+    std::vector<Point*> c;
+    for (Point* p : series)
+        if (p->stable && p->resolved && p->above_roundoff) c.push_back(p);
+    std::sort(c.begin(), c.end(), [&](const Point* a, const Point* b) { return x(*a) < x(*b); });
+    if (c.size() < 3) {
+        f.note = "fewer than 3 points resolved and above the round-off bound";
+        return f;
+    }
+    std::vector<double> lx, ly, s;
+    for (const Point* p : c) {
+        lx.push_back(std::log(x(*p)));
+        ly.push_back(std::log(p->err.max_position_error));
+    }
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) s.push_back((ly[i + 1] - ly[i]) / (lx[i + 1] - lx[i]));
+    std::size_t first = 0;
+    while (first + 1 < s.size() && std::fabs(s[first] - s[first + 1]) > slope_agreement) ++first;
+    if (first + 1 >= s.size()) {
+        f.note = "no two successive local slopes agree within 0.1";
+        return f;
+    }
+    std::size_t last = first + 1;  // last local slope in the range
+    double sum = s[first] + s[first + 1];
+    while (last + 1 < s.size() && std::fabs(s[last + 1] - sum / double(last - first + 1)) <= slope_agreement)
+        sum += s[++last];
+    std::vector<double> fx(lx.begin() + long(first), lx.begin() + long(last) + 2);
+    std::vector<double> fy(ly.begin() + long(first), ly.begin() + long(last) + 2);
+    f.line = least_squares(fx, fy);
+    f.points = int(fx.size());
+    f.x_min = std::exp(fx.front());
+    f.x_max = std::exp(fx.back());
+    if (mark)
+        for (std::size_t i = first; i <= last + 1; ++i) c[i]->in_fit = true;
+    return f;
+}
+
+// Least-squares slope over every resolved point (for the impact scene, whose error is
+// set by where the contact falls within a step and has no clean asymptotic range).
+OrderFit plain_fit(const std::vector<Point*>& series) {
+    OrderFit f;
+    std::vector<double> lx, ly;
+    for (const Point* p : series)
+        if (p->stable && p->resolved) {
+            lx.push_back(std::log(p->h));
+            ly.push_back(std::log(p->err.max_position_error));
+        }
+    f.points = int(lx.size());
+    if (f.points < 3) return f;
+    f.line = least_squares(lx, ly);
+    f.x_min = std::exp(*std::min_element(lx.begin(), lx.end()));
+    f.x_max = std::exp(*std::max_element(lx.begin(), lx.end()));
+    return f;
+}
+
+std::vector<Point*> series_of(std::vector<Point>& pts, const std::string& scene, IntegratorKind k, ScalarKind s) {
+    std::vector<Point*> out;
+    for (Point& p : pts)
+        if (p.scene == scene && p.kind == k && p.scalar == s) out.push_back(&p);
+    return out;
+}
+
+// ------------------------------------------------------------------------ sweeps
+
+std::vector<Point> convergence_sweep(const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs,
+                                     const Sizes& z, Progress& progress) {
+    std::vector<Point> pts;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        for (IntegratorKind kind : all_integrators) {
+            if (kind == IntegratorKind::adaptive) {
+                for (double tol : z.tolerances) pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, 1));
+            } else {
+                for (int k : z.ks) pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt / k, nan_v, k));
+            }
+            progress.tick();
+        }
+    }
+    return pts;
+}
+
+std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const Sizes& z, Progress& progress) {
+    std::vector<Point> pts;
+    for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::symplectic}) {
+        for (int k : z.float_ks) pts.push_back(run_point<float>(drag, ref, kind, sample_dt / k, nan_v, k));
+        progress.tick();
+    }
+    return pts;
+}
+
+// ------------------------------------------------------------------------ stiff drag
+
+struct Smoke {
+    std::string name;
+    Scene scene;          // one smoke particle, at rest unless thrown
+    double k = 0, m = 0;  // kg/m, kg
+    double v_eq = 0;      // m/s
+    double ex = 0, ey = 0;  // direction of the equilibrium velocity (that of the constant forces)
+};
+
+Smoke make_smoke(const std::string& name, bool wind, Vec2d velocity) {
+    Smoke s;
+    s.name = name;
+    s.scene = one_particle(smoke_mass, smoke_radius, {x_start, y_start}, velocity);
+    s.scene.drag = DragDef{};
+    if (wind) s.scene.wind = WindDef{};  // the book's model, 10 m/s along +x
+    s.scene.run.dt = 0.1;
+    s.scene.run.t_end = 0.1;
+    const Plan<double> plan = compile_plan<double>(s.scene);
+    const AeroDrag<double> air = aero_drag(plan);
+    s.m = plan.props.mass[0];
+    s.k = drag_constant_of(plan, air, 0);
+    s.v_eq = equilibrium_speed(plan, air, 0);
+    double fx = s.m * plan.gravity->gx, fy = s.m * plan.gravity->gy;
+    if (plan.wind) { fx += plan.wind->force[0] * plan.wind->dir_x; fy += plan.wind->force[0] * plan.wind->dir_y; }
+    s.ex = fx / std::hypot(fx, fy);
+    s.ey = fy / std::hypot(fx, fy);
+    return s;
+}
+
+// RK4's real-axis stability bound: R(z) = 1 has the root z = 0 and the root of
+// 1 + z/2 + z²/6 + z³/24 = 0 (a cubic with one real root, in [-3, -2.5]); bisection.
+double rk4_real_axis_bound() {
+    auto q = [](double z) { return 1.0 + z / 2.0 + z * z / 6.0 + z * z * z / 24.0; };
+    double lo = -3.0, hi = -2.5;  // q(-3) < 0 < q(-2.5)
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (q(mid) < 0.0 ? lo : hi) = mid;
+    }
+    return -0.5 * (lo + hi);
+}
+
+// Linear prediction dt* = |z*| / |lambda|, lambda = -2 k v_eq / m.
+double predicted_limit(const Smoke& s, IntegratorKind kind) {
+    const double rate = 2.0 * s.k * s.v_eq / s.m;
+    const double z = kind == IntegratorKind::rk4 ? rk4_real_axis_bound() : 2.0;
+    return z / rate;
+}
+
+World<double> smoke_world(const Plan<double>& plan) { return make_world(plan, false); }
+
+Plan<double> smoke_plan(const Smoke& s, IntegratorKind kind, double dt, Vec2d velocity) {
+    Scene sc = s.scene;
+    sc.run.integrator = kind;
+    sc.run.dt = dt;
+    sc.run.t_end = dt;  // stepped by hand
+    sc.particle[0].velocity = velocity;
+    return compile_plan<double>(sc);
+}
+
+// A perturbation of probe_perturbation·v_eq along v_eq decays over the probe.
+bool perturbation_decays(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
+    const double a = 1.0 + probe_perturbation;
+    const Plan<double> plan = smoke_plan(s, kind, dt, {a * s.v_eq * s.ex, a * s.v_eq * s.ey});
+    World<double> w = smoke_world(plan);
+    const double d0 = probe_perturbation * s.v_eq;
+    for (long long k = 0; k < steps; ++k) {
+        step(w);
+        if (find_instability(w)) return false;
+    }
+    return std::hypot(w.state.vx[0] - s.v_eq * s.ex, w.state.vy[0] - s.v_eq * s.ey) < d0;
+}
+
+// A run from rest stays within the simulator's instability bounds.
+bool stays_bounded(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
+    const Plan<double> plan = smoke_plan(s, kind, dt, {0.0, 0.0});
+    World<double> w = smoke_world(plan);
+    for (long long k = 0; k < steps; ++k) {
+        step(w);
+        if (find_instability(w)) return false;
+    }
+    return true;
+}
+
+struct Limit {
+    std::string scene, integrator, criterion;
+    double predicted = nan_v, measured = nan_v;  // s
+    double below = nan_v, above = nan_v;         // s: the last stable and unstable probes
+    int probes = 0;
+    std::string note;
+    double ratio() const { return measured / predicted; }
+};
+
+// Largest stable dt by bisection between a stable and an unstable probe found from the
+// prediction by halving and doubling. Assumes one transition (a scheme that is stable,
+// then unstable, then stable again would be caught by the check of the neighbours).
+Limit bisect_limit(const Smoke& s, IntegratorKind kind, const std::string& criterion,
+                   const std::function<bool(double)>& stable) {
+    Limit l{s.name, to_string(kind), criterion, predicted_limit(s, kind)};
+    double lo = l.predicted, hi = l.predicted;
+    while (stable(hi) && hi < 1e3 * l.predicted) { lo = hi; hi *= 2.0; ++l.probes; }
+    while (!stable(lo) && lo > 1e-3 * l.predicted) { hi = lo; lo /= 2.0; ++l.probes; }
+    l.probes += 2;
+    if (stable(hi) || !stable(lo)) {
+        l.note = "no transition found between 1e-3 and 1e3 times the prediction";
+        return l;
+    }
+    while ((hi - lo) > 1e-9 * lo) {
+        const double mid = 0.5 * (lo + hi);
+        (stable(mid) ? lo : hi) = mid;
+        ++l.probes;
+    }
+    l.measured = lo;
+    l.below = lo;
+    l.above = hi;
+    // Neighbours 1% either side must agree with a single transition.
+    if (!stable(0.99 * lo) || stable(1.01 * hi)) l.note = "not a single transition within 1% of the limit";
+    return l;
+}
+
+std::vector<Limit> stability_limits(const std::vector<Smoke>& smokes, const Sizes& z, Progress& progress) {
+    std::vector<Limit> out;
+    for (const Smoke& s : smokes) {
+        if (s.name == "smoke_thrown") continue;  // same equilibrium as smoke_fall
+        for (IntegratorKind kind : limit_integrators) {
+            out.push_back(bisect_limit(s, kind, "equilibrium",
+                                       [&](double dt) { return perturbation_decays(s, kind, dt, z.probe_steps); }));
+            out.push_back(bisect_limit(s, kind, "bounded_from_rest",
+                                       [&](double dt) { return stays_bounded(s, kind, dt, z.blowup_steps); }));
+            progress.tick();
+        }
+    }
+    return out;
+}
+
+// A whole smoke run at one dt: speed over time, the largest speed against the physical
+// bound max(|v0|, v_eq) (drag relaxes the speed monotonically towards v_eq from either
+// side), the final velocity against the equilibrium, and the instability if any.
+struct SmokeRun {
+    std::string scene, integrator;
+    double dt = 0;
+    bool stable = true;
+    double max_speed_ratio = 0;     // max |v| / max(|v0|, v_eq)
+    double final_error = nan_v;     // |v(T) - v_eq| / v_eq
+    double unstable_t = nan_v;
+    std::string cause;
+    std::vector<std::pair<double, double>> speed;  // (t, |v|/v_eq) at every outer step
+};
+
+SmokeRun smoke_run(const Smoke& s, IntegratorKind kind, double dt, double t_end) {
+    const Plan<double> plan = smoke_plan(s, kind, dt, s.scene.particle[0].velocity);
+    World<double> w = smoke_world(plan);
+    SmokeRun r{s.name, to_string(kind), dt};
+    const double bound = std::max(std::hypot(plan.initial.vx[0], plan.initial.vy[0]), s.v_eq);
+    r.speed.push_back({0.0, std::hypot(w.state.vx[0], w.state.vy[0]) / s.v_eq});
+    const long long n = std::llround(t_end / dt);
+    for (long long k = 0; k < n; ++k) {
+        step(w);
+        if (const std::optional<Instability> bad = find_instability(w)) {
+            r.stable = false;
+            r.unstable_t = bad->t;
+            r.cause = bad->cause;
+            r.max_speed_ratio = std::numeric_limits<double>::infinity();
+            return r;
+        }
+        const double v = std::hypot(w.state.vx[0], w.state.vy[0]);
+        r.max_speed_ratio = std::max(r.max_speed_ratio, v / bound);
+        r.speed.push_back({w.t, v / s.v_eq});
+    }
+    r.final_error = std::hypot(w.state.vx[0] - s.v_eq * s.ex, w.state.vy[0] - s.v_eq * s.ey) / s.v_eq;
+    return r;
+}
+
+std::vector<SmokeRun> stable_option_runs(const std::vector<Smoke>& smokes, const Sizes& z, Progress& progress) {
+    std::vector<SmokeRun> out;
+    for (const Smoke& s : smokes) {
+        if (s.name == "smoke_fall") continue;  // stable at the book's dt anyway
+        for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::euler, IntegratorKind::heun,
+                                    IntegratorKind::rk4, IntegratorKind::implicit, IntegratorKind::substep})
+            for (double dt : {0.1, 1.0}) out.push_back(smoke_run(s, kind, dt, z.t_smoke));
+        progress.tick();
+    }
+    return out;
+}
+
+// ------------------------------------------------------------------------ tables
+
+void write_errors(std::FILE* f, const std::vector<Point>& pts) {
+    std::fputs("scene,integrator,scalar,dt,tolerance,h,steps,substeps,stable,max_error,rms_error,final_error,bound,"
+               "closed_form_max_error,reference_floor,roundoff_bound,resolved,above_roundoff,in_fit\n", f);
+    // An error below the floor is refused: NaN, with the floor as its upper bound.
+    auto shown = [](const Point& p, double e) { return p.stable && e >= p.floor ? e : nan_v; };
+    for (const Point& p : pts) {
+        const bool refused = p.stable && !p.resolved;
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%lld,%lld,%d,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d\n", p.scene.c_str(),
+                     to_string(p.kind), to_string(p.scalar), num(p.dt).c_str(), num(p.tolerance).c_str(),
+                     num(p.h).c_str(), p.steps, p.substeps, int(p.stable),
+                     num(shown(p, p.err.max_position_error)).c_str(), num(shown(p, p.err.rms_position_error)).c_str(),
+                     num(shown(p, p.err.final_position_error)).c_str(), num(refused ? p.floor : nan_v).c_str(),
+                     num(p.closed_form).c_str(), num(p.floor).c_str(), num(p.roundoff).c_str(), int(p.resolved),
+                     int(p.above_roundoff), int(p.in_fit));
+    }
+}
+
+void write_fits(std::FILE* f, const std::vector<OrderFit>& fits) {
+    std::fputs("scene,integrator,scalar,axis,order,uncertainty,intercept,points,x_min,x_max,note\n", f);
+    for (const OrderFit& o : fits)
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s\n", o.scene.c_str(), o.integrator.c_str(), o.scalar.c_str(),
+                     o.axis.c_str(), num(o.line.slope).c_str(), num(o.line.se).c_str(), num(o.line.intercept).c_str(),
+                     o.points, num(o.x_min).c_str(), num(o.x_max).c_str(), o.note.c_str());
+}
+
+// Two rows per fit (its line at both ends of its range), blank-line separated, for gnuplot.
+void write_fit_lines(std::FILE* f, const std::vector<OrderFit>& fits) {
+    std::fputs("scene,integrator,scalar,h,error\n", f);
+    for (const OrderFit& o : fits) {
+        if (std::isnan(o.line.slope) || o.axis != "dt") continue;
+        for (double x : {o.x_min, o.x_max})
+            std::fprintf(f, "%s,%s,%s,%s,%s\n", o.scene.c_str(), o.integrator.c_str(), o.scalar.c_str(), num(x).c_str(),
+                         num(std::exp(o.line.intercept + o.line.slope * std::log(x))).c_str());
+        std::fputs("\n", f);
+    }
+}
+
+void write_references(std::FILE* f, const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs) {
+    std::fputs("scene,t_end,rtol,atol,estimate_position,estimate_velocity,closed_form_error,steps,rhs_evals\n", f);
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%ld,%ld\n", cases[i].name.c_str(), num(cases[i].t_end).c_str(),
+                     num(reference_rtol).c_str(), num(1e-12).c_str(), num(refs[i].estimate).c_str(),
+                     num(refs[i].estimate_velocity).c_str(), num(refs[i].closed_form).c_str(), refs[i].stats.steps,
+                     refs[i].stats.rhs_evals);
+}
+
+void write_limits(std::FILE* f, const std::vector<Limit>& ls, const std::vector<Smoke>& smokes) {
+    std::fputs("scene,integrator,criterion,k,m,v_eq,predicted_dt,measured_dt,ratio,stable_probe,unstable_probe,probes,"
+               "note\n", f);
+    for (const Limit& l : ls) {
+        const Smoke* s = nullptr;
+        for (const Smoke& c : smokes)
+            if (c.name == l.scene) s = &c;
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%s\n", l.scene.c_str(), l.integrator.c_str(),
+                     l.criterion.c_str(), num(s->k).c_str(), num(s->m).c_str(), num(s->v_eq).c_str(),
+                     num(l.predicted).c_str(), num(l.measured).c_str(), num(l.ratio()).c_str(), num(l.below).c_str(),
+                     num(l.above).c_str(), l.probes, l.note.c_str());
+    }
+}
+
+void write_smoke(std::FILE* runs, std::FILE* series, const std::vector<SmokeRun>& rs) {
+    std::fputs("scene,integrator,dt,stable,max_speed_ratio,final_speed_error,unstable_t,cause\n", runs);
+    std::fputs("scene,integrator,dt,t,speed_over_v_eq\n", series);
+    for (const SmokeRun& r : rs) {
+        std::string cause = r.cause;
+        std::replace(cause.begin(), cause.end(), ',', ';');
+        std::fprintf(runs, "%s,%s,%s,%d,%s,%s,%s,\"%s\"\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
+                     int(r.stable), num(r.max_speed_ratio).c_str(), num(r.final_error).c_str(),
+                     num(r.unstable_t).c_str(), cause.c_str());
+        for (const auto& [t, v] : r.speed)
+            std::fprintf(series, "%s,%s,%s,%s,%s\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
+                         num(t).c_str(), num(v).c_str());
+        std::fputs("\n", series);
+    }
+}
+
+// ------------------------------------------------------------------------ figures
+
+const OrderFit* find_fit(const std::vector<OrderFit>& fits, const std::string& scene, const std::string& integrator,
+                         const std::string& axis = "dt", const std::string& scalar = "double") {
+    for (const OrderFit& o : fits)
+        if (o.scene == scene && o.integrator == integrator && o.axis == axis && o.scalar == scalar) return &o;
+    return nullptr;
+}
+
+const Limit* find_limit(const std::vector<Limit>& ls, const std::string& scene, const std::string& integrator,
+                        const std::string& criterion) {
+    for (const Limit& l : ls)
+        if (l.scene == scene && l.integrator == integrator && l.criterion == criterion) return &l;
+    return nullptr;
+}
+
+void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
+    for (IntegratorKind kind : all_integrators) {
+        const std::string n = to_string(kind);
+        for (const char* scene : {"drag", "free"}) {
+            const OrderFit* o = find_fit(fits, scene, n);
+            const std::string what = std::string(scene) == "drag" ? "drag fall (m = 1 kg, r = 0.1 m, from rest)"
+                                                                  : "free fall (gravity only)";
+            const std::string axis = kind == IntegratorKind::adaptive
+                                         ? "the mean time per step-doubling attempt (tolerance swept at dt = 0.1 s)"
+                                         : "dt";
+            s.add("observed_order_" + n + "_" + scene, o->line.slope, "1",
+                  "least-squares slope of log(max position error) on log(" + axis + ") over the asymptotic range, " +
+                      n + ", " + what + "; NaN: " + (o->note.empty() ? "-" : o->note));
+            s.add("observed_order_uncertainty_" + n + "_" + scene, o->line.se, "1",
+                  "standard uncertainty of that slope, sqrt(SSR/(n-2)/Sxx)");
+            s.add("observed_order_points_" + n + "_" + scene, o->points, "1", "points in that asymptotic range");
+        }
+        const OrderFit* im = find_fit(fits, "impact", n, "all");
+        s.add("impact_error_slope_" + n, im->line.slope, "1",
+              "least-squares slope of log(max position error) on log(dt) over every resolved point of the bouncing "
+              "drop (10 m, e = 0.6): not an asymptotic order, the contact's place within a step scatters it");
+    }
+    const OrderFit* tol = find_fit(fits, "drag", "adaptive", "tolerance");
+    s.add("observed_tolerance_exponent_adaptive_drag", tol->line.slope, "1",
+          "slope of log(max position error) on log(tolerance), adaptive on the drag fall, asymptotic-range rule "
+          "(expected 1/2: the step-doubling step is h ~ sqrt(tol) and the error ~ h)");
+    s.add("observed_tolerance_exponent_uncertainty_adaptive_drag", tol->line.se, "1", "its standard uncertainty");
+}
+
+void add_reference_figures(StudySummary& s, const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs) {
+    double worst = 0.0, worst_cf = 0.0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        worst = std::max(worst, refs[i].estimate);
+        worst_cf = std::max(worst_cf, refs[i].closed_form);
+        s.add("reference_error_estimate_" + cases[i].name, refs[i].estimate, "m",
+              "max position error of the reference (CVODE Adams, rtol = atol = 1e-12) against the same run at 100x "
+              "tighter tolerance, " + cases[i].name + " scene");
+        s.add("reference_closed_form_error_" + cases[i].name, refs[i].closed_form, "m",
+              "max position error of the reference against the closed form, " + cases[i].name + " scene");
+    }
+    s.add("reference_error_estimate_max", worst, "m", "largest reference error estimate over the three scenes");
+    s.add("reference_closed_form_error_max", worst_cf, "m",
+          "largest deviation of the reference from the closed forms over the three scenes");
+}
+
+struct FloatFloor {
+    double error = nan_v, dt = nan_v, double_error = nan_v;
+};
+
+FloatFloor float_floor(std::vector<Point>& fpts, std::vector<Point>& dpts, IntegratorKind kind) {
+    FloatFloor ff;
+    for (const Point* p : series_of(fpts, "drag", kind, ScalarKind::f32))
+        if (p->stable && (std::isnan(ff.error) || p->err.max_position_error < ff.error)) {
+            ff.error = p->err.max_position_error;
+            ff.dt = p->dt;
+        }
+    for (const Point* p : series_of(dpts, "drag", kind, ScalarKind::f64))
+        if (std::fabs(p->dt - ff.dt) < 1e-12 * ff.dt && p->resolved) ff.double_error = p->err.max_position_error;
+    return ff;
+}
+
+void add_limit_figures(StudySummary& s, const std::vector<Limit>& ls) {
+    for (IntegratorKind kind : limit_integrators) {
+        const std::string n = to_string(kind);
+        const Limit* w = find_limit(ls, "smoke_wind", n, "equilibrium");
+        const Limit* f = find_limit(ls, "smoke_fall", n, "equilibrium");
+        const Limit* b = find_limit(ls, "smoke_wind", n, "bounded_from_rest");
+        const std::string pred = kind == IntegratorKind::rk4 ? "2.7853 m/(2 k v_eq)" : "m/(k v_eq)";
+        s.add("stability_limit_ratio_" + n, w->ratio(), "1",
+              "smoke (m = 1 g, r = 5 cm) in the book's 10 m/s wind: largest dt at which a 1e-6 perturbation of the "
+              "equilibrium velocity decays (bisection), over the linear prediction " + pred);
+        s.add("stability_limit_predicted_" + n, w->predicted, "s", "that prediction " + pred + " for the smoke in wind");
+        s.add("stability_limit_ratio_" + n + "_fall", f->ratio(), "1",
+              "the same for the smoke falling in still air (v_eq = terminal speed)");
+        s.add("stability_blowup_ratio_" + n, b->ratio(), "1",
+              "smoke in wind from rest: largest dt at which the run stays within the simulator's instability bounds, "
+              "over the linear prediction (above 1: the scheme oscillates around v_eq before it diverges)");
+    }
+}
+
+void add_smoke_figures(StudySummary& s, const std::vector<SmokeRun>& rs) {
+    double worst = 0.0, worst_final = 0.0;
+    for (const SmokeRun& r : rs) {
+        if (r.integrator != "implicit" && r.integrator != "substep") continue;
+        worst = std::max(worst, r.max_speed_ratio);
+        worst_final = std::max(worst_final, r.stable ? r.final_error : std::numeric_limits<double>::infinity());
+    }
+    s.add("stable_options_max_speed_ratio", worst, "1",
+          "implicit and substep, smoke in the book's wind from rest and smoke thrown at 20 m/s in still air, dt = 0.1 "
+          "and 1 s: largest speed over max(|v0|, v_eq) (1 or less: bounded by the physics)");
+    s.add("stable_options_final_speed_error", worst_final, "1",
+          "the same runs: largest |v(T) - v_eq|/v_eq at the end");
+    for (const SmokeRun& r : rs) {
+        if (r.integrator != "book") continue;
+        const std::string tag = r.scene + "_dt_" + (r.dt < 0.5 ? "0_1" : "1");
+        s.add("book_unstable_" + tag, r.stable ? 0.0 : 1.0, "1",
+              "1 if the book's scheme went unstable (" + r.scene + ", dt = " + fmt(r.dt) + " s)");
+    }
+}
+
+// ------------------------------------------------------------------------ prose
+
+std::string order_text(const OrderFit* o) {
+    if (!o || std::isnan(o->line.slope)) return "none";
+    return fixed(o->line.slope, 2) + " ± " + fixed(o->line.se, 2) + " (dt " + fmt(o->x_min) + "-" + fmt(o->x_max) +
+           " s, " + std::to_string(o->points) + " points)";
+}
+
+void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb, const std::vector<Limit>& ls,
+                  const std::vector<SmokeRun>& rs, double ref_max, double ref_cf) {
+    s.findings.push_back("Observed orders on the drag fall: RK4 " + order_text(find_fit(fits, "drag", "rk4")) +
+                         ", Heun " + order_text(find_fit(fits, "drag", "heun")) + ", the book's scheme " +
+                         order_text(find_fit(fits, "drag", "book")) + ", explicit Euler " +
+                         order_text(find_fit(fits, "drag", "euler")) + ".");
+    s.findings.push_back("In float the book's scheme stops improving at dt = " + fmt(fb.dt) +
+                         " s, where its max position error is " + fmt(fb.error) + " m" +
+                         (std::isnan(fb.double_error) ? "" : " (" + fmt(fb.double_error) + " m in double)") + ".");
+    const Limit* b = find_limit(ls, "smoke_wind", "book", "equilibrium");
+    const Limit* r4 = find_limit(ls, "smoke_wind", "rk4", "equilibrium");
+    const Limit* bb = find_limit(ls, "smoke_wind", "book", "bounded_from_rest");
+    s.findings.push_back("Smoke (1 g, 5 cm) in the book's 10 m/s wind: the book's scheme loses the equilibrium above dt = " +
+                         fmt(b->measured, 4) + " s (linear prediction m/(k v_eq) = " + fmt(b->predicted, 4) +
+                         " s, ratio " + fixed(b->ratio(), 4) + ") and blows up from rest above " + fmt(bb->measured, 4) +
+                         " s; RK4's limit is " + fmt(r4->measured, 4) + " s (predicted " + fmt(r4->predicted, 4) +
+                         " s, ratio " + fixed(r4->ratio(), 4) + ").");
+    double worst = 0.0;
+    std::string book_blowup;
+    for (const SmokeRun& r : rs) {
+        if (r.integrator == "implicit" || r.integrator == "substep") worst = std::max(worst, r.max_speed_ratio);
+        if (r.integrator == "book" && r.scene == "smoke_wind" && r.dt < 0.5 && !r.stable)
+            book_blowup = " while the book's scheme at dt = 0.1 s diverges at t = " + fmt(r.unstable_t) + " s";
+    }
+    s.findings.push_back("Implicit drag and drag-limited substeps stay bounded at dt = 0.1 s and 1 s on both smoke scenes "
+                         "(largest speed " + fixed(worst, 4) + " x the physical bound)" + book_blowup + ".");
+    s.findings.push_back("The reference's own error estimate is at most " + fmt(ref_max) +
+                         " m and it matches the closed forms within " + fmt(ref_cf) + " m.");
+}
+
+std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Limit>& ls, const FloatFloor& fb) {
+    const OrderFit* rk4 = find_fit(fits, "drag", "rk4");
+    const OrderFit* book = find_fit(fits, "drag", "book");
+    const Limit* b = find_limit(ls, "smoke_wind", "book", "equilibrium");
+    return "We dropped one particle with and without air drag and onto the ground, and ran every integrator with time "
+           "steps from 0.1 s down to 0.0001 s, measuring how far it ends up from a very accurate reference solution. "
+           "Halving the step halves the error of the book's Euler-type scheme (order " +
+           (book ? fixed(book->line.slope, 2) : std::string("?")) +
+           ") but divides RK4's by about 16 (order " + (rk4 ? fixed(rk4->line.slope, 2) : std::string("?")) +
+           "), so RK4 reaches a given accuracy with far larger steps. Bounces are different: every integrator is only "
+           "first order there, because the contact is noticed at the start of a step, not when it happens. In float "
+           "the book's scheme cannot get better than about " + fmt(fb.error, 2) + " m however small the step (" +
+           fmt(fb.dt, 2) + " s is the best step). Light particles in strong drag, like smoke in wind, need "
+           "dt below m/(k v) (" + fmt(b->predicted, 3) + " s for the book's smoke): above it the book's scheme "
+           "explodes, so for such particles choose the implicit drag update or drag-limited substeps, which stay "
+           "stable at any step.";
+}
+
+// ------------------------------------------------------------------------ plots
+
+void plot_all(const StudyContext& ctx, StudySummary& s) {
+    const std::string dir = ctx.out_dir + "/";
+    auto csv = [&](const char* name) { return gp_string(dir + name); };
+    for (const char* scene : {"drag", "free", "impact"})
+        study_files::plot(ctx, s, "stability-error.gp", std::string("stability-error-") + scene,
+                          {{"data", csv("stability-errors.csv")},
+                           {"fits", csv("stability-fit-lines.csv")},
+                           {"refs", csv("stability-reference.csv")},
+                           {"scene", gp_string(scene)}});
+    study_files::plot(ctx, s, "stability-adaptive.gp", "stability-adaptive", {{"data", csv("stability-errors.csv")}});
+    study_files::plot(ctx, s, "stability-float.gp", "stability-float", {{"data", csv("stability-errors.csv")}});
+    study_files::plot(ctx, s, "stability-limit.gp", "stability-limit", {{"data", csv("stability-limits.csv")}});
+    for (const char* scene : {"smoke_wind", "smoke_thrown"})
+        study_files::plot(ctx, s, "stability-smoke.gp", std::string("stability-") + scene,
+                          {{"data", csv("stability-smoke-series.csv")}, {"scene", gp_string(scene)}});
+}
+
+}  // namespace
+
+StudySummary run_stability_study(const StudyContext& ctx) {
+    const Sizes z = sizes_for(ctx.quick);
+    StudySummary s;
+    Progress progress("stability", 3 + 3 * long(all_integrators.size()) + 2 + 2 * long(limit_integrators.size()) + 2);
+
+    const std::vector<Case> cases = {drag_case(z.t_drag), free_case(z.t_free), impact_case(z.t_impact)};
+    std::vector<ReferenceRun> refs;
+    for (const Case& c : cases) {
+        refs.push_back(reference_for(c));
+        progress.tick();
+    }
+
+    std::vector<Point> pts = convergence_sweep(cases, refs, z, progress);
+    std::vector<Point> fpts = float_sweep(cases[0], refs[0], z, progress);
+
+    std::vector<OrderFit> fits;
+    auto by_h = [](const Point& p) { return p.h; };
+    for (const Case& c : cases)
+        for (IntegratorKind kind : all_integrators) {
+            std::vector<Point*> ser = series_of(pts, c.name, kind, ScalarKind::f64);
+            OrderFit o = asymptotic_fit(ser, by_h);
+            o.scene = c.name; o.integrator = to_string(kind); o.scalar = "double"; o.axis = "dt";
+            fits.push_back(o);
+            if (c.name == "impact") {
+                OrderFit a = plain_fit(ser);
+                a.scene = c.name; a.integrator = to_string(kind); a.scalar = "double"; a.axis = "all";
+                fits.push_back(a);
+            }
+            if (kind == IntegratorKind::adaptive) {
+                // The table's in_fit marks the dt fit, not this one.
+                OrderFit t = asymptotic_fit(ser, [](const Point& p) { return p.tolerance; }, false);
+                t.scene = c.name; t.integrator = to_string(kind); t.scalar = "double"; t.axis = "tolerance";
+                fits.push_back(t);
+            }
+        }
+    for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::symplectic}) {
+        OrderFit o = asymptotic_fit(series_of(fpts, "drag", kind, ScalarKind::f32), by_h);
+        o.scene = "drag"; o.integrator = to_string(kind); o.scalar = "float"; o.axis = "dt";
+        fits.push_back(o);
+    }
+
+    const std::vector<Smoke> smokes = {make_smoke("smoke_wind", true, {0.0, 0.0}),
+                                       make_smoke("smoke_fall", false, {0.0, 0.0}),
+                                       make_smoke("smoke_thrown", false, {20.0, 0.0})};
+    const std::vector<Limit> limits = stability_limits(smokes, z, progress);
+    const std::vector<SmokeRun> smoke_runs = stable_option_runs(smokes, z, progress);
+
+    std::vector<Point> all = pts;
+    all.insert(all.end(), fpts.begin(), fpts.end());
+    {
+        using study_files::open_table;
+        write_errors(open_table(ctx, s, "stability-errors.csv").get(), all);
+        write_fits(open_table(ctx, s, "stability-fits.csv").get(), fits);
+        write_fit_lines(open_table(ctx, s, "stability-fit-lines.csv").get(), fits);
+        write_references(open_table(ctx, s, "stability-reference.csv").get(), cases, refs);
+        write_limits(open_table(ctx, s, "stability-limits.csv").get(), limits, smokes);
+        write_smoke(open_table(ctx, s, "stability-smoke.csv").get(),
+                    open_table(ctx, s, "stability-smoke-series.csv").get(), smoke_runs);
+    }
+
+    add_order_figures(s, fits);
+    add_reference_figures(s, cases, refs);
+    const FloatFloor fb = float_floor(fpts, pts, IntegratorKind::book);
+    const FloatFloor fs = float_floor(fpts, pts, IntegratorKind::symplectic);
+    s.add("float_floor_position_error", std::min(fb.error, fs.error), "m",
+          "smallest max position error the book's and the symplectic scheme reach in float on the drag fall, over dt "
+          "down to " + fmt(sample_dt / z.float_ks.back()) + " s");
+    s.add("float_floor_position_error_book", fb.error, "m", "the book's scheme alone");
+    s.add("float_floor_dt_book", fb.dt, "s", "the dt at which the book's float error is smallest (it stops improving)");
+    s.add("float_floor_dt_symplectic", fs.dt, "s", "the same for the symplectic scheme");
+    s.add("float_floor_double_error_book", fb.double_error, "m", "the book's scheme in double at that dt (NaN: not swept)");
+    add_limit_figures(s, limits);
+    s.add("rk4_real_axis_stability_bound", rk4_real_axis_bound(), "1",
+          "|z| where RK4's stability polynomial returns to 1 on the negative real axis");
+    add_smoke_figures(s, smoke_runs);
+
+    double ref_max = 0.0, ref_cf = 0.0;
+    for (const ReferenceRun& r : refs) { ref_max = std::max(ref_max, r.estimate); ref_cf = std::max(ref_cf, r.closed_form); }
+    add_findings(s, fits, fb, limits, smoke_runs, ref_max, ref_cf);
+    s.explanation = explanation(fits, limits, fb);
+    s.extra["asymptotic_range_rule"] =
+        "candidates: stable, max error >= 10x the reference estimate and >= the round-off bound u N (Y + V T); local "
+        "slopes between neighbouring candidates from the smallest dt up; the range starts at the first two successive "
+        "local slopes agreeing within 0.1 and grows to larger dt while each next local slope is within 0.1 of the mean "
+        "of those in the range; order = least-squares slope over the range (>= 3 points), uncertainty "
+        "sqrt(SSR/(n-2)/Sxx)";
+    s.extra["stability_limit_derivation"] =
+        "drag a = -(k/m)|v|v, Jacobian eigenvalues -2k|v|/m (along v) and -k|v|/m (across); at v_eq: lambda = "
+        "-2 k v_eq/m. Euler, semi-implicit Euler (book) and Heun are stable on the real axis for dt|lambda| <= 2: "
+        "dt* = m/(k v_eq); RK4 for dt|lambda| <= 2.7853: dt* = 1.3926 m/(k v_eq)";
+    s.extra["setup"] = "one particle m = 1 kg, r = 0.1 m at (512, 743) m; reference CVODE Adams rtol = atol = 1e-12 "
+                       "sampled every 0.1 s; impact: 10 m drop on y = 100 m, e = 0.6; smoke m = 1 g, r = 5 cm";
+    for (const SmokeRun& r : smoke_runs)
+        if (r.integrator == "book" && !r.stable)
+            s.extra["book_smoke_instability_" + r.scene + "_dt_" + fmt(r.dt)] =
+                "t = " + fmt(r.unstable_t) + " s: " + r.cause;
+    plot_all(ctx, s);
+    return s;
+}
+
+}  // namespace eulerlab

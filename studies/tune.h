@@ -1,0 +1,140 @@
+// Tuning (DESIGN.md §4, study 5): for a scene and a position tolerance, the cheapest
+// integrator, timestep and collision mode that stay stable, do not tunnel and meet the
+// tolerance against the reference, with what each costs.
+//
+// The search, per configuration (integrator x collisions x response):
+//  - candidates dt = s/k from a ladder of divisors k (1, 2, 4, 5, 10, ...), s the
+//    scene's run.dt (the output spacing), so every candidate lands on the samples the
+//    reference is compared at; tried from the largest dt down, stopping at the first
+//    that passes (the largest passing dt of the ladder);
+//  - a candidate passes when
+//      (a) the run stays finite and bounded (RunOutcome::instability),
+//      (b) discrete collisions cannot miss a head-on pass: v_max·dt <= min(R + r + tol),
+//          v_max the largest speed of the reference run (samples and impact speeds),
+//          because the discrete rule only sees the first half-chord, which is R + r + tol
+//          long head-on (studies/study_geometry.h); void for swept collisions, and for the
+//          ground (a half-plane test catches every particle below it);
+//      (c) the max position error over all particles and samples against the reference
+//          is <= the tolerance;
+//  - its cost is the CPU time of the stepping per particle per simulated second, the
+//    minimum of a few repetitions (the first run only for candidates that fail).
+// The reference is CVODE at rtol 1e-10 with its own error estimate (the same run at a
+// 100x tighter tolerance); a tolerance below 10x that estimate is refused, because the
+// reference could not tell a passing run from a failing one.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/reference.h"
+#include "sim/scene.h"
+
+namespace eulerlab {
+
+struct TuneOptions {
+    // Particles simulated: the first N in scene order (explicit ones, then generated).
+    // 0: all when the scene has at most auto_particle_limit, else the first that many.
+    int particles = 0;
+    int auto_particle_limit = 100;
+    double t_end = 0.0;                        // s; 0: the scene's run.t_end
+    std::vector<int> divisors{1, 2, 4, 5, 10, 20, 40, 50, 100, 200, 400, 500, 1000};  // dt = s/k
+    std::vector<IntegratorKind> integrators{IntegratorKind::book,     IntegratorKind::euler,
+                                            IntegratorKind::symplectic, IntegratorKind::heun,
+                                            IntegratorKind::rk4,      IntegratorKind::adaptive,
+                                            IntegratorKind::implicit, IntegratorKind::substep};
+    bool swept = true;                         // also try swept collisions (not for book) when contacts exist
+    bool whole_ladder = false;                 // measure every candidate, not only down to the first pass
+    int repetitions = 3;                       // timed runs of a passing candidate; the cost is their minimum
+    double refuse_factor = 10.0;               // tolerance must be >= this x the reference's error estimate
+    ReferenceOptions reference;                // rtol 1e-10, CVODE Adams
+};
+
+// A tolerance the reference cannot resolve, or a bad tolerance or option.
+struct TuneRefused : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+// One candidate dt of one configuration.
+struct TuneCandidate {
+    int divisor = 1;
+    double dt = 0.0;                           // s
+    bool stable = true;
+    std::string instability;                   // where and why, when unstable
+    double step_length = 0.0;                  // m: v_max·dt
+    bool tunnel_safe = true;                   // criterion (b)
+    double max_position_error = 0.0;           // m, over all particles and samples (inf when unstable)
+    double rms_position_error = 0.0;           // m
+    double cost = 0.0;                         // CPU s per particle per simulated second
+    int timed_runs = 1;                        // runs the cost is the minimum of
+    bool passes(double tolerance) const { return stable && tunnel_safe && max_position_error <= tolerance; }
+};
+
+struct TuneConfig {
+    IntegratorKind integrator = IntegratorKind::book;
+    CollisionMode collisions = CollisionMode::discrete;
+    ResponseMode response = ResponseMode::force;
+    std::vector<TuneCandidate> candidates;     // in the order tried: dt descending
+    std::string label() const;                 // e.g. "rk4/swept"
+};
+
+// Everything measured for a scene: the reference, and every configuration's candidates.
+struct TuneSweep {
+    std::string scene;                         // source name
+    std::size_t particles = 0, particles_in_scene = 0;
+    double t_end = 0.0;                        // s
+    double spacing = 0.0;                      // s: output spacing s, the ladder's top
+    ScalarKind scalar = ScalarKind::f32;
+    std::size_t obstacles = 0;
+    bool has_contacts = false;
+    double reference_rtol = 0.0;
+    double reference_error = 0.0;              // m: the reference against itself at rtol/100
+    double reference_cost = 0.0;               // CPU s per particle per simulated second
+    double max_speed = 0.0;                    // m/s: v_max of the reference run
+    double detection_length = 0.0;             // m: min over particles and obstacles of R + r + tol (inf: none)
+    double min_tolerance = 0.0;                // m: refuse_factor x reference_error
+    std::vector<TuneConfig> configs;
+};
+
+// The answer for one configuration at one tolerance.
+struct TuneRow {
+    std::size_t config = 0;                    // index into TuneSweep::configs
+    std::optional<std::size_t> passing;        // index of the largest passing candidate
+    std::string limited_by;                    // why not a larger dt (or why none passed)
+    std::size_t best = 0;                      // candidate with the smallest error
+};
+
+struct TuneResult {
+    TuneSweep sweep;                           // what the answer was read from
+    double tolerance = 0.0;                    // m
+    std::vector<TuneRow> rows;                 // one per configuration, in sweep order
+    std::optional<std::size_t> recommended;    // row of the cheapest passing configuration
+    std::optional<std::size_t> book;           // row of the book's own scheme
+    std::size_t best = 0;                      // row with the smallest error of all (when none passes)
+    std::string summary;                       // the recommendation in one sentence
+};
+
+// Runs the reference and the candidates. Every candidate larger than the first that
+// passes the smallest of `tolerances` is measured (all of them with whole_ladder).
+// Throws TuneRefused when that tolerance is below min_tolerance or not positive, and
+// ReferenceFailure when the reference cannot integrate the scene.
+TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances, const TuneOptions& opt);
+
+// The answer at one tolerance from a sweep that covered it (tolerance >= the smallest
+// tolerance the sweep was run for; a larger one needs no new runs).
+TuneResult evaluate_sweep(const TuneSweep& sweep, double tolerance);
+
+// sweep_scene and evaluate_sweep at one tolerance.
+TuneResult tune_scene(const Scene& scene, double tolerance_m, const TuneOptions& opt);
+
+// Presentation, shared by `eulerlab tune` and the tuning study.
+std::string criterion_text(const TuneSweep& sweep);      // the three criteria, with the numbers
+std::string tune_table_text(const TuneResult& r);         // aligned table for a terminal
+std::string tune_markdown(const TuneResult& r, const std::string& title);
+nlohmann::json to_json(const TuneResult& r);
+
+}  // namespace eulerlab
