@@ -54,6 +54,15 @@ Scene load_scene(const SceneOptions& o) {
     return scene;
 }
 
+CommandError unstable_run(const Scene& scene, const Instability& u) {
+    char b[1024];
+    std::snprintf(b, sizeof b,
+                  "unstable: particle %zu at t = %.6g s: x = %.6g m, y = %.6g m, vx = %.6g m/s, vy = %.6g m/s "
+                  "(non-finite or beyond %g m, %g m/s); likely cause: %s; nothing was written",
+                  u.id, u.t, u.x, u.y, u.vx, u.vy, unstable_position, unstable_speed, u.cause.c_str());
+    return CommandError(exit_unstable, scene.source + ": " + b);
+}
+
 long long steps_per_sample(const Scene& scene, double sample_dt) {
     if (sample_dt == 0.0) return 1;
     const std::optional<long long> k = step_count(sample_dt, scene.run.dt);

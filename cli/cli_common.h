@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sim/scene.h"
+#include "sim/stability.h"
 
 namespace eulerlab::cli {
 
@@ -35,6 +36,9 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options);
 // Loads and validates the scene with the options applied as overrides; throws
 // CommandError(exit_usage) with the FILE:LINE:COL message on bad input.
 Scene load_scene(const SceneOptions& o);
+
+// The exit-3 error of a run that went unstable: particle, time, state, likely cause.
+CommandError unstable_run(const Scene& scene, const Instability& u);
 
 // Steps between samples for --sample-dt, validated against dt.
 long long steps_per_sample(const Scene& scene, double sample_dt);

@@ -146,13 +146,7 @@ void run_compare(const CompareArgs& a) {
     } catch (const std::invalid_argument& e) {
         throw CommandError(exit_usage, std::string("reference: ") + e.what());
     }
-    if (c.sim_run.instability) {
-        const Instability& u = *c.sim_run.instability;
-        char b[768];
-        std::snprintf(b, sizeof b, "unstable: particle %zu at t = %.6g s (x = %.6g, y = %.6g, vx = %.6g, vy = %.6g); "
-                      "likely cause: %s; nothing was written", u.id, u.t, u.x, u.y, u.vx, u.vy, u.cause.c_str());
-        throw CommandError(exit_unstable, scene.source + ": " + b);
-    }
+    if (c.sim_run.instability) throw unstable_run(scene, *c.sim_run.instability);
     const Trajectory& sim = c.sim;
     const RunOutcome& so = c.sim_run;
     const ReferenceResult& ref = c.reference;

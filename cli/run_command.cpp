@@ -19,15 +19,6 @@ struct RunArgs {
     std::string output, events, summary;
 };
 
-std::string describe(const Instability& u) {
-    char b[1024];
-    std::snprintf(b, sizeof b,
-                  "unstable: particle %zu at t = %.6g s: x = %.6g m, y = %.6g m, vx = %.6g m/s, vy = %.6g m/s "
-                  "(non-finite or beyond %g m, %g m/s); likely cause: %s; nothing was written",
-                  u.id, u.t, u.x, u.y, u.vx, u.vy, unstable_position, unstable_speed, u.cause.c_str());
-    return b;
-}
-
 template <class T>
 void run_scene(const Scene& scene, const RunArgs& a) {
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
@@ -44,7 +35,7 @@ void run_scene(const Scene& scene, const RunArgs& a) {
     const RunOutcome r = run_simulation<T>(plan, opt, [f](double t, const State<T>& s) {
         if (f) write_trajectory_rows(f, t, s);
     });
-    if (r.instability) throw CommandError(exit_unstable, scene.source + ": " + describe(*r.instability));
+    if (r.instability) throw unstable_run(scene, *r.instability);
     if (ev) write_events(ev->get(), r.events, scene.run.scalar);
     if (sum) {
         nlohmann::json j;
