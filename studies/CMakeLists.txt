@@ -7,6 +7,8 @@ add_library(eulerlab_studies STATIC
   progress.cpp
   registry.cpp
   thresholds.cpp
+  stability.cpp
+  cost.cpp
   tunnelling.cpp
   restitution.cpp
   tune.cpp

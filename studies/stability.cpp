@@ -68,6 +68,7 @@
 #include "sim/step.h"
 #include "sim/world.h"
 #include "studies/progress.h"
+#include "studies/sim_runs.h"
 #include "studies/study_files.h"
 
 namespace eulerlab {
@@ -241,32 +242,8 @@ ReferenceRun reference_for(const Case& c) {
 
 // ------------------------------------------------------------------------ simulator runs
 
-struct Sampled {
-    Trajectory traj;
-    long long steps = 0, substeps = 0;
-    std::optional<Instability> bad;
-};
-
-// Steps the plan by hand (run_simulation's per-step CPU timer would cost more than a
-// one-particle step) and keeps every `every`-th state; stops at the first unstable sample.
-template <class T>
-Sampled sampled_run(const Plan<T>& plan, long long every) {
-    Sampled out;
-    World<T> w = make_world(plan, false);
-    const long long n = step_count(plan.run.t_end, plan.run.dt).value();
-    const SampleSink<T> sink = collect_into<T>(out.traj);
-    sink(0.0, w.state);
-    for (long long k = 1; k <= n; ++k) {
-        step(w);
-        if (k % every != 0 && k != n) continue;
-        out.bad = find_instability(w);
-        if (out.bad) break;
-        sink(w.t, w.state);
-    }
-    out.steps = w.steps;
-    out.substeps = w.substeps;
-    return out;
-}
+using sim_runs::Sampled;
+using sim_runs::sampled_run;
 
 struct Point {
     std::string scene;
@@ -360,10 +337,15 @@ struct OrderFit {
 // the tolerance). Marks the points it fits.
 OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(const Point&)>& x, bool mark = true) {
     OrderFit f;
-    std::vector<Point*> c;
+    std::vector<Point*> all;
     for (Point* p : series)
-        if (p->stable && p->resolved && p->above_roundoff) c.push_back(p);
-    std::sort(c.begin(), c.end(), [&](const Point* a, const Point* b) { return x(*a) < x(*b); });
+        if (p->stable && p->resolved && p->above_roundoff) all.push_back(p);
+    std::stable_sort(all.begin(), all.end(), [&](const Point* a, const Point* b) { return x(*a) < x(*b); });
+    // Points at the same x (adaptive tolerances loose enough that the step is capped at
+    // dt) are one measurement: keep the first.
+    std::vector<Point*> c;
+    for (Point* p : all)
+        if (c.empty() || x(*p) > x(*c.back()) * (1.0 + 1e-9)) c.push_back(p);
     if (c.size() < 3) {
         f.note = "fewer than 3 points resolved and above the round-off bound";
         return f;
@@ -407,6 +389,10 @@ OrderFit plain_fit(const std::vector<Point*>& series) {
         }
     f.points = int(lx.size());
     if (f.points < 3) return f;
+    if (*std::max_element(lx.begin(), lx.end()) - *std::min_element(lx.begin(), lx.end()) < 1e-9) {
+        f.note = "every point has the same step";
+        return f;
+    }
     f.line = least_squares(lx, ly);
     f.x_min = std::exp(*std::min_element(lx.begin(), lx.end()));
     f.x_max = std::exp(*std::max_element(lx.begin(), lx.end()));
@@ -496,8 +482,6 @@ double predicted_limit(const Smoke& s, IntegratorKind kind) {
     return z / rate;
 }
 
-World<double> smoke_world(const Plan<double>& plan) { return make_world(plan, false); }
-
 Plan<double> smoke_plan(const Smoke& s, IntegratorKind kind, double dt, Vec2d velocity) {
     Scene sc = s.scene;
     sc.run.integrator = kind;
@@ -511,7 +495,7 @@ Plan<double> smoke_plan(const Smoke& s, IntegratorKind kind, double dt, Vec2d ve
 bool perturbation_decays(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
     const double a = 1.0 + probe_perturbation;
     const Plan<double> plan = smoke_plan(s, kind, dt, {a * s.v_eq * s.ex, a * s.v_eq * s.ey});
-    World<double> w = smoke_world(plan);
+    World<double> w = make_world(plan, false);
     const double d0 = probe_perturbation * s.v_eq;
     for (long long k = 0; k < steps; ++k) {
         step(w);
@@ -523,7 +507,7 @@ bool perturbation_decays(const Smoke& s, IntegratorKind kind, double dt, long lo
 // A run from rest stays within the simulator's instability bounds.
 bool stays_bounded(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
     const Plan<double> plan = smoke_plan(s, kind, dt, {0.0, 0.0});
-    World<double> w = smoke_world(plan);
+    World<double> w = make_world(plan, false);
     for (long long k = 0; k < steps; ++k) {
         step(w);
         if (find_instability(w)) return false;
@@ -545,7 +529,11 @@ struct Limit {
 // then unstable, then stable again would be caught by the check of the neighbours).
 Limit bisect_limit(const Smoke& s, IntegratorKind kind, const std::string& criterion,
                    const std::function<bool(double)>& stable) {
-    Limit l{s.name, to_string(kind), criterion, predicted_limit(s, kind)};
+    Limit l;
+    l.scene = s.name;
+    l.integrator = to_string(kind);
+    l.criterion = criterion;
+    l.predicted = predicted_limit(s, kind);
     double lo = l.predicted, hi = l.predicted;
     while (stable(hi) && hi < 1e3 * l.predicted) { lo = hi; hi *= 2.0; ++l.probes; }
     while (!stable(lo) && lo > 1e-3 * l.predicted) { hi = lo; lo /= 2.0; ++l.probes; }
@@ -598,14 +586,20 @@ struct SmokeRun {
 
 SmokeRun smoke_run(const Smoke& s, IntegratorKind kind, double dt, double t_end) {
     const Plan<double> plan = smoke_plan(s, kind, dt, s.scene.particle[0].velocity);
-    World<double> w = smoke_world(plan);
-    SmokeRun r{s.name, to_string(kind), dt};
+    World<double> w = make_world(plan, false);
+    SmokeRun r;
+    r.scene = s.name;
+    r.integrator = to_string(kind);
+    r.dt = dt;
     const double bound = std::max(std::hypot(plan.initial.vx[0], plan.initial.vy[0]), s.v_eq);
     r.speed.push_back({0.0, std::hypot(w.state.vx[0], w.state.vy[0]) / s.v_eq});
     const long long n = std::llround(t_end / dt);
     for (long long k = 0; k < n; ++k) {
         step(w);
         if (const std::optional<Instability> bad = find_instability(w)) {
+            // The state that broke the bounds still shows where the run was heading.
+            const double v = std::hypot(w.state.vx[0], w.state.vy[0]);
+            if (std::isfinite(v)) r.speed.push_back({w.t, v / s.v_eq});
             r.stable = false;
             r.unstable_t = bad->t;
             r.cause = bad->cause;
@@ -698,11 +692,10 @@ void write_smoke(std::FILE* runs, std::FILE* series, const std::vector<SmokeRun>
     std::fputs("scene,integrator,dt,stable,max_speed_ratio,final_speed_error,unstable_t,cause\n", runs);
     std::fputs("scene,integrator,dt,t,speed_over_v_eq\n", series);
     for (const SmokeRun& r : rs) {
-        std::string cause = r.cause;
-        std::replace(cause.begin(), cause.end(), ',', ';');
+        // The simulator's message, quoted (it holds commas).
         std::fprintf(runs, "%s,%s,%s,%d,%s,%s,%s,\"%s\"\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
                      int(r.stable), num(r.max_speed_ratio).c_str(), num(r.final_error).c_str(),
-                     num(r.unstable_t).c_str(), cause.c_str());
+                     num(r.unstable_t).c_str(), r.cause.c_str());
         for (const auto& [t, v] : r.speed)
             std::fprintf(series, "%s,%s,%s,%s,%s\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
                          num(t).c_str(), num(v).c_str());
@@ -828,10 +821,17 @@ void add_smoke_figures(StudySummary& s, const std::vector<SmokeRun>& rs) {
 
 // ------------------------------------------------------------------------ prose
 
+// value ± uncertainty, with the uncertainty to two significant digits (at most 6 decimals).
+std::string plus_minus(double v, double u) {
+    int decimals = 2;
+    if (u > 0.0 && std::isfinite(u)) decimals = std::clamp(1 - int(std::floor(std::log10(u))), 2, 6);
+    return fixed(v, decimals) + " ± " + fixed(u, decimals);
+}
+
 std::string order_text(const OrderFit* o) {
     if (!o || std::isnan(o->line.slope)) return "none";
-    return fixed(o->line.slope, 2) + " ± " + fixed(o->line.se, 2) + " (dt " + fmt(o->x_min) + "-" + fmt(o->x_max) +
-           " s, " + std::to_string(o->points) + " points)";
+    return plus_minus(o->line.slope, o->line.se) + " (dt " + fmt(o->x_min) + "-" + fmt(o->x_max) + " s, " +
+           std::to_string(o->points) + " points)";
 }
 
 void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb, const std::vector<Limit>& ls,
@@ -864,12 +864,13 @@ void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const Floa
                          " m and it matches the closed forms within " + fmt(ref_cf) + " m.");
 }
 
-std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Limit>& ls, const FloatFloor& fb) {
+std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Limit>& ls, const FloatFloor& fb,
+                        double dt_min) {
     const OrderFit* rk4 = find_fit(fits, "drag", "rk4");
     const OrderFit* book = find_fit(fits, "drag", "book");
     const Limit* b = find_limit(ls, "smoke_wind", "book", "equilibrium");
     return "We dropped one particle with and without air drag and onto the ground, and ran every integrator with time "
-           "steps from 0.1 s down to 0.0001 s, measuring how far it ends up from a very accurate reference solution. "
+           "steps from 0.1 s down to " + fmt(dt_min) + " s, measuring how far it ends up from a very accurate reference solution. "
            "Halving the step halves the error of the book's Euler-type scheme (order " +
            (book ? fixed(book->line.slope, 2) : std::string("?")) +
            ") but divides RK4's by about 16 (order " + (rk4 ? fixed(rk4->line.slope, 2) : std::string("?")) +
@@ -884,17 +885,17 @@ std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Lim
 
 // ------------------------------------------------------------------------ plots
 
-void plot_all(const StudyContext& ctx, StudySummary& s) {
+void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
     for (const char* scene : {"drag", "free", "impact"})
         study_files::plot(ctx, s, "stability-error.gp", std::string("stability-error-") + scene,
                           {{"data", csv("stability-errors.csv")},
                            {"fits", csv("stability-fit-lines.csv")},
-                           {"refs", csv("stability-reference.csv")},
                            {"scene", gp_string(scene)}});
     study_files::plot(ctx, s, "stability-adaptive.gp", "stability-adaptive", {{"data", csv("stability-errors.csv")}});
-    study_files::plot(ctx, s, "stability-float.gp", "stability-float", {{"data", csv("stability-errors.csv")}});
+    study_files::plot(ctx, s, "stability-float.gp", "stability-float",
+                      {{"data", csv("stability-errors.csv")}, {"floor_dt", num(floor.dt)}, {"floor_error", num(floor.error)}});
     study_files::plot(ctx, s, "stability-limit.gp", "stability-limit", {{"data", csv("stability-limits.csv")}});
     for (const char* scene : {"smoke_wind", "smoke_thrown"})
         study_files::plot(ctx, s, "stability-smoke.gp", std::string("stability-") + scene,
@@ -982,7 +983,7 @@ StudySummary run_stability_study(const StudyContext& ctx) {
     double ref_max = 0.0, ref_cf = 0.0;
     for (const ReferenceRun& r : refs) { ref_max = std::max(ref_max, r.estimate); ref_cf = std::max(ref_cf, r.closed_form); }
     add_findings(s, fits, fb, limits, smoke_runs, ref_max, ref_cf);
-    s.explanation = explanation(fits, limits, fb);
+    s.explanation = explanation(fits, limits, fb, sample_dt / z.ks.back());
     s.extra["asymptotic_range_rule"] =
         "candidates: stable, max error >= 10x the reference estimate and >= the round-off bound u N (Y + V T); local "
         "slopes between neighbouring candidates from the smallest dt up; the range starts at the first two successive "
@@ -999,7 +1000,7 @@ StudySummary run_stability_study(const StudyContext& ctx) {
         if (r.integrator == "book" && !r.stable)
             s.extra["book_smoke_instability_" + r.scene + "_dt_" + fmt(r.dt)] =
                 "t = " + fmt(r.unstable_t) + " s: " + r.cause;
-    plot_all(ctx, s);
+    plot_all(ctx, s, fb);
     return s;
 }
 
