@@ -211,9 +211,9 @@ void update_free_flight(World<T>& w, IntegratorKind kind, T h, bool impacts_as_f
 
 template <class T>
 long long substep_count(const World<T>& w, T dt) {
+    if (w.drag_rate.empty()) return 1;  // no aerodynamic drag: nothing limits the step
     const Plan<T>& p = *w.plan;
     const AeroDrag<T> air = aero_drag(p);
-    if (!air.present) return 1;
     const State<T>& s = w.state;
     // The relative speed within the step stays below max(|q|, v_eq): constant forces
     // and drag drive it monotonically toward v_eq. Taking the speed at the step start
@@ -221,9 +221,7 @@ long long substep_count(const World<T>& w, T dt) {
     double rate = 0.0;  // largest k·speed/m (1/s)
     for (std::size_t i = 0; i < s.size(); ++i) {
         const double q = std::hypot(double(s.vx[i]) - air.wx, double(s.vy[i]) - air.wy);
-        const double speed = std::max(q, equilibrium_speed(p, air, i));
-        const double rate_i = drag_constant_of(p, air, i) * speed / double(p.props.mass[i]);
-        rate = std::max(rate, rate_i);
+        rate = std::max(rate, w.drag_rate[i] * std::max(q, w.drag_speed_floor[i]));
     }
     if (!(rate > 0.0) || !std::isfinite(rate)) return 1;
     const double limit = p.run.substep_safety / rate;  // s

@@ -39,18 +39,24 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     const long long n = step_count(plan.run.t_end, plan.run.dt).value_or(0);
     const long long every = std::max<long long>(1, opt.steps_per_sample);
     sink(0.0, w.state);
+    // The clock is read once per sample block, not per step: a process-CPU clock read
+    // costs about a microsecond, which would swamp the step of a small scene.
     double cpu = 0.0;
+    double block_start = cpu_now();
     for (long long k = 1; k <= n; ++k) {
-        const double c0 = cpu_now();
         step(w);
         std::optional<Instability> bad = find_instability(w);
-        cpu += cpu_now() - c0;
         if (bad) {
             out.instability = std::move(bad);
             break;
         }
-        if (k % every == 0 || k == n) sink(w.t, w.state);
+        if (k % every == 0 || k == n) {
+            cpu += cpu_now() - block_start;
+            sink(w.t, w.state);
+            block_start = cpu_now();
+        }
     }
+    if (out.instability) cpu += cpu_now() - block_start;
     out.steps = w.steps;
     out.substeps = w.substeps;
     out.cpu_seconds = cpu;

@@ -21,7 +21,7 @@ struct RunOptions {
 struct RunOutcome {
     long long steps = 0;              // outer steps of dt
     long long substeps = 0;           // inner steps (substep, adaptive)
-    double cpu_seconds = 0.0;         // stepping only, without the sinks
+    double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks
     std::optional<Instability> instability;
     EventLog events;
 };

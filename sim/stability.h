@@ -25,7 +25,7 @@ inline constexpr double unstable_speed = 1e9;      // m/s
 template <class T>
 std::optional<Instability> find_instability(const World<T>& w);
 
-// The likely cause for particle id: for explicit drag, the step limit 2m/(k v_eq) at the
+// The likely cause for particle id: for explicit drag, the step limit m/(k v_eq) at the
 // speed v_eq where drag balances the constant forces (the terminal speed for gravity).
 template <class T>
 std::string likely_cause(const Plan<T>& plan, std::size_t id);

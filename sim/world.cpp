@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "sim/drag_scale.h"
+
 namespace eulerlab {
 
 template <class T>
@@ -22,6 +24,13 @@ World<T> make_world(const Plan<T>& plan, bool record_events) {
     w.forces = build_force_pipeline(plan, true);
     w.explicit_forces = build_force_pipeline(plan, false);
     w.adaptive_h = static_cast<T>(plan.run.dt);
+    const AeroDrag<T> air = aero_drag(plan);
+    if (plan.run.integrator == IntegratorKind::substep && air.present) {
+        for (std::size_t i = 0; i < plan.particle_count(); ++i) {
+            w.drag_rate.push_back(drag_constant_of(plan, air, i) / double(plan.props.mass[i]));
+            w.drag_speed_floor.push_back(equilibrium_speed(plan, air, i));
+        }
+    }
     w.record_events = record_events;
     return w;
 }

@@ -47,7 +47,7 @@ TEST(Run, SamplesAtTheStatedTimes) {
 }
 
 // Smoke (1 g, r = 5 cm) in the book's 10 m/s wind at the book's dt: drag balances the
-// wind force at 10 m/s, where explicit drag needs dt < 2m/(k v) = 0.069 s. The book's
+// wind force at 10 m/s, where explicit drag needs dt < m/(k v) = 0.0345 s. The book's
 // scheme must blow up and the run must say who, when and why; the stable options must
 // stay finite and bounded over the same run.
 Scene smoke_in_wind(IntegratorKind k) {
