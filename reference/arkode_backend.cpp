@@ -2,6 +2,12 @@
 // embedded order-7 error estimate), the order-8 explicit method SUNDIALS 6.4 provides
 // (Verner's 8(7) tables arrived in later releases). Dense output for rootfinding and
 // sampling is ARKODE's Hermite interpolant of the highest degree it offers (5).
+//
+// ERKStepReInit does not return ARKODE to its created state: the step-size controller
+// keeps its error history and the root-function counter is only reset at the next step.
+// So that a particle's result does not depend on the particles integrated before it
+// (nor on the thread count), each particle gets a freshly created ERKStep; its segments
+// are then re-initialised. Root-function evaluations are counted by our own wrapper.
 #include <arkode/arkode_erkstep.h>
 
 #include <cmath>
@@ -24,13 +30,7 @@ public:
         dky_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(dky_, "N_VNew_Serial");
         N_VConst(0.0, y_);
-        mem_ = ERKStepCreate(sundials::rhs, 0.0, y_, ctx_.ctx);
-        check_pointer(mem_, "ERKStepCreate");
-        check_setup(ERKStepSetErrHandlerFn(mem_, sundials::error_handler, &sink_), "ERKStepSetErrHandlerFn");
-        check_setup(ERKStepSetTableNum(mem_, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum");
-        check_setup(ERKStepSetInterpolantType(mem_, ARK_INTERP_HERMITE), "ERKStepSetInterpolantType");
-        check_setup(ERKStepSetInterpolantDegree(mem_, ARK_INTERP_MAX_DEGREE), "ERKStepSetInterpolantDegree");
-        configure();
+        create(0.0);
     }
 
     ~ArkodeBackend() override {
@@ -40,11 +40,21 @@ public:
     }
 
     void start(ParticleProblem& p, double t0, const double* y0) override {
+        const bool new_particle = p_ != &p || p.id != id_;
+        if (new_particle) harvest();  // the last particle's counts, before the memory goes
         p_ = &p;
+        id_ = p.id;
         double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) y[i] = y0[i];
+        if (new_particle) {
+            ERKStepFree(&mem_);
+            create(t0);
+            root_base_ = p.root_calls;
+            t_ = t0;
+        } else {
+            reinit(t0);
+        }
         check_setup(ERKStepSetUserData(mem_, &p), "ERKStepSetUserData");
-        reinit(t0);
         last_was_root_ = false;
     }
 
@@ -100,7 +110,10 @@ public:
         harvest();
         s.steps += pending_.steps;
         s.rhs_evals += pending_.rhs;
-        s.root_evals += pending_.roots;
+        if (p_) {
+            s.root_evals += p_->root_calls - root_base_;
+            root_base_ = p_->root_calls;
+        }
         s.reinits += recoveries_;
         pending_ = Counters{};
         recoveries_ = 0;
@@ -108,7 +121,7 @@ public:
 
 private:
     struct Counters {
-        long steps = 0, rhs = 0, roots = 0;
+        long steps = 0, rhs = 0;
     };
 
     void configure() {
@@ -121,16 +134,25 @@ private:
         check_setup(ERKStepSetNoInactiveRootWarn(mem_), "ERKStepSetNoInactiveRootWarn");
     }
 
-    // ERKStepReInit resets ARKODE's step and right-hand side counters at once and the
-    // root-function counter when the first step after it starts (checked: 27 after a
-    // run, still 27 after ERKStepReInit, 11 after the next run of 11): add up what they
+    void create(double t0) {
+        mem_ = ERKStepCreate(sundials::rhs, t0, y_, ctx_.ctx);
+        check_pointer(mem_, "ERKStepCreate");
+        check_setup(ERKStepSetErrHandlerFn(mem_, sundials::error_handler, &sink_), "ERKStepSetErrHandlerFn");
+        check_setup(ERKStepSetTableNum(mem_, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum");
+        check_setup(ERKStepSetInterpolantType(mem_, ARK_INTERP_HERMITE), "ERKStepSetInterpolantType");
+        check_setup(ERKStepSetInterpolantDegree(mem_, ARK_INTERP_MAX_DEGREE), "ERKStepSetInterpolantDegree");
+        configure();
+        base_ = Counters{};
+    }
+
+    // ERKStepReInit resets ARKODE's step and right-hand side counters: add up what they
     // hold before, and count from zero after.
     void harvest() {
+        if (!mem_) return;
         Counters now;
         read_counters(now);
         pending_.steps += now.steps - base_.steps;
         pending_.rhs += now.rhs - base_.rhs;
-        pending_.roots += now.roots - base_.roots;
         base_ = now;
     }
 
@@ -145,7 +167,6 @@ private:
     void read_counters(Counters& c) {
         check_run(ERKStepGetNumSteps(mem_, &c.steps), "ERKStepGetNumSteps");
         check_run(ERKStepGetNumRhsEvals(mem_, &c.rhs), "ERKStepGetNumRhsEvals");
-        check_run(ERKStepGetNumGEvals(mem_, &c.roots), "ERKStepGetNumGEvals");
     }
 
     void check_run(int flag, const char* call) {
@@ -163,6 +184,8 @@ private:
     ParticleProblem* p_ = nullptr;
     std::vector<int> roots_found_;
     Counters base_, pending_;
+    long root_base_ = 0;
+    std::size_t id_ = static_cast<std::size_t>(-1);
     long recoveries_ = 0;
     bool last_was_root_ = false;
     double y_root_[4] = {0, 0, 0, 0};  // the state at the last root return

@@ -88,7 +88,13 @@ public:
                 out.samples[k++] = absolute_state(p_, y_.data());  // an event just before tout
                 continue;
             }
+            const double t_before = t_;
             const Advance a = be_.advance(tout);
+            if (a.t > t_before) {
+                idle_ = 0;
+            } else if (++idle_ > kStallLimit) {
+                throw ReferenceFailure(id_, a.t, "the solver makes no progress");
+            }
             int missed = -1;
             const double t_miss = missed_crossing(a, missed);
             if (missed >= 0) {
@@ -107,7 +113,19 @@ public:
                 out.samples[k++] = absolute_state(p_, a.y.data());
                 continue;
             }
-            if (actionable(a)) handle_event(a.t, absolute_state(p_, a.y.data()), a.flags, out);
+            if (actionable(a)) {
+                handle_event(a.t, absolute_state(p_, a.y.data()), a.flags, out);
+            } else if (a.t == t_before) {
+                // The same root again, at the same time: SUNDIALS' rootfinding reports a
+                // function that is exactly zero at its last root and nonzero just after
+                // as a new root there, every time (seen after a tangential lift-off, gap
+                // and its rate both ~1e-25). A fresh start treats such functions as
+                // inactive. The contacts it touches are not captured again there.
+                ActiveSet released;
+                for (int b = 0; b < nb(); ++b)
+                    if (a.flags[b] != 0 && bnd_[b].is_contact()) released.add(bnd_[b].contact);
+                restart(a.t, absolute_state(p_, a.y.data()), p_.active, released, out);
+            }
         }
         be_.collect(out.stats);
         out.stats.rhs_calls = p_.rhs_calls;
@@ -140,10 +158,25 @@ private:
         std::copy(y0, y0 + 4, y_.begin());
     }
 
+    // Only a downward crossing (flag -1) is an event of a boundary or a lift-off: SUNDIALS
+    // can also flag, with +1, a function that leaves an exact zero (a particle just put on
+    // the edge x = 0 after a wrap), and acting on that would wrap it straight back.
+    static bool down(int flag) { return flag < 0; }
+
+    bool wraps_outward(const Boundary& b, const ParticleState& s) const {
+        switch (b.kind) {
+            case BoundaryKind::x_high: return s.vx > 0.0;
+            case BoundaryKind::x_low: return s.vx < 0.0;
+            case BoundaryKind::y_high: return s.vy > 0.0;
+            case BoundaryKind::y_low: return s.vy < 0.0;
+            default: return false;
+        }
+    }
+
     void handle_event(double t, ParticleState s, const std::vector<int>& flags, ParticleRun& out) {
         ActiveSet active = p_.active, released;
         for (int j = 0; j < p_.active.n; ++j) {
-            if (flags[2 * nb() + j] != 0) {
+            if (down(flags[2 * nb() + j])) {
                 released.add(p_.active.contact[j]);
                 active.remove(p_.active.contact[j]);
             }
@@ -151,7 +184,7 @@ private:
         bool wrapped_x = false, wrapped_y = false;
         const WorldDef& w = plan_.world;
         for (int b = 0; b < nb(); ++b) {
-            if (flags[b] == 0) continue;
+            if (!down(flags[b]) || !wraps_outward(bnd_[b], s)) continue;
             switch (bnd_[b].kind) {
                 case BoundaryKind::x_high: s.x = 0.0; wrapped_x = true; out.events.push_back(wrap_event(t, id_, s.vx)); break;
                 case BoundaryKind::x_low: s.x = w.width; wrapped_x = true; out.events.push_back(wrap_event(t, id_, s.vx)); break;
@@ -175,11 +208,14 @@ private:
     // approaching it (a tangential touch, v.n ~ 0, is not an impact).
     bool actionable(const Advance& a) const {
         for (int j = 0; j < p_.active.n; ++j)
-            if (a.flags[2 * nb() + j] != 0) return true;
+            if (down(a.flags[2 * nb() + j])) return true;
         const ParticleState s = absolute_state(p_, a.y.data());
         for (int b = 0; b < nb(); ++b) {
-            if (a.flags[b] == 0) continue;
-            if (bnd_[b].is_wrap()) return true;
+            if (!down(a.flags[b])) continue;
+            if (bnd_[b].is_wrap()) {
+                if (wraps_outward(bnd_[b], s)) return true;
+                continue;
+            }
             const ContactGeometry g = contact_geometry(plan_, id_, bnd_[b].contact, s.x, s.y);
             if (s.vx * g.nx + s.vy * g.ny < -kApproachSpeed) return true;
         }
@@ -257,6 +293,7 @@ private:
     std::array<double, 4> y_{};
     double t_last_event_ = -std::numeric_limits<double>::infinity();
     int stall_ = 0;
+    int idle_ = 0;          // advances in a row that did not move time forward
     bool started_ = false;  // the backend holds this particle's counters
 };
 

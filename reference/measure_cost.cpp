@@ -4,16 +4,18 @@
 // y [120, 304], particles spawned at integer x [412, 612], y [384, 434], wrap x and y,
 // t_end 30 s, samples every 0.1 s).
 //
-//   eulerlab_reference_cost [--particles N] [--threads T] [--seed S]
+//   eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b,...]
 //
 // For each solver and rtol (atol 1e-12): CPU microseconds per particle (the whole
 // 30 s run), steps, right-hand side and root-function evaluations, re-initialisations
 // and events per particle; the maximum position error against the tightest run of the
 // other solver family (GSL rk8pd at rtol 1e-13 for CVODE, CVODE Adams at 1e-13 for GSL);
-// and the error estimate (the same solver at rtol/100, atol/100).
+// (max and rms over particles and samples) and the error estimate (the same solver at
+// rtol/100, atol/100: max).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,7 +61,27 @@ struct Args {
     int particles = 1000;
     int threads = 1;
     std::uint64_t seed = 1;
+    std::vector<ReferenceSolver> solvers{ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd,
+                                         ReferenceSolver::arkode_erk, ReferenceSolver::cvode_bdf};
 };
+
+std::vector<ReferenceSolver> parse_solvers(const std::string& list) {
+    std::vector<ReferenceSolver> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = list.find(',', start);
+        const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::optional<ReferenceSolver> s = parse_reference_solver(name);
+        if (!s) {
+            std::fprintf(stderr, "eulerlab_reference_cost: unknown solver '%s'\n", name.c_str());
+            std::exit(2);
+        }
+        out.push_back(*s);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -68,8 +90,9 @@ Args parse(int argc, char** argv) {
         if (!std::strcmp(argv[i], "--particles") && has_value) a.particles = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--threads") && has_value) a.threads = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--seed") && has_value) a.seed = std::strtoull(argv[++i], nullptr, 10);
+        else if (!std::strcmp(argv[i], "--solvers") && has_value) a.solvers = parse_solvers(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S]\n");
+            std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b]\n");
             std::exit(2);
         }
     }
@@ -105,20 +128,26 @@ int main(int argc, char** argv) {
         const TrajectoryError between = compare_trajectories(cvode_ref.trajectory, gsl_ref.trajectory, plan.world);
         std::printf("cvode_adams vs gsl_rk8pd, both at rtol 1e-13: max %.3e m, rms %.3e m, max velocity %.3e m/s\n\n",
                     between.max_position_error, between.rms_position_error, between.max_velocity_error);
-        std::printf("%-12s %7s %10s %8s %9s %9s %8s %7s %13s %13s\n", "solver", "rtol", "us/part", "steps", "rhs", "roots",
-                    "reinits", "events", "vs_other_m", "estimate_m");
-        for (ReferenceSolver s : {ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd, ReferenceSolver::arkode_erk,
-                                  ReferenceSolver::cvode_bdf}) {
+        std::printf("%-12s %7s %10s %8s %9s %9s %8s %7s %11s %11s %11s\n", "solver", "rtol", "us/part", "steps", "rhs",
+                    "roots", "reinits", "events", "vs_other_m", "vs_oth_rms", "estimate_m");
+        for (ReferenceSolver s : args.solvers) {
             const ReferenceResult& yardstick = s == ReferenceSolver::gsl_rk8pd ? cvode_ref : gsl_ref;
             for (double rtol : {1e-8, 1e-10, 1e-12}) {
-                const ReferenceOptions o = options(s, rtol, args.threads);
-                const ReferenceResult r = integrate_reference(plan, times, o);
-                const TrajectoryError e = compare_trajectories(r.trajectory, yardstick.trajectory, plan.world);
-                const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
-                const ReferenceStats& st = r.stats;
-                std::printf("%-12s %7.0e %10.1f %8.0f %9.0f %9.0f %8.1f %7.1f %13.3e %13.3e\n", to_string(s), rtol,
-                            1e6 * st.cpu_seconds / n, st.steps / n, st.rhs_evals / n, st.root_evals / n, st.reinits / n,
-                            st.events / n, e.max_position_error, est.max_position_error);
+                try {
+                    const ReferenceOptions o = options(s, rtol, args.threads);
+                    const ReferenceResult r = integrate_reference(plan, times, o);
+                    const TrajectoryError e = compare_trajectories(r.trajectory, yardstick.trajectory, plan.world);
+                    const ReferenceStats& st = r.stats;
+                    std::printf("%-12s %7.0e %10.1f %8.0f %9.0f %9.0f %8.1f %7.1f %11.3e %11.3e ", to_string(s), rtol,
+                                1e6 * st.cpu_seconds / n, st.steps / n, st.rhs_evals / n, st.root_evals / n,
+                                st.reinits / n, st.events / n, e.max_position_error, e.rms_position_error);
+                    std::fflush(stdout);
+                    const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
+                    std::printf("%11.3e\n", est.max_position_error);
+                } catch (const ReferenceFailure& f) {
+                    // A solver that cannot meet a tolerance says so; the table goes on.
+                    std::printf("failed: %s\n", f.what());
+                }
                 std::fflush(stdout);
             }
         }

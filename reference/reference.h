@@ -29,7 +29,9 @@ namespace eulerlab {
 enum class ReferenceSolver {
     cvode_adams,  // CVODE, variable-order Adams-Moulton with fixed-point iteration (non-stiff)
     cvode_bdf,    // CVODE, BDF with Newton iteration and a dense linear solver
-    arkode_erk,   // ARKODE ERKStep, Fehlberg 7(8) (13 stages, SUNDIALS 6.4's default order-8 table)
+    arkode_erk,   // ARKODE ERKStep, Fehlberg 7(8) (13 stages, SUNDIALS 6.4's default order-8 table).
+                  // Its embedded error estimate hits rounding at rtol 1e-12 with atol 1e-14
+                  // (error test failures on smooth free flight): use rtol >= 1e-12, atol >= 1e-12.
     gsl_rk8pd,    // GSL rk8pd (Dormand-Prince 8(7)) with this library's own event location
 };
 
@@ -54,7 +56,9 @@ struct ReferenceOptions {
     //    dropped, so the time of rest is early by less than 2 rest_speed / (g (1 - e))
     //    (5.1e-5 s at e = 0.6, 2.6e-5 s at e = 0.2); heights are lower by less than
     //    rest_speed²/(2g) = 5.1e-10 m; the normal velocity differs by less than rest_speed
-    //    during that time, and tangential motion is unaffected without friction.
+    //    during that time, and tangential motion is unaffected without friction (with drag,
+    //    |v| changes by a relative (vn/vt)²/2 < 1e-8 at vt = 1 m/s). Measured (a ball
+    //    dropped from 10 m, e = 0.6): at rest 3.39e-5 s before t1 (1+e)/(1-e), 24 impacts.
     // It is a model parameter, not a tolerance: the error-estimate run keeps it.
     double rest_speed = 1e-4;
     long max_steps_per_sample = 1000000;  // solver steps between two outputs before failing
@@ -66,7 +70,9 @@ struct ReferenceStats {
     long steps = 0;         // accepted solver steps
     long rhs_evals = 0;     // right-hand side evaluations reported by the solver
     long root_evals = 0;    // root (event) function evaluations reported by the solver
-    long reinits = 0;       // re-initialisations after events (not counting particle starts)
+                            // (ARKODE: counted by our wrapper, its counter is unreliable)
+    long reinits = 0;       // re-initialisations after events and after degenerate roots
+                            // (not counting particle starts)
     long events = 0;        // recorded events (impacts and wraps)
     long rhs_calls = 0;     // right-hand side calls counted by our own wrapper (cross-check)
     long recovered = 0;     // crossings found by a turning-point check, not by a sign change

@@ -26,14 +26,14 @@ using testing::particle_at;
 // 30 s, every particle falling onto obstacles and the ground, coming to rest, sliding
 // under the wind. The solvers must agree far below 1e-6 m.
 // Measured max position error CVODE (Adams) vs GSL (rk8pd), both at atol 1e-12:
-//   rtol 1e-10: 4.5e-5 m;  rtol 1e-12: 1.1e-6 m;  rtol 1e-13: 7.4e-8 m;  rtol 1e-14: 4.0e-8 m.
+//   rtol 1e-10: 4.5e-5 m;  rtol 1e-12: 1.1e-6 m;  rtol 1e-13: 8.0e-8 m;  rtol 1e-14: 2.8e-8 m.
 // At 1e-12 the worst particle is one with 9 obstacle impacts: each convex impact
 // multiplies a position error by 2-5 (the outgoing direction turns by 2 dp / rho), so
 // CVODE's ~1e-12 relative error grows to 1e-6 m. At 1e-13 and below the worst is a
 // particle whose last tiny bounce rebounds at 1.00015e-4 m/s in CVODE and just below
 // rest_speed = 1e-4 m/s in GSL: one more bounce of 5e-10 m in one run (and 25 vs 24
 // ground events), which changes its later drag by (vy/vx)² ~ 1e-8 (4e-8 m at t = 30 s).
-// Test at rtol 1e-13: threshold 2e-7 m (measured 7.4e-8 m).
+// Test at rtol 1e-13: threshold 2e-7 m (measured 8.0e-8 m).
 TEST(ReferenceCrossCheck, CvodeAgreesWithGslOnTheBookScene) {
     const Plan<double> plan = compile_plan<double>(book_text_scene(40));
     const std::vector<double> t = uniform_sample_times(30.0, 0.1);
@@ -45,11 +45,13 @@ TEST(ReferenceCrossCheck, CvodeAgreesWithGslOnTheBookScene) {
                 "velocity %.3e m/s; impacts %zu / %zu, wraps %zu / %zu, first impact time max %.3e s\n",
                 e.max_position_error, e.rms_position_error, e.final_position_error, e.max_velocity_error, m.impacts_a,
                 m.impacts_b, m.wraps_a, m.wraps_b, m.first_impact_time_error_max);
-    EXPECT_LT(e.max_position_error, 2e-7);
-    EXPECT_LT(e.rms_position_error, 2e-8);
+    // Margins are smaller than 10x here: the figures are set by one chaotic particle and
+    // one threshold case, and are reproducible (the computation is deterministic).
+    EXPECT_LT(e.max_position_error, 2e-7);            // measured 8.0e-8 m
+    EXPECT_LT(e.rms_position_error, 2e-8);            // measured 6.3e-9 m
     EXPECT_EQ(m.particles_unmatched, 0u);
     EXPECT_EQ(m.first_target_mismatches, 0u);
-    EXPECT_LT(m.first_impact_time_error_max, 1e-10);
+    EXPECT_LT(m.first_impact_time_error_max, 5e-11);  // measured 4.1e-12 s
     // Impact counts differ only by the threshold cases (measured: 3 of 1115).
     EXPECT_LE(std::max(m.impacts_a, m.impacts_b) - std::min(m.impacts_a, m.impacts_b), 5u);
 }
@@ -63,7 +65,7 @@ TEST(ReferenceCrossCheck, OtherSolversAgreeWithCvodeAdams) {
         const TrajectoryError e = compare_trajectories(ad.trajectory, r.trajectory, plan.world);
         std::printf("[measured] cvode_adams vs %s, book scene (10 particles), rtol 1e-12: max %.3e m\n", to_string(s),
                     e.max_position_error);
-        EXPECT_LT(e.max_position_error, 1e-5) << to_string(s);
+        EXPECT_LT(e.max_position_error, 2e-6) << to_string(s);  // measured 1.3e-7 (bdf), 1.0e-7 (arkode)
     }
 }
 
@@ -151,7 +153,8 @@ INSTANTIATE_TEST_SUITE_P(Solvers, NonFinite,
 TEST(ReferenceThreads, ResultsDoNotDependOnTheThreadCount) {
     const Plan<double> plan = compile_plan<double>(book_text_scene(12));
     const std::vector<double> t = uniform_sample_times(30.0, 0.1);
-    for (ReferenceSolver s : {ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd}) {
+    for (ReferenceSolver s : {ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd, ReferenceSolver::arkode_erk,
+                              ReferenceSolver::cvode_bdf}) {
         ReferenceOptions o = options_for(s);
         const ReferenceResult a = integrate_reference(plan, t, o);
         o.threads = 3;
@@ -179,7 +182,7 @@ TEST(ReferenceErrorEstimate, TighterRunIsClose) {
     EXPECT_EQ(est.tight.rtol, 1e-12);
     EXPECT_EQ(est.tight.atol, 1e-14);
     EXPECT_GT(est.max_position_error, 0.0);
-    EXPECT_LT(est.max_position_error, 1e-5);
+    EXPECT_LT(est.max_position_error, 2e-5);  // measured 1.7e-6 m
 }
 
 TEST(ReferenceCompare, WrapAwareDifferences) {

@@ -22,34 +22,49 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class Events : public ::testing::TestWithParam<ReferenceSolver> {};
 
-// A straight pass at 10 m/s past an obstacle of radius 0.5 m that it clips by 1e-6 m:
-// the contact lasts 2 sqrt(2 rho delta) / v = 0.22 ms. With no forces the solver's steps
-// grow without bound (the motion is exactly linear), so with max_step unlimited a step
-// jumps over the whole contact; the turning-point roots must find it anyway.
+// A straight pass at 10 m/s past an obstacle of radius 0.5 m that it clips by delta:
+// 1e-6 m (the contact would last 2 sqrt(2 rho delta) / v = 0.22 ms) and 1e-12 m (0.2 us).
+// With no forces the motion is exactly linear and the solvers' steps grow without bound
+// when max_step is unlimited, so a step can contain the whole contact and the distance
+// changes sign twice within it. The turning-point root (closest approach) is found
+// whatever the step: SUNDIALS' rootfinder, narrowing the step towards it, meets the
+// distance's own sign change first; for GSL the driver's missed-crossing check at the
+// turning point locates it (stats.recovered). Either way the contact time is exact.
 TEST_P(Events, GrazingPassIsDetected) {
-    const double R = 0.5, r = 0.1, rho = R + r, delta = 1e-6, v = 10.0;
-    const double cy = 200.0 + rho - delta;  // particle at y = 200
-    for (double max_step : {0.0, kInf}) {
-        Scene sc = bare_scene();
-        sc.particle.push_back(particle_at(100.0, 200.0, v, 0.0));
-        sc.obstacle.push_back(obstacle_at(150.0, cy, R, kInf, 1.0));
-        const Plan<double> plan = compile_plan<double>(sc);
-        ReferenceOptions o = options_for(GetParam());
-        o.max_step = max_step;
-        const ReferenceResult res = integrate_reference(plan, {0.0, 10.0}, o);
-        ASSERT_EQ(res.trajectory.events.size(), 1u) << "max_step " << max_step;
-        const ImpactEvent& e = res.trajectory.events[0];
-        EXPECT_EQ(e.kind, EventKind::obstacle);
-        EXPECT_EQ(e.target, 0);
-        // Contact where the line y = 200 meets the circle of radius rho.
-        const double dy = 200.0 - cy;
-        const double t_contact = (50.0 - std::sqrt(rho * rho - dy * dy)) / v;
-        const double vn = v * (-std::sqrt(rho * rho - dy * dy) / rho);
-        std::printf("[measured] grazing %s max_step %g: t error %.3e s, vn error %.3e m/s, recovered %ld\n",
-                    to_string(GetParam()), max_step, e.t - t_contact, e.vn_in - vn, res.stats.recovered);
-        EXPECT_NEAR(e.t, t_contact, 1e-9);
-        EXPECT_NEAR(e.vn_in, vn, 1e-9);
-        EXPECT_NEAR(e.vn_out, -vn, 1e-9);  // e = 1, infinite mass
+    const double R = 0.5, r = 0.1, rho = R + r, v = 10.0;
+    for (double delta : {1e-6, 1e-12}) {
+        for (double max_step : {0.0, kInf}) {
+            const double cy = 200.0 + rho - delta;  // particle at y = 200
+            Scene sc = bare_scene();
+            sc.particle.push_back(particle_at(100.0, 200.0, v, 0.0));
+            sc.obstacle.push_back(obstacle_at(150.0, cy, R, kInf, 1.0));
+            const Plan<double> plan = compile_plan<double>(sc);
+            ReferenceOptions o = options_for(GetParam());
+            o.max_step = max_step;
+            const ReferenceResult res = integrate_reference(plan, {0.0, 10.0}, o);
+            ASSERT_EQ(res.trajectory.events.size(), 1u) << "delta " << delta << " max_step " << max_step;
+            const ImpactEvent& e = res.trajectory.events[0];
+            EXPECT_EQ(e.kind, EventKind::obstacle);
+            EXPECT_EQ(e.target, 0);
+            // Contact where the line y = 200 meets the circle of radius rho.
+            const double dy = 200.0 - cy;
+            const double half_chord = std::sqrt(rho * rho - dy * dy);
+            const double t_contact = (50.0 - half_chord) / v;
+            const double vn = -v * half_chord / rho;
+            std::printf("[measured] grazing %s delta %g max_step %g: t error %.3e s, vn error %.3e m/s (vn %.3e), "
+                        "recovered %ld\n",
+                        to_string(GetParam()), delta, max_step, e.t - t_contact, e.vn_in - vn, vn, res.stats.recovered);
+            // The tangential contact is ill-conditioned: the gap's slope along the track is
+            // half_chord / rho = 1.8e-6 at delta = 1e-12, so its rounding (1e-16 m) moves
+            // the root by 6e-11 m, 6e-12 s, and turns the normal by 1e-10 rad.
+            // Limits: measured (both solvers) x 10, rounded up.
+            const bool deep = delta > 1e-9;
+            EXPECT_NEAR(e.t, t_contact, deep ? 1e-12 : 5e-11);  // measured 6.7e-14 s, 3.9e-12 s
+            EXPECT_NEAR(e.vn_in, vn, deep ? 1e-10 : 1e-8);      // measured 8.4e-12, 6.4e-10 m/s
+            // e = 1, infinite mass: the rebound is -vn, unless it is below rest_speed
+            // (1.8e-5 m/s at delta = 1e-12), which sets it to zero.
+            EXPECT_NEAR(e.vn_out, -vn > o.rest_speed ? -vn : 0.0, 1e-9);
+        }
     }
 }
 
@@ -59,6 +74,7 @@ TEST_P(Events, GrazingPassIsDetected) {
 // book's would, step after step) and converge to vn = 0, the particle stops against it.
 TEST_P(Events, ObstacleMassInImpulse) {
     const double e = 0.6, m = 1.0, vn = -5.0;
+    double worst_t = 0.0, worst_v = 0.0, worst_x = 0.0;
     for (double M : {kInf, 100.0, 2.0, 1.0}) {
         Scene sc = bare_scene();
         sc.particle.push_back(particle_at(100.0, 300.0, 5.0, 0.0));
@@ -69,13 +85,17 @@ TEST_P(Events, ObstacleMassInImpulse) {
         const ImpactEvent& ev = res.trajectory.events[0];
         const double one = std::isinf(M) ? -e * vn : vn * (1.0 - (1.0 + e) / (1.0 + m / M));
         const double expected = one > 0.0 ? one : 0.0;
-        EXPECT_NEAR(ev.t, (20.0 - 2.1) / 5.0, 1e-12);
-        EXPECT_NEAR(ev.vn_in, vn, 1e-12);
+        const State<double>& end = res.trajectory.samples.back();
+        worst_t = std::max(worst_t, std::fabs(ev.t - (20.0 - 2.1) / 5.0));
+        worst_v = std::max({worst_v, std::fabs(ev.vn_in - vn), std::fabs(ev.vn_out - expected), std::fabs(end.vx[0] + expected)});
+        worst_x = std::max(worst_x, std::fabs(end.x[0] - (120.0 - 2.1 - expected * (5.0 - ev.t))));
         EXPECT_NEAR(ev.vn_out, expected, 1e-12) << "M = " << M;
-        // Afterwards the particle moves back along -x at the rebound speed.
-        EXPECT_NEAR(res.trajectory.samples.back().vx[0], -expected, 1e-12);
-        EXPECT_NEAR(res.trajectory.samples.back().x[0], 120.0 - 2.1 - expected * (5.0 - ev.t), 1e-9);
     }
+    std::printf("[measured] obstacle mass %s: time %.3e s, speed %.3e m/s, final x %.3e m\n", to_string(GetParam()),
+                worst_t, worst_v, worst_x);
+    EXPECT_LT(worst_t, 5e-13);  // measured 4.4e-16 s (adams), 4.9e-14 s (gsl)
+    EXPECT_LT(worst_v, 1e-14);  // measured 4.4e-16 m/s
+    EXPECT_LT(worst_x, 2e-13);  // measured 1.4e-14 m
 }
 
 // x wraps at constant velocity; y wraps in free fall (wrap_y, no ground).
@@ -94,8 +114,10 @@ TEST_P(Events, Wrap) {
     for (const ImpactEvent& e : res.trajectory.events) {
         ASSERT_EQ(e.kind, EventKind::wrap);
         EXPECT_EQ(e.target, -1);
-        if (e.id == 0) { ++wraps0; EXPECT_NEAR(e.t, 2.0, 1e-11); EXPECT_EQ(e.vn_in, 12.0); }
-        if (e.id == 1) { ++wraps1; EXPECT_NEAR(e.t, t_y, 1e-10); }
+        // Measured: x wrap exact (2 s); y wrap 7e-16 s (adams), 5.0e-14 s (gsl).
+        if (e.id == 0) { ++wraps0; EXPECT_NEAR(e.t, 2.0, 1e-14); EXPECT_EQ(e.vn_in, 12.0); }
+        if (e.id == 1) { ++wraps1; EXPECT_NEAR(e.t, t_y, 5e-13); }
+        std::printf("[measured] wrap %s: particle %zu at %.17g s\n", to_string(GetParam()), e.id, e.t);
     }
     EXPECT_EQ(wraps0, 1);
     EXPECT_EQ(wraps1, 1);
@@ -108,7 +130,7 @@ TEST_P(Events, Wrap) {
         err = std::max({err, std::fabs(s.x[0] - x0), std::fabs(s.y[1] - y1)});
     }
     std::printf("[measured] wrap %s: position error %.3e m\n", to_string(GetParam()), err);
-    EXPECT_LT(err, 1e-9);  // measured 2.3e-13 (adams), 1.1e-13 (gsl)
+    EXPECT_LT(err, 1e-11);  // measured 1.1e-13 m (adams), 8.0e-13 m (gsl)
 }
 
 // A particle released at rest on an obstacle, 0.05 rad from the top, no drag: it slides
@@ -139,9 +161,9 @@ TEST_P(Events, SlidesOffAnObstacleAndLiftsOffWhereTheReactionVanishes) {
                 "predicted %.15f (error %.3e m/s)\n",
                 to_string(GetParam()), energy_err / e0, min_gap, vx_end, vx_free, vx_end - vx_free);
     EXPECT_TRUE(res.trajectory.events.empty());  // no impact: it starts at rest on the surface
-    EXPECT_GT(min_gap, -1e-9);                   // measured -1.6e-11 (adams), -1.1e-14 (gsl)
-    EXPECT_LT(energy_err / e0, 1e-9);            // measured 3.7e-11 (adams), 1.8e-15 (gsl)
-    EXPECT_NEAR(vx_end, vx_free, 1e-7);          // measured below 1e-8 for both
+    EXPECT_GT(min_gap, -1e-9);  // never sinks; measured -1.6e-11 m (adams), -1.1e-14 m (gsl)
+    EXPECT_LT(energy_err / e0, 5e-10);           // measured 3.7e-11 (adams), 4.3e-16 (gsl)
+    EXPECT_NEAR(vx_end, vx_free, 1e-7);          // measured 8.2e-9 (adams), 4.3e-14 (gsl) m/s
     EXPECT_GT(res.trajectory.samples.back().y[0], cy + rho * cos_lift - 1000.0);  // fell freely, finite
 }
 
