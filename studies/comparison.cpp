@@ -1,5 +1,6 @@
 #include "studies/comparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -45,14 +46,14 @@ Comparison compare_scene(const Scene& scene, long long every, const ReferenceOpt
     return c;
 }
 
-void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world) {
+void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world, std::size_t max_particles) {
     std::fputs("t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error\n", f);
     const Trajectory& sim = c.sim;
     const Trajectory& ref = c.reference.trajectory;
     for (std::size_t k = 0; k < sim.t.size(); ++k) {
         const State<double>& a = sim.samples[k];
         const State<double>& b = ref.samples[k];
-        for (std::size_t i = 0; i < a.size(); ++i) {
+        for (std::size_t i = 0; i < std::min(a.size(), max_particles); ++i) {
             double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
             // The shorter way round a wrapping axis, as compare_trajectories measures it.
             if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
@@ -69,14 +70,14 @@ void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& wor
 std::vector<std::string> plot_comparison(const std::string& prefix, const Comparison& c, const Scene& scene,
                                          const std::string& solver_name, int particles) {
     const std::string data = prefix + "-compare.csv";
+    const std::size_t n = std::min<std::size_t>(c.particles, std::size_t(std::max(1, particles)));
     {
         std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(data.c_str(), "w"), &std::fclose);
         if (!f) throw std::runtime_error(data + ": cannot write");
-        write_comparison_csv(f.get(), c, scene.world);
+        write_comparison_csv(f.get(), c, scene.world, n);
         if (std::ferror(f.get())) throw std::runtime_error(data + ": write failed");
     }
     std::string ids;
-    const std::size_t n = std::min<std::size_t>(c.particles, std::size_t(std::max(1, particles)));
     for (std::size_t i = 0; i < n; ++i) ids += (i ? " " : "") + std::to_string(i);
     std::vector<std::string> files{data};
     std::string name = scene.source;

@@ -32,12 +32,15 @@ Comparison compare_scene(const Scene& scene, long long every, const ReferenceOpt
 // Sample times of a run: 0, every·dt, 2·every·dt, ..., and t_end.
 std::vector<double> run_sample_times(const Scene& scene, long long every);
 
-// t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error (wrap-aware distances).
-void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world);
+// t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error (wrap-aware distances),
+// for the first max_particles particles (all by default).
+void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world,
+                          std::size_t max_particles = static_cast<std::size_t>(-1));
 
 // Height against time (simulator points over the reference line) and the error against
 // time for the first `particles` particles: reports/compare.gp into PREFIX.png/.svg,
-// from PREFIX-compare.csv (written here). Returns the files written.
+// from PREFIX-compare.csv (written here, with the rows of those particles only).
+// Returns the files written.
 std::vector<std::string> plot_comparison(const std::string& prefix, const Comparison& c, const Scene& scene,
                                          const std::string& solver_name, int particles);
 
