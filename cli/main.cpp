@@ -8,6 +8,7 @@
 #include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/study_command.h"
+#include "cli/tune_command.h"
 
 int main(int argc, char** argv) {
     using namespace eulerlab::cli;
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     register_reference_commands(app, exit_code);
     register_report_command(app, exit_code);
     register_study_commands(app, exit_code);
+    register_tune_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

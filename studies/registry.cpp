@@ -4,6 +4,7 @@
 #include "studies/cost.h"
 #include "studies/tunnelling.h"
 #include "studies/restitution.h"
+#include "studies/tuning.h"
 
 namespace eulerlab {
 
@@ -13,6 +14,7 @@ const std::vector<StudyInfo>& all_studies() {
         {"cost", "Accuracy against cost", &run_cost_study},
         {"tunnelling", "Tunnelling through obstacles", &run_tunnelling_study},
         {"restitution", "Restitution, bounces and resting contact", &run_restitution_study},
+        {"tuning", "Tuning: integrator, dt and cost for a tolerance", &run_tuning_study},
     };
     return studies;
 }

@@ -2,8 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <ctime>
+#include <functional>
 #include <limits>
+#include <stdexcept>
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "reference/compare.h"
 #include "sim/plan.h"
@@ -24,9 +32,7 @@ std::string fmt(const char* f, double v) {
 
 std::string g3(double v) { return std::isfinite(v) ? fmt("%.3g", v) : std::string(v > 0 ? "inf" : "nan"); }
 
-// ------------------------------------------------------------------------------------
-// The scene as tuned: the first n particles, every obstacle, written out explicitly so
-// that the layout (drawn from the seeded generator for the whole group) stays the same.
+}  // namespace
 
 Scene with_first_particles(const Scene& scene, std::size_t n) {
     const Layout layout = make_layout(scene);
@@ -43,6 +49,8 @@ Scene with_first_particles(const Scene& scene, std::size_t n) {
                               layout.obstacle_restitution[k], layout.obstacle_tolerance[k]});
     return s;
 }
+
+namespace {
 
 std::size_t particles_in(const Scene& scene) {
     return scene.particle.size() + (scene.particles ? std::size_t(std::max(0, scene.particles->count)) : 0);
@@ -101,17 +109,21 @@ double detection_length_of(const Scene& scene) {
 // ------------------------------------------------------------------------------------
 // Configurations and candidates.
 
-std::vector<TuneConfig> configurations(const TuneOptions& opt, bool contacts) {
+std::vector<TuneConfig> configurations(const TuneOptions& opt, const std::vector<ScalarKind>& scalars,
+                                       bool contacts) {
     std::vector<TuneConfig> out;
-    for (IntegratorKind k : opt.integrators) {
-        // The book's scheme is its one-step impact force; the others take the impulse
-        // (the velocity jumps at once), which the swept test needs too.
-        const ResponseMode resp = k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
-        out.push_back({k, CollisionMode::discrete, resp, {}});
+    for (ScalarKind x : scalars) {
+        for (IntegratorKind k : opt.integrators) {
+            // The book's scheme is its one-step impact force; the others take the impulse
+            // (the velocity jumps at once), which the swept test needs too.
+            const ResponseMode resp = k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
+            out.push_back({k, CollisionMode::discrete, resp, x, {}, TuneStop::ladder_end});
+        }
+        if (!opt.swept || !contacts) continue;
+        for (IntegratorKind k : opt.integrators)
+            if (k != IntegratorKind::book)
+                out.push_back({k, CollisionMode::swept, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
     }
-    if (!opt.swept || !contacts) return out;
-    for (IntegratorKind k : opt.integrators)
-        if (k != IntegratorKind::book) out.push_back({k, CollisionMode::swept, ResponseMode::impulse, {}});
     return out;
 }
 
@@ -120,23 +132,48 @@ Scene candidate_scene(const Scene& base, const TuneConfig& c, double dt) {
     s.run.integrator = c.integrator;
     s.run.collisions = c.collisions;
     s.run.response = c.response;
+    s.run.scalar = c.scalar;
     s.run.dt = dt;
     return s;
 }
 
+// A run that went over its CPU budget: where it stopped.
+struct OverBudget {
+    double t = 0.0;        // s, simulated
+    double seconds = 0.0;  // CPU used
+};
+
+double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Checks the budget at every sample (the run loop offers no other way to stop) and keeps
+// the trajectory when asked to.
+template <class T>
+SampleSink<T> budgeted_sink(Trajectory* out, double budget) {
+    SampleSink<T> keep = out ? collect_into<T>(*out) : SampleSink<T>{};
+    const double start = process_cpu_seconds();
+    return [keep, start, budget](double t, const State<T>& s) {
+        const double used = process_cpu_seconds() - start;
+        if (used > budget) throw OverBudget{t, used};
+        if (keep) keep(t, s);
+    };
+}
+
 // One run of the candidate: its trajectory at the output spacing and its CPU time.
 template <class T>
-RunOutcome simulate(const Scene& scene, long long every, Trajectory* out) {
+RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double budget) {
     const Plan<T> plan = compile_plan<T>(scene);
     RunOptions ro;
     ro.steps_per_sample = every;
-    if (out) return run_simulation<T>(plan, ro, collect_into<T>(*out));
-    return run_simulation<T>(plan, ro, [](double, const State<T>&) {});
+    return run_simulation<T>(plan, ro, budgeted_sink<T>(out, budget));
 }
 
-RunOutcome simulate(const Scene& scene, long long every, Trajectory* out) {
-    return scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, out)
-                                               : simulate<double>(scene, every, out);
+RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double budget) {
+    return scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, out, budget)
+                                               : simulate<double>(scene, every, out, budget);
 }
 
 std::string describe(const Instability& u) {
@@ -149,21 +186,36 @@ double cost_of(const RunOutcome& r, const Scene& s) {
     return r.cpu_seconds / (double(particles_in(s)) * s.run.t_end);
 }
 
-TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref,
-                      double detection_length) {
+double budget_seconds(const Scene& s, const TuneOptions& opt, double max_cost) {
+    return std::max(opt.min_budget_seconds, max_cost * double(particles_in(s)) * s.run.t_end);
+}
+
+TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref,
+                           const TuneSweep& sw, const TuneOptions& opt) {
     TuneCandidate cand;
     cand.divisor = k;
     cand.dt = base.run.dt / double(k);
+    cand.step_length = ref.max_speed * cand.dt;
+    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    cand.max_position_error = cand.rms_position_error = inf;
     const Scene s = candidate_scene(base, c, cand.dt);
     Trajectory tr;
-    const RunOutcome r = simulate(s, k, &tr);
+    RunOutcome r;
+    try {
+        r = simulate(s, k, &tr, budget_seconds(s, opt, sw.max_cost));
+    } catch (const OverBudget& b) {
+        cand.abandoned = true;
+        cand.t_reached = b.t;
+        // A lower bound: the run had not finished.
+        cand.cost = b.seconds / (double(particles_in(s)) * std::max(b.t, s.run.dt));
+        return cand;
+    }
     cand.cost = cost_of(r, s);
-    cand.step_length = ref.max_speed * cand.dt;
-    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= detection_length;
+    cand.t_reached = s.run.t_end;
     if (r.instability) {
         cand.stable = false;
         cand.instability = describe(*r.instability);
-        cand.max_position_error = cand.rms_position_error = inf;
+        cand.t_reached = r.instability->t;
         return cand;
     }
     const TrajectoryError e = compare_trajectories(tr, ref.trajectory, s.world);
@@ -172,33 +224,186 @@ TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const Refer
     return cand;
 }
 
+// ------------------------------------------------------------------------------------
+// Measuring in a child process. The budget check above runs only between samples, and
+// one outer step of some integrators can take unbounded time (the adaptive step
+// doubling shrinks to 1e-6 dt at a contact it cannot resolve, a million substeps per
+// outer step). A forked child bounds every candidate: the parent watches its CPU clock
+// and kills it past the limit. (Not RLIMIT_CPU: with a CPU limit armed, Linux reads the
+// process CPU clock at tick resolution, and the run's own timing would read 0.) The
+// child inherits the reference trajectory and sends back only the candidate's numbers.
+
+std::string encode(const TuneCandidate& c) {
+    char b[256];
+    std::snprintf(b, sizeof b, "%d %d %a %a %a %a\n", int(c.stable), int(c.abandoned), c.max_position_error,
+                  c.rms_position_error, c.cost, c.t_reached);
+    return b + c.instability;
+}
+
+void decode(const std::string& text, TuneCandidate& c) {
+    int stable = 1, abandoned = 0;
+    if (std::sscanf(text.c_str(), "%d %d %la %la %la %la", &stable, &abandoned, &c.max_position_error,
+                    &c.rms_position_error, &c.cost, &c.t_reached) != 6)
+        throw std::runtime_error("tune: bad result from a measuring process: " + text.substr(0, 200));
+    c.stable = stable != 0;
+    c.abandoned = abandoned != 0;
+    const std::size_t nl = text.find('\n');
+    c.instability = nl == std::string::npos ? "" : text.substr(nl + 1);
+}
+
+[[noreturn]] void child_measure(int fd, const std::function<std::string()>& work) {
+    std::string out;
+    try {
+        out = "ok\n" + work();
+    } catch (const std::exception& e) {
+        out = std::string("error\n") + e.what();
+    }
+    for (std::size_t done = 0; done < out.size();) {
+        const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
+        if (n <= 0) break;
+        done += std::size_t(n);
+    }
+    ::_exit(0);
+}
+
+double cpu_seconds_of(pid_t pid) {
+    clockid_t clock;
+    timespec ts{};
+    if (::clock_getcpuclockid(pid, &clock) != 0 || ::clock_gettime(clock, &ts) != 0) return 0.0;  // gone
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Reads the child's output until it closes the pipe; kills it past cpu_limit seconds.
+// Returns false when it was killed.
+bool collect_child(pid_t pid, int fd, double cpu_limit, std::string& text) {
+    char buf[4096];
+    for (;;) {
+        pollfd p{fd, POLLIN, 0};
+        if (::poll(&p, 1, 20) > 0) {
+            const ssize_t n = ::read(fd, buf, sizeof buf);
+            if (n <= 0) return true;  // end of output
+            text.append(buf, std::size_t(n));
+        }
+        if (cpu_seconds_of(pid) > cpu_limit) {
+            ::kill(pid, SIGKILL);
+            return false;
+        }
+    }
+}
+
+// Runs work in a child limited to cpu_limit CPU seconds: its text, or nothing when the
+// limit stopped it.
+std::optional<std::string> run_limited(double cpu_limit, const std::function<std::string()>& work) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("tune: pipe failed");
+    std::fflush(nullptr);  // nothing buffered is written twice
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("tune: fork failed");
+    if (pid == 0) {
+        ::close(fds[0]);
+        child_measure(fds[1], work);
+    }
+    ::close(fds[1]);
+    std::string text;
+    const bool finished = collect_child(pid, fds[0], cpu_limit, text);
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!finished) return std::nullopt;
+    if (text.rfind("ok\n", 0) == 0) return text.substr(3);
+    if (text.rfind("error\n", 0) == 0) throw std::runtime_error(text.substr(6));
+    throw std::runtime_error("tune: a measuring process failed (status " + std::to_string(status) + ")");
+}
+
+TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref, const TuneSweep& sw,
+                      const TuneOptions& opt) {
+    const Scene s = candidate_scene(base, c, base.run.dt / double(k));
+    const double budget = budget_seconds(s, opt, sw.max_cost);
+    // The child's own budget check stops it first where it can (and says when); the
+    // limit is the backstop.
+    const std::optional<std::string> text =
+        run_limited(budget * 1.2 + 1.0, [&] { return encode(measure_here(base, c, k, ref, sw, opt)); });
+    TuneCandidate cand;
+    cand.divisor = k;
+    cand.dt = s.run.dt;
+    cand.step_length = ref.max_speed * cand.dt;
+    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    if (text) {
+        decode(*text, cand);
+        return cand;
+    }
+    cand.abandoned = true;  // stopped inside one step: at least the budget, when is unknown
+    cand.t_reached = NAN;
+    cand.max_position_error = cand.rms_position_error = inf;
+    cand.cost = budget / (double(particles_in(s)) * s.run.t_end);
+    return cand;
+}
+
 // More timed runs of a candidate that answers some tolerance: its cost is the minimum
-// (the run least disturbed by the rest of the machine).
+// (the run least disturbed by the rest of the machine). Unbudgeted: it finished once.
 void time_again(const Scene& base, const TuneConfig& c, TuneCandidate& cand, int repetitions) {
     const Scene s = candidate_scene(base, c, cand.dt);
     for (; cand.timed_runs < repetitions; ++cand.timed_runs)
-        cand.cost = std::min(cand.cost, cost_of(simulate(s, cand.divisor, nullptr), s));
+        cand.cost = std::min(cand.cost, cost_of(simulate(s, cand.divisor, nullptr, inf), s));
+}
+
+// The rms error has stopped falling: no better than ratio x the best at span x dt or more.
+bool on_plateau(const std::vector<TuneCandidate>& cands, double ratio, double span) {
+    const TuneCandidate& last = cands.back();
+    double best_coarse = inf;
+    for (const TuneCandidate& c : cands)
+        if (c.dt >= span * last.dt * (1.0 - 1e-9)) best_coarse = std::min(best_coarse, c.rms_position_error);
+    return std::isfinite(best_coarse) && std::isfinite(last.rms_position_error) &&
+           last.rms_position_error > ratio * best_coarse;
+}
+
+std::optional<TuneStop> stop_after(const TuneConfig& c, double tightest, const TuneOptions& opt) {
+    const TuneCandidate& last = c.candidates.back();
+    if (last.abandoned) return TuneStop::cost;
+    const std::size_t n = c.candidates.size();
+    if (n >= 2 && c.passes_at(n - 2, tightest, opt.confirm))
+        return opt.whole_ladder ? std::nullopt : std::optional(TuneStop::passed);
+    if (!opt.confirm && last.passes(tightest))
+        return opt.whole_ladder ? std::nullopt : std::optional(TuneStop::passed);
+    if (!opt.whole_ladder && !last.passes(tightest) && on_plateau(c.candidates, opt.plateau_ratio, opt.plateau_span))
+        return TuneStop::plateau;
+    return std::nullopt;
+}
+
+// The candidates that answer a tolerance for the first time get their repeated timing.
+void time_answers(const Scene& base, TuneConfig& c, const std::vector<double>& tolerances,
+                  std::vector<bool>& answered, const TuneOptions& opt) {
+    for (std::size_t t = 0; t < tolerances.size(); ++t) {
+        if (answered[t]) continue;
+        for (std::size_t j = 0; j < c.candidates.size(); ++j) {
+            if (!c.passes_at(j, tolerances[t], opt.confirm)) continue;
+            answered[t] = true;
+            time_again(base, c, c.candidates[j], opt.repetitions);
+            break;
+        }
+    }
 }
 
 void sweep_config(const Scene& base, TuneConfig& c, const std::vector<double>& tolerances, const TuneOptions& opt,
-                  const ReferenceRun& ref, double detection_length, Progress& progress) {
+                  const ReferenceRun& ref, const TuneSweep& sw, Progress& progress) {
     std::vector<bool> answered(tolerances.size(), false);
     const double tightest = *std::min_element(tolerances.begin(), tolerances.end());
     std::vector<int> ks = opt.divisors;
     std::sort(ks.begin(), ks.end());
+    c.stop = TuneStop::ladder_end;
     for (std::size_t j = 0; j < ks.size(); ++j) {
-        TuneCandidate cand = measure(base, c, ks[j], ref, detection_length);
-        bool first_pass = false;
-        for (std::size_t t = 0; t < tolerances.size(); ++t)
-            if (!answered[t] && cand.passes(tolerances[t])) answered[t] = first_pass = true;
-        if (first_pass) time_again(base, c, cand, opt.repetitions);
-        c.candidates.push_back(std::move(cand));
+        c.candidates.push_back(measure(base, c, ks[j], ref, sw, opt));
+        c.candidates.back().smallest = j + 1 == ks.size();
         progress.tick();
-        if (!opt.whole_ladder && c.candidates.back().passes(tightest)) {
+        time_answers(base, c, tolerances, answered, opt);
+        if (const std::optional<TuneStop> stop = stop_after(c, tightest, opt)) {
+            c.stop = *stop;
             progress.tick(static_cast<long long>(ks.size() - j - 1));
             return;
         }
     }
+    for (std::size_t j = 0; j < c.candidates.size(); ++j)
+        if (c.passes_at(j, tightest, opt.confirm)) c.stop = TuneStop::passed;
 }
 
 void check_options(const std::vector<double>& tolerances, const TuneOptions& opt) {
@@ -224,10 +429,16 @@ void refuse_below_resolution(const TuneSweep& s, double tightest) {
 
 }  // namespace
 
+bool TuneConfig::passes_at(std::size_t j, double tolerance, bool confirm) const {
+    if (j >= candidates.size() || !candidates[j].passes(tolerance)) return false;
+    if (!confirm || candidates[j].smallest) return true;
+    return j + 1 < candidates.size() && candidates[j + 1].passes(tolerance);
+}
+
 std::string TuneConfig::label() const {
     std::string l = to_string(integrator);
     if (collisions == CollisionMode::swept) l += "/swept";
-    return l;
+    return l + "/" + to_string(scalar);
 }
 
 TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances, const TuneOptions& opt) {
@@ -243,7 +454,7 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
                           g3(base.run.dt) + " s");
     sw.t_end = base.run.t_end;
     sw.spacing = base.run.dt;
-    sw.scalar = base.run.scalar;
+    sw.scalars = opt.scalars.empty() ? std::vector<ScalarKind>{base.run.scalar} : opt.scalars;
     sw.obstacles = base.obstacle.size();
     sw.has_contacts = base.ground.has_value() || !base.obstacle.empty();
     sw.reference_rtol = opt.reference.rtol;
@@ -255,10 +466,15 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.min_tolerance = opt.refuse_factor * ref.error;
     refuse_below_resolution(sw, *std::min_element(tolerances.begin(), tolerances.end()));
     sw.detection_length = detection_length_of(base);
+    sw.max_cost_factor = opt.max_cost_factor;
+    sw.confirm = opt.confirm;
+    sw.plateau_ratio = opt.plateau_ratio;
+    sw.plateau_span = opt.plateau_span;
+    sw.max_cost = opt.max_cost_factor * ref.cost;
 
-    sw.configs = configurations(opt, sw.has_contacts);
+    sw.configs = configurations(opt, sw.scalars, sw.has_contacts);
     Progress progress("tune " + scene.source, static_cast<long long>(sw.configs.size() * opt.divisors.size()));
-    for (TuneConfig& c : sw.configs) sweep_config(base, c, tolerances, opt, ref, sw.detection_length, progress);
+    for (TuneConfig& c : sw.configs) sweep_config(base, c, tolerances, opt, ref, sw, progress);
     return sw;
 }
 
@@ -270,20 +486,32 @@ namespace {
 std::string failed_criteria(const TuneCandidate& c, double tolerance) {
     std::string s;
     auto add = [&](const char* w) { s += (s.empty() ? "" : "+") + std::string(w); };
+    if (c.abandoned) add("cost");
     if (!c.stable) add("stability");
     if (!c.tunnel_safe) add("tunnelling");
-    if (c.stable && c.max_position_error > tolerance) add("accuracy");
+    if (!c.abandoned && c.stable && c.max_position_error > tolerance) add("accuracy");
     return s;
 }
 
-TuneRow evaluate_config(const TuneConfig& c, std::size_t index, double tolerance) {
+// Why nothing passed: how the search of the configuration ended.
+std::string nothing_passes(const TuneConfig& c, double tolerance, double max_cost_factor) {
+    const TuneCandidate& last = c.candidates.back();
+    switch (c.stop) {
+        case TuneStop::plateau: return "none: error floor from dt = " + g3(last.dt) + " s";
+        case TuneStop::cost: return "none: over budget (" + g3(max_cost_factor) + "x reference) at dt = " + g3(last.dt) + " s";
+        default: return "none down to dt = " + g3(last.dt) + " s (" + failed_criteria(last, tolerance) + ")";
+    }
+}
+
+TuneRow evaluate_config(const TuneConfig& c, std::size_t index, double tolerance, double max_cost_factor,
+                        bool confirm) {
     TuneRow row;
     row.config = index;
     for (std::size_t j = 0; j < c.candidates.size(); ++j) {
         if (c.candidates[j].max_position_error < c.candidates[row.best].max_position_error) row.best = j;
-        if (!row.passing && c.candidates[j].passes(tolerance)) row.passing = j;
+        if (!row.passing && c.passes_at(j, tolerance, confirm)) row.passing = j;
     }
-    if (!row.passing) row.limited_by = "nothing passes (smallest dt: " + failed_criteria(c.candidates.back(), tolerance) + ")";
+    if (!row.passing) row.limited_by = nothing_passes(c, tolerance, max_cost_factor);
     else if (*row.passing == 0) row.limited_by = "output spacing";
     else row.limited_by = failed_criteria(c.candidates[*row.passing - 1], tolerance);
     return row;
@@ -302,7 +530,7 @@ std::string cost_text(double c) { return g3(c * 1e6) + " us"; }
 std::string configuration_text(const TuneResult& r, const TuneRow& row, const TuneCandidate& c) {
     const TuneConfig& cfg = r.sweep.configs[row.config];
     return std::string(to_string(cfg.integrator)) + " at dt = " + g3(c.dt) + " s with " + to_string(cfg.collisions) +
-           " collisions (" + to_string(cfg.response) + " response)";
+           " collisions (" + to_string(cfg.response) + " response, " + to_string(cfg.scalar) + ")";
 }
 
 std::string summary_of(const TuneResult& r) {
@@ -312,6 +540,7 @@ std::string summary_of(const TuneResult& r) {
         std::string s = "recommended: " + configuration_text(r, row, c) + ": max error " + g3(c.max_position_error) +
                         " m <= " + g3(r.tolerance) + " m, cost " + cost_text(c.cost) +
                         " CPU per particle per simulated second";
+        if (r.sweep.confirm && c.smallest) s += " (the smallest candidate dt: no smaller one confirms it)";
         if (r.book && r.rows[*r.book].passing && *r.book != *r.recommended)
             s += ", " + g3(chosen(r, r.rows[*r.book]).cost / c.cost) + "x cheaper than the book's scheme at its own "
                  "passing dt of " + g3(chosen(r, r.rows[*r.book]).dt) + " s";
@@ -330,7 +559,7 @@ TuneResult evaluate_sweep(const TuneSweep& sweep, double tolerance) {
     r.sweep = sweep;
     r.tolerance = tolerance;
     for (std::size_t i = 0; i < sweep.configs.size(); ++i) {
-        r.rows.push_back(evaluate_config(sweep.configs[i], i, tolerance));
+        r.rows.push_back(evaluate_config(sweep.configs[i], i, tolerance, sweep.max_cost_factor, sweep.confirm));
         const TuneRow& row = r.rows.back();
         if (sweep.configs[i].integrator == IntegratorKind::book && !r.book) r.book = i;
         if (row.passing && (!r.recommended || chosen(r, row).cost < chosen(r, r.rows[*r.recommended]).cost))
@@ -376,12 +605,27 @@ Cells cells_of(const TuneResult& r, const TuneRow& row) {
     const std::string name = cfg.label() + (cfg.response == ResponseMode::force ? " (force)" : "");
     if (row.passing) {
         const TuneCandidate& c = chosen(r, row);
-        return {{name, g3(c.dt) + " s", row.limited_by, g3(c.max_position_error) + " m", cost_text(c.cost),
+        // The smallest candidate has no smaller one to confirm it.
+        const std::string mark = r.sweep.confirm && c.smallest ? " *" : "";
+        return {{name, g3(c.dt) + " s" + mark, row.limited_by, g3(c.max_position_error) + " m", cost_text(c.cost),
                  std::to_string(c.timed_runs)}};
     }
     const TuneCandidate& b = best_of(r, row);
+    if (!std::isfinite(b.max_position_error))  // no candidate finished (unstable or over budget)
+        return {{name, "-", row.limited_by, "-", ">= " + cost_text(b.cost), std::to_string(b.timed_runs)}};
     return {{name, "-", row.limited_by, "best " + g3(b.max_position_error) + " m at " + g3(b.dt) + " s",
              cost_text(b.cost), std::to_string(b.timed_runs)}};
+}
+
+// What the words of the "limited by" column mean.
+std::string legend_text(const TuneSweep& s) {
+    return "limited by: the criterion that the next larger dt failed (output spacing: the largest candidate "
+           "passes); none: error floor = at that dt the rms error is above " + g3(s.plateau_ratio) +
+           "x the best at " + g3(s.plateau_span) + "x the dt or more, so a smaller dt does not help; over budget = the run costs more than " + g3(s.max_cost_factor) +
+           "x the reference, and smaller dt cost more still. A dt passes only when the next smaller one passes "
+           "too (in a chaotic scene the max error is not monotone in dt); * marks the smallest candidate, which "
+           "has none to confirm it. Errors of failing rows: the smallest "
+           "on the ladder and its dt; costs: of that candidate.";
 }
 
 std::string settings_text(const TuneResult& r) {
@@ -389,7 +633,9 @@ std::string settings_text(const TuneResult& r) {
     std::string t = "scene " + s.scene + ": " + std::to_string(s.particles) + " of " +
                     std::to_string(s.particles_in_scene) + " particles";
     if (s.particles < s.particles_in_scene) t += " (the first " + std::to_string(s.particles) + " in scene order)";
-    t += ", " + std::to_string(s.obstacles) + " obstacles, t_end " + g3(s.t_end) + " s, " + to_string(s.scalar) +
+    std::string scalars;
+    for (ScalarKind x : s.scalars) scalars += (scalars.empty() ? "" : " and ") + std::string(to_string(x));
+    t += ", " + std::to_string(s.obstacles) + " obstacles, t_end " + g3(s.t_end) + " s, " + scalars +
          ", candidates dt = " + g3(s.spacing) + " s / k; tolerance " + g3(r.tolerance) + " m\n";
     t += "reference: CVODE at rtol " + g3(s.reference_rtol) + ", error estimate " + g3(s.reference_error) +
          " m (against rtol/100), cost " + cost_text(s.reference_cost) + " per particle per simulated second; "
@@ -412,11 +658,11 @@ std::string tune_table_text(const TuneResult& r) {
         while (!t.empty() && t.back() == ' ') t.pop_back();
         t += "\n";
     }
-    return t + "\n" + r.summary + "\n";
+    return t + "\n" + legend_text(r.sweep) + "\n\n" + r.summary + "\n";
 }
 
 std::string tune_markdown(const TuneResult& r, const std::string& title) {
-    std::string t = "# " + title + "\n\n" + settings_text(r) + "\n**Criteria.** " + criterion_text(r.sweep) +
+    std::string t = "## " + title + "\n\n" + settings_text(r) + "\n**Criteria.** " + criterion_text(r.sweep) +
                     ". Cost: CPU seconds of the stepping per particle per simulated second, the minimum of the timed "
                     "runs.\n\n";
     auto line = [](const std::vector<std::string>& c) {
@@ -426,7 +672,7 @@ std::string tune_markdown(const TuneResult& r, const std::string& title) {
     };
     t += line(header) + line(std::vector<std::string>(header.size(), "---"));
     for (const TuneRow& row : r.rows) t += line(cells_of(r, row).cols);
-    t += "\n**" + r.summary + ".**\n";
+    t += "\n" + legend_text(r.sweep) + "\n\n**" + r.summary + ".**\n";
     return t;
 }
 
@@ -438,8 +684,10 @@ nlohmann::json candidate_json(const TuneCandidate& c) {
     nlohmann::json j;
     j["dt"] = c.dt;
     j["divisor"] = c.divisor;
+    j["smallest_candidate"] = c.smallest;
     j["stable"] = c.stable;
     if (!c.stable) j["instability"] = c.instability;
+    if (c.abandoned) j["abandoned_at"] = num_or_null(c.t_reached);
     j["step_length"] = c.step_length;
     j["tunnel_safe"] = c.tunnel_safe;
     j["max_position_error"] = num_or_null(c.max_position_error);
@@ -452,8 +700,9 @@ nlohmann::json candidate_json(const TuneCandidate& c) {
 nlohmann::json choice_json(const TuneResult& r, const TuneRow& row, const TuneCandidate& c) {
     const TuneConfig& cfg = r.sweep.configs[row.config];
     return {{"integrator", to_string(cfg.integrator)}, {"collisions", to_string(cfg.collisions)},
-            {"response", to_string(cfg.response)},     {"dt", c.dt},
-            {"max_position_error", num_or_null(c.max_position_error)}, {"cost", c.cost}};
+            {"response", to_string(cfg.response)},     {"scalar", to_string(cfg.scalar)}, {"dt", c.dt},
+            {"max_position_error", num_or_null(c.max_position_error)}, {"cost", c.cost},
+            {"confirmed", !(r.sweep.confirm && c.smallest)}};
 }
 
 }  // namespace
@@ -467,7 +716,10 @@ nlohmann::json to_json(const TuneResult& r) {
     j["particles_in_scene"] = s.particles_in_scene;
     j["t_end"] = s.t_end;
     j["spacing"] = s.spacing;
-    j["scalar"] = to_string(s.scalar);
+    j["scalars"] = nlohmann::json::array();
+    for (ScalarKind x : s.scalars) j["scalars"].push_back(to_string(x));
+    j["max_cost_factor"] = s.max_cost_factor;
+    j["confirm"] = s.confirm;
     j["cost_unit"] = "CPU seconds per particle per simulated second";
     j["reference"] = {{"solver", "cvode_adams"}, {"rtol", s.reference_rtol}, {"error_estimate", s.reference_error},
                       {"cost", s.reference_cost}, {"min_tolerance", s.min_tolerance}};
@@ -477,7 +729,8 @@ nlohmann::json to_json(const TuneResult& r) {
     for (const TuneRow& row : r.rows) {
         const TuneConfig& cfg = s.configs[row.config];
         nlohmann::json c = {{"integrator", to_string(cfg.integrator)}, {"collisions", to_string(cfg.collisions)},
-                            {"response", to_string(cfg.response)},     {"limited_by", row.limited_by}};
+                            {"response", to_string(cfg.response)},     {"scalar", to_string(cfg.scalar)},
+                            {"limited_by", row.limited_by}};
         c["passing"] = row.passing ? choice_json(r, row, chosen(r, row)) : nlohmann::json(nullptr);
         c["best"] = choice_json(r, row, best_of(r, row));
         c["candidates"] = nlohmann::json::array();

@@ -1,21 +1,29 @@
 // Tuning (DESIGN.md §4, study 5): for a scene and a position tolerance, the cheapest
-// integrator, timestep and collision mode that stay stable, do not tunnel and meet the
-// tolerance against the reference, with what each costs.
+// integrator, timestep, collision mode (and arithmetic, when asked) that stay stable, do
+// not tunnel and meet the tolerance against the reference, with what each costs.
 //
-// The search, per configuration (integrator x collisions x response):
+// The search, per configuration (integrator x collisions x arithmetic; the book's scheme
+// with its one-step impact force, the others with the impulse response):
 //  - candidates dt = s/k from a ladder of divisors k (1, 2, 4, 5, 10, ...), s the
 //    scene's run.dt (the output spacing), so every candidate lands on the samples the
 //    reference is compared at; tried from the largest dt down, stopping at the first
-//    that passes (the largest passing dt of the ladder);
+//    that passes (the largest passing dt of the ladder), at an error floor that a smaller
+//    dt does not lower, or at a run over the cost budget;
 //  - a candidate passes when
 //      (a) the run stays finite and bounded (RunOutcome::instability),
 //      (b) discrete collisions cannot miss a head-on pass: v_max·dt <= min(R + r + tol),
 //          v_max the largest speed of the reference run (samples and impact speeds),
 //          because the discrete rule only sees the first half-chord, which is R + r + tol
 //          long head-on (studies/study_geometry.h); void for swept collisions, and for the
-//          ground (a half-plane test catches every particle below it);
+//          ground (a half-plane test catches every particle below it); grazing passes
+//          can still slip through the rim at any dt (the tunnelling study measures them);
 //      (c) the max position error over all particles and samples against the reference
 //          is <= the tolerance;
+//    and the next smaller candidate passes too (TuneOptions::confirm);
+//  - a run that costs more than max_cost_factor x the reference is abandoned, with the
+//    smaller dt of that configuration (the search would only get dearer); each run is
+//    measured in a child process that is killed past the budget, because one step of an
+//    integrator can take unbounded time;
 //  - its cost is the CPU time of the stepping per particle per simulated second, the
 //    minimum of a few repetitions (the first run only for candidates that fail).
 // The reference is CVODE at rtol 1e-10 with its own error estimate (the same run at a
@@ -48,9 +56,28 @@ struct TuneOptions {
                                             IntegratorKind::rk4,      IntegratorKind::adaptive,
                                             IntegratorKind::implicit, IntegratorKind::substep};
     bool swept = true;                         // also try swept collisions (not for book) when contacts exist
+    std::vector<ScalarKind> scalars;           // arithmetic to try; empty: the scene's run.scalar
     bool whole_ladder = false;                 // measure every candidate, not only down to the first pass
+    // Stop a configuration when its error has reached a floor that a smaller dt does not
+    // remove: the rms position error at dt is above plateau_ratio x the smallest rms error
+    // at plateau_span x dt or more (a first-order scheme would have cut it 20x). The rms,
+    // not the max, and a wide span, because the error of a scene with contacts jumps with
+    // the phase of each contact within its step: 10x in dt can leave it unchanged.
+    double plateau_ratio = 0.5;
+    double plateau_span = 20.0;
+    // A dt counts as passing only when the next smaller candidate passes too: in a chaotic
+    // scene the max error over many particles is not monotone in dt, and one lucky dt
+    // between two failing ones is not a setting to ship. (The smallest candidate of the
+    // ladder has nothing to confirm it and counts alone.)
+    bool confirm = true;
     int repetitions = 3;                       // timed runs of a passing candidate; the cost is their minimum
     double refuse_factor = 10.0;               // tolerance must be >= this x the reference's error estimate
+    // A candidate whose run costs more than this many times the reference is abandoned,
+    // and so are the smaller dt of its configuration (they cost more still): the
+    // reference itself would then be the cheaper way to that accuracy. The budget is at
+    // least min_budget_seconds of CPU per run, so that a tiny scene is not cut by timer noise.
+    double max_cost_factor = 10.0;
+    double min_budget_seconds = 0.5;
     ReferenceOptions reference;                // rtol 1e-10, CVODE Adams
 };
 
@@ -63,23 +90,35 @@ struct TuneRefused : std::invalid_argument {
 struct TuneCandidate {
     int divisor = 1;
     double dt = 0.0;                           // s
+    bool smallest = false;                     // the last rung of the ladder
     bool stable = true;
     std::string instability;                   // where and why, when unstable
     double step_length = 0.0;                  // m: v_max·dt
     bool tunnel_safe = true;                   // criterion (b)
+    bool abandoned = false;                    // cost over the budget: stopped at t_reached, error unknown
+    double t_reached = 0.0;                    // s
     double max_position_error = 0.0;           // m, over all particles and samples (inf when unstable)
     double rms_position_error = 0.0;           // m
     double cost = 0.0;                         // CPU s per particle per simulated second
     int timed_runs = 1;                        // runs the cost is the minimum of
-    bool passes(double tolerance) const { return stable && tunnel_safe && max_position_error <= tolerance; }
+    bool passes(double tolerance) const {
+        return !abandoned && stable && tunnel_safe && max_position_error <= tolerance;
+    }
 };
+
+// Why the search of a configuration ended.
+enum class TuneStop { passed, plateau, cost, ladder_end };
 
 struct TuneConfig {
     IntegratorKind integrator = IntegratorKind::book;
     CollisionMode collisions = CollisionMode::discrete;
     ResponseMode response = ResponseMode::force;
+    ScalarKind scalar = ScalarKind::f32;
     std::vector<TuneCandidate> candidates;     // in the order tried: dt descending
-    std::string label() const;                 // e.g. "rk4/swept"
+    TuneStop stop = TuneStop::ladder_end;
+    std::string label() const;                 // e.g. "rk4/swept/double"
+    // Candidate j passes at the tolerance, confirmed by candidate j + 1 when asked.
+    bool passes_at(std::size_t j, double tolerance, bool confirm) const;
 };
 
 // Everything measured for a scene: the reference, and every configuration's candidates.
@@ -88,7 +127,9 @@ struct TuneSweep {
     std::size_t particles = 0, particles_in_scene = 0;
     double t_end = 0.0;                        // s
     double spacing = 0.0;                      // s: output spacing s, the ladder's top
-    ScalarKind scalar = ScalarKind::f32;
+    std::vector<ScalarKind> scalars;           // tried
+    bool confirm = true;                       // TuneOptions::confirm
+    double plateau_ratio = 0.0, plateau_span = 0.0;  // TuneOptions' stopping rule
     std::size_t obstacles = 0;
     bool has_contacts = false;
     double reference_rtol = 0.0;
@@ -97,6 +138,8 @@ struct TuneSweep {
     double max_speed = 0.0;                    // m/s: v_max of the reference run
     double detection_length = 0.0;             // m: min over particles and obstacles of R + r + tol (inf: none)
     double min_tolerance = 0.0;                // m: refuse_factor x reference_error
+    double max_cost_factor = 0.0;              // the budget in reference costs
+    double max_cost = 0.0;                     // CPU s per particle per simulated second: the budget
     std::vector<TuneConfig> configs;
 };
 
@@ -131,10 +174,14 @@ TuneResult evaluate_sweep(const TuneSweep& sweep, double tolerance);
 // sweep_scene and evaluate_sweep at one tolerance.
 TuneResult tune_scene(const Scene& scene, double tolerance_m, const TuneOptions& opt);
 
+// The scene as tuned: its first n particles (scene order) and every obstacle, written
+// out as explicit entries so that the layout drawn for the whole scene is kept.
+Scene with_first_particles(const Scene& scene, std::size_t n);
+
 // Presentation, shared by `eulerlab tune` and the tuning study.
 std::string criterion_text(const TuneSweep& sweep);      // the three criteria, with the numbers
 std::string tune_table_text(const TuneResult& r);         // aligned table for a terminal
-std::string tune_markdown(const TuneResult& r, const std::string& title);
+std::string tune_markdown(const TuneResult& r, const std::string& title);  // a "## title" section
 nlohmann::json to_json(const TuneResult& r);
 
 }  // namespace eulerlab

@@ -27,6 +27,15 @@ gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 
+# Tuning (studies/tune.h): reading a sweep at a tolerance; `eulerlab tune`: a
+# recommendation within the tolerance, exit 2 for bad input.
+add_executable(eulerlab_tune_tests test_tune.cpp)
+target_link_libraries(eulerlab_tune_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
+gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.tune
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+
 # Quick studies and their regression thresholds: each study runs at its quick size into
 # one results folder; the check then compares every summary with tests/thresholds.toml.
 set(EULERLAB_QUICK_RESULTS ${CMAKE_BINARY_DIR}/quick-results)

@@ -1,0 +1,92 @@
+#include "cli/tune_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "cli/cli_common.h"
+#include "studies/tune.h"
+
+namespace eulerlab::cli {
+
+namespace {
+
+struct TuneArgs {
+    SceneOptions scene;
+    double tolerance = 0.0;   // m
+    int particles = 0;        // 0: automatic (all, or the first 100 of a large scene)
+    std::string json;
+    std::vector<std::string> integrators;  // empty: all
+    bool no_swept = false, whole_ladder = false, both_scalars = false;
+};
+
+void check_args(const TuneArgs& a) {
+    if (!(a.tolerance > 0.0) || !std::isfinite(a.tolerance))
+        throw CommandError(exit_usage, "--tolerance must be a positive number of metres");
+    if (a.particles < 0) throw CommandError(exit_usage, "--particles must be >= 0 (0: automatic)");
+}
+
+TuneOptions options_of(const TuneArgs& a) {
+    TuneOptions opt;
+    opt.particles = a.particles;
+    opt.swept = !a.no_swept;
+    opt.whole_ladder = a.whole_ladder;
+    if (a.both_scalars) opt.scalars = {ScalarKind::f32, ScalarKind::f64};
+    if (!a.integrators.empty()) opt.integrators.clear();
+    for (const std::string& name : a.integrators) {
+        const std::optional<IntegratorKind> k = parse_integrator(name);
+        if (!k) throw CommandError(exit_usage, "--integrator " + name + ": unknown integrator");
+        opt.integrators.push_back(*k);
+    }
+    return opt;
+}
+
+TuneResult run_tune(const Scene& scene, const TuneArgs& a) {
+    const TuneOptions opt = options_of(a);
+    try {
+        return tune_scene(scene, a.tolerance, opt);
+    } catch (const TuneRefused& e) {
+        throw CommandError(exit_usage, scene.source + ": " + e.what());
+    } catch (const ReferenceFailure& e) {
+        throw CommandError(exit_failure, scene.source + ": the reference failed: " + e.what());
+    }
+}
+
+}  // namespace
+
+void register_tune_command(CLI::App& app, int& exit_code) {
+    auto args = std::make_shared<TuneArgs>();
+    CLI::App* cmd = app.add_subcommand("tune", "recommend integrator and dt for a tolerance, with the cost");
+    cmd->add_option("SCENE", args->scene.scene_path, "scene file (TOML)")->required();
+    cmd->add_option("--tolerance", args->tolerance, "max position error against the reference, m")->required();
+    cmd->add_option("--set", args->scene.sets, "override one scene key, KEY=VALUE (repeatable)");
+    cmd->add_option("--t-end", args->scene.t_end, "end time in s (run.t_end)");
+    cmd->add_option("--particles", args->particles,
+                    "tune on the first N particles (default: all, or the first 100 of a larger scene)");
+    cmd->add_option("--integrator", args->integrators, "try only this integrator (repeatable; default: all)");
+    cmd->add_flag("--no-swept", args->no_swept, "discrete collisions only");
+    cmd->add_flag("--both-scalars", args->both_scalars, "try float and double (default: the scene's run.scalar)");
+    cmd->add_flag("--whole-ladder", args->whole_ladder, "measure every candidate dt, not only down to the first pass");
+    cmd->add_option("--json", args->json, "the table and the recommendation as JSON (- for stdout)");
+    cmd->callback([args, &exit_code] {
+        check_args(*args);
+        const Scene scene = load_scene(args->scene);
+        std::unique_ptr<OutputFile> out;
+        if (!args->json.empty()) out = std::make_unique<OutputFile>(args->json);
+        const TuneResult r = run_tune(scene, *args);
+        if (args->json != "-") {
+            std::fputs(tune_table_text(r).c_str(), stdout);
+            // Float rounding is often the floor of these scenes: say how to look past it.
+            if (!r.recommended && r.sweep.scalars == std::vector<ScalarKind>{ScalarKind::f32})
+                std::puts("(the scene computes in float; --both-scalars or --set run.scalar=double tries double)");
+        }
+        if (out) {
+            std::fputs((to_json(r).dump(2) + "\n").c_str(), out->get());
+            out->commit();
+        }
+        exit_code = exit_ok;  // also when nothing meets the tolerance: the table says so
+    });
+}
+
+}  // namespace eulerlab::cli

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# `eulerlab tune` (CONTRACT.md): exit 0 when it ran, with a recommendation that meets the
+# tolerance; exit 2 for bad input (a bad scene, a bad tolerance, a tolerance below what
+# the reference resolves), with nothing written.
+# Usage: cli_tune.sh EULERLAB SCENES_DIR
+set -u
+exe=$1
+scenes=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+passes=0
+
+ok() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+expect() {  # expect STATUS DESCRIPTION -- COMMAND...
+    local want=$1 what=$2
+    shift 3
+    "$@" >"$work/out" 2>"$work/err"
+    local got=$?
+    if [ "$got" != "$want" ]; then
+        fail "$what: exit $got, want $want"; sed 's/^/  stderr: /' "$work/err"
+    else
+        ok
+    fi
+}
+expect_no_file() {
+    if [ -e "$1" ] || compgen -G "$1.tmp.*" >/dev/null; then fail "$2: $1 was written"; else ok; fi
+}
+expect_stderr() {
+    if grep -q -- "$1" "$work/err"; then ok; else fail "$2: stderr lacks '$1'"; sed 's/^/  stderr: /' "$work/err"; fi
+}
+json() {  # json FILE EXPRESSION: a value of the JSON file (jq, else python3)
+    if command -v jq >/dev/null; then jq -r "$2" "$1"
+    else python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$3"; fi
+}
+
+# A loose tolerance on a one-particle scene: something passes, and its error is within it.
+expect 0 "tune a small scene" -- "$exe" tune "$scenes/drop-obstacle.toml" --tolerance 0.5 --json "$work/t.json"
+grep -q "^recommended: " "$work/out" && ok || fail "no recommendation line in the table"
+grep -q "largest passing dt" "$work/out" && ok || fail "no table header"
+err=$(json "$work/t.json" '.recommendation.max_position_error' "d['recommendation']['max_position_error']")
+tol=$(json "$work/t.json" '.tolerance' "d['tolerance']")
+awk -v e="$err" -v t="$tol" 'BEGIN { exit !(e + 0 > 0 && e + 0 <= t + 0) }' && ok ||
+    fail "recommended error '$err' not within the tolerance '$tol'"
+n=$(json "$work/t.json" '.configurations | length' "len(d['configurations'])")
+[ "$n" = 15 ] && ok || fail "$n configurations, want 15 (8 discrete + 7 swept)"
+
+# Nothing meets a tolerance that a book preset over a few seconds cannot reach: still exit 0.
+expect 0 "nothing meets the tolerance" -- "$exe" tune "$scenes/book-code.toml" --t-end 2 --particles 5 \
+    --integrator book --no-swept --tolerance 1e-4
+grep -q "^no configuration meets" "$work/out" && ok || fail "no 'no configuration meets' line"
+
+printf '[world]\nwidth = 10.0\n[run]\ndt = "fast"\n' >"$work/bad.toml"
+expect 2 "bad scene" -- "$exe" tune "$work/bad.toml" --tolerance 1 --json "$work/bad.json"
+expect_stderr "bad.toml:4:6:" "FILE:LINE:COL of a wrong type"
+expect_no_file "$work/bad.json" "bad scene"
+expect 2 "missing scene" -- "$exe" tune "$work/none.toml" --tolerance 1
+expect 2 "bad --set" -- "$exe" tune "$scenes/drop-ground.toml" --set ground.restitution=2 --tolerance 1
+
+expect 2 "tolerance below the reference's resolution" -- "$exe" tune "$scenes/drop-ground.toml" --tolerance 1e-13 \
+    --json "$work/fine.json"
+expect_stderr "below what the reference resolves" "says why"
+expect_no_file "$work/fine.json" "refused tolerance"
+expect 2 "zero tolerance" -- "$exe" tune "$scenes/drop-ground.toml" --tolerance 0
+expect 2 "negative tolerance" -- "$exe" tune "$scenes/drop-ground.toml" --tolerance -1
+expect 2 "no tolerance" -- "$exe" tune "$scenes/drop-ground.toml"
+expect 2 "unknown integrator" -- "$exe" tune "$scenes/drop-ground.toml" --tolerance 1 --integrator nope
+
+echo "cli_tune: $passes passed, $fails failed"
+[ "$fails" = 0 ]
