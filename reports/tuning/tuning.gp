@@ -1,0 +1,46 @@
+# Tuning study (studies/tuning.cpp): max position error against the reference over all
+# particles and samples, against dt, one line per integrator (dashed, dots: discrete
+# collisions; solid, circles: swept), one panel per arithmetic (float, double); the tolerances as horizontal
+# lines and the recommendation at each tolerance as a star. substep draws over symplectic
+# and rk4 over heun where they coincide (no drag limit binds; contacts dominate the error).
+# Variables set with -e:
+#   data    CSV scalar,integrator,collisions,response,divisor,dt,stable,tunnel_safe,abandoned,
+#           max_error,rms_error,cost,timed_runs   (max_error empty/nan when unstable or abandoned)
+#   picks   CSV tolerance,scalar,integrator,collisions,dt,max_error  (the recommendations)
+#   title   plot title
+#   tol1, tol2   the tolerances (m)
+#   out     output path without extension; fmt "png" or "svg"
+if (fmt eq "svg") { set terminal svg size 1200,620 dynamic font "sans,12"; set output out.".svg" } \
+else { set terminal pngcairo size 1200,620 font "sans,11"; set output out.".png" }
+set datafile separator ","
+set datafile missing "nan"
+set grid lc rgb "#dddddd"
+set logscale xy
+set format x "%g"
+set format y "10^{%L}"
+set xrange [0.00007:0.14]
+set yrange [0.002:3000]
+set xlabel "time step dt (s)  (log scale)"
+
+names = "book euler symplectic heun rk4 adaptive implicit substep"
+colors = "#000000 #c0392b #1f4e9a #e67e22 #2e7d32 #8e44ad #16a085 #7f8c8d"
+is(s, i, c) = (strcol(1) eq s && strcol(2) eq i && strcol(3) eq c)
+
+set multiplot layout 1,2 title title font ",13"
+do for [p = 1:2] {
+  sc = (p == 1) ? "float" : "double"
+  set title sprintf("%s arithmetic", sc)
+  if (p == 1) { set ylabel "max position error over all particles and samples (m)" } else { unset ylabel }
+  # The key sits where no data can be: large dt and small error (bottom right), in the
+  # double panel only (both panels draw the same series).
+  if (p == 2) { set key bottom right box opaque font ",8" spacing 0.9 maxrows 9 samplen 2.5 } else { unset key }
+  plot for [i = 1:8] data using (is(sc, word(names, i), "discrete") ? $6 : NaN):10 every ::1 \
+         with linespoints lw 1.2 dt (6,4) pt 7 ps 0.5 lc rgb word(colors, i) title word(names, i), \
+       for [i = 2:8] data using (is(sc, word(names, i), "swept") ? $6 : NaN):10 every ::1 \
+         with linespoints lw 2 pt 6 ps 0.8 lc rgb word(colors, i) title word(names, i)." swept", \
+       tol1 with lines lw 1.2 lc rgb "#444444" dt 4 title sprintf("tolerance %g m", tol1), \
+       tol2 with lines lw 1.2 lc rgb "#999999" dt 4 title sprintf("tolerance %g m", tol2), \
+       picks using (strcol(2) eq sc ? $5 : NaN):6 every ::1 with points pt 3 ps 2.5 lw 2 lc rgb "#d4ac0d" \
+         title "recommended (per tolerance)"
+}
+unset multiplot
