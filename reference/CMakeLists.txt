@@ -20,3 +20,4 @@ target_link_libraries(eulerlab_reference
 # Cost of the reference per particle on a book-text-like scene (reported, not a test).
 add_executable(eulerlab_reference_cost measure_cost.cpp)
 target_link_libraries(eulerlab_reference_cost PRIVATE eulerlab_reference eulerlab_flags)
+target_compile_definitions(eulerlab_reference_cost PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

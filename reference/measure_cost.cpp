@@ -1,7 +1,5 @@
 // eulerlab_reference_cost: what the reference costs per particle, and how well its
-// solvers agree, on a book-text-like scene (DESIGN.md §1: gravity, drag, book wind
-// 10 m/s, ground e = 0.6, 15 obstacles of radius 20 and mass 100 in x [312, 712],
-// y [120, 304], particles spawned at integer x [412, 612], y [384, 434], wrap x and y,
+// solvers agree, on the book-text preset (scenes/book-text.toml, computed in double;
 // t_end 30 s, samples every 0.1 s).
 //
 //   eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b,...]
@@ -23,38 +21,17 @@
 #include "reference/reference.h"
 #include "sim/plan.h"
 #include "sim/scene.h"
+#include "sim/scene_toml.h"
 
 namespace {
 
 using namespace eulerlab;
 
+// The shipped book-text preset in double, with its first N particles.
 Scene book_text_like(int particles, std::uint64_t seed) {
-    Scene s;
-    s.world.wrap_x = true;
-    s.world.wrap_y = true;
-    s.run.seed = seed;
-    s.run.scalar = ScalarKind::f64;
-    s.run.t_end = 30.0;
-    ParticleGroupDef g;
-    g.count = particles;
-    g.spawn_min = {412.0, 384.0};
-    g.spawn_max = {612.0, 434.0};
-    g.integer_spawn = true;
-    s.particles = g;
-    s.gravity = GravityDef{};
-    s.drag = DragDef{};
-    s.wind = WindDef{};  // book model, 10 m/s along +x
-    s.ground = GroundDef{100.0, 0.6};
-    ObstacleGroupDef o;
-    o.count = 15;
-    o.radius = 20.0;
-    o.mass = 100.0;
-    o.restitution = 0.6;
-    o.region_min = {312.0, 120.0};
-    o.region_max = {712.0, 304.0};
-    o.integer_spawn = true;
-    s.obstacles = o;
-    return s;
+    return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-text.toml",
+                           {"run.scalar=\"double\"", "particles.count=" + std::to_string(particles),
+                            "run.seed=" + std::to_string(seed)});
 }
 
 struct Args {

@@ -22,6 +22,7 @@ add_executable(eulerlab_reference_tests
   test_reference.cpp
 )
 target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
+target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.exit_codes

@@ -2,6 +2,10 @@
 // compile_plan<double> (independent of the TOML loader).
 #pragma once
 
+#include <string>
+
+#include "sim/scene_toml.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -37,31 +41,12 @@ inline ObstacleDef obstacle_at(double x, double y, double radius, double mass, d
     return o;
 }
 
-// The book-text preset's physics (DESIGN.md §1): gravity, drag, book wind 10 m/s, ground
-// e = 0.6, 15 obstacles of radius 20 and mass 100 in x [312, 712], y [120, 304],
-// particles spawned in x [412, 612], y [384, 434], integer coordinates, wrap x and y.
+// The book-text preset (scenes/book-text.toml) in double, with its first `particles`
+// particles: the shipped scene itself, not a copy of its numbers.
 inline Scene book_text_scene(int particles, std::uint64_t seed = 1) {
-    Scene s;
-    s.world.wrap_x = true;
-    s.world.wrap_y = true;
-    s.run.seed = seed;
-    s.run.scalar = ScalarKind::f64;
-    s.run.t_end = 30.0;
-    ParticleGroupDef g;
-    g.count = particles;
-    g.spawn_min = {412.0, 384.0};
-    g.spawn_max = {612.0, 434.0};
-    g.integer_spawn = true;
-    s.particles = g;
-    s.gravity = GravityDef{};
-    s.drag = DragDef{};
-    s.wind = WindDef{};
-    s.ground = GroundDef{};
-    ObstacleGroupDef o;
-    o.count = 15;
-    o.integer_spawn = true;
-    s.obstacles = o;
-    return s;
+    return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-text.toml",
+                           {"run.scalar=\"double\"", "particles.count=" + std::to_string(particles),
+                            "run.seed=" + std::to_string(seed)});
 }
 
 inline ReferenceOptions options_for(ReferenceSolver solver, double rtol = 1e-10, double atol = 1e-12) {
