@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace eulerlab {
@@ -120,6 +121,29 @@ struct Scene {
     std::optional<ObstacleGroupDef> obstacles;
     std::vector<ObstacleDef> obstacle;        // explicit obstacles: ids 0..n-1
 };
+
+// A scene built in code rather than read from a file (tests, studies): nothing in it,
+// no wrap-around, double arithmetic. (A scene file's defaults are the book's window,
+// with x wrapping and float arithmetic.)
+inline Scene bare_scene(std::string source) {
+    Scene s;
+    s.source = std::move(source);
+    s.world.wrap_x = false;
+    s.world.wrap_y = false;
+    s.run.scalar = ScalarKind::f64;
+    return s;
+}
+
+// Adds one explicit particle; returns its id.
+inline std::size_t add_particle(Scene& s, Vec2d position, Vec2d velocity, double mass = 1.0, double radius = 0.1) {
+    ParticleDef p;
+    p.position = position;
+    p.velocity = velocity;
+    p.mass = mass;
+    p.radius = radius;
+    s.particle.push_back(p);
+    return s.particle.size() - 1;
+}
 
 // The response a run uses: the scene's, or the integrator's default.
 inline ResponseMode effective_response(const RunDef& run) {

@@ -117,21 +117,17 @@ double minimum(const std::vector<double>& v) {
 // ------------------------------------------------------------------ work-precision scene
 
 Scene work_scene(const Sizes& z, std::uint64_t seed) {
-    Scene s;
-    s.source = "cost study";
-    s.world.wrap_x = false;
-    s.world.wrap_y = false;
-    s.run.scalar = ScalarKind::f64;
+    Scene s = bare_scene("cost study");
     s.run.t_end = z.t_end;
     s.run.seed = seed;
     s.gravity = GravityDef{};
     s.drag = DragDef{};
     Rng rng = make_rng(seed, RngStream::study);
     for (int i = 0; i < z.particles; ++i) {
-        ParticleDef p;
-        p.position = {rng.uniform_real(412.0, 612.0), rng.uniform_real(718.0, 768.0)};
-        p.velocity = {rng.uniform_real(-speed_range, speed_range), rng.uniform_real(-speed_range, speed_range)};
-        s.particle.push_back(p);
+        // Argument order of evaluation is unspecified: draw in a fixed order first.
+        const double x = rng.uniform_real(412.0, 612.0), y = rng.uniform_real(718.0, 768.0);
+        const double vx = rng.uniform_real(-speed_range, speed_range), vy = rng.uniform_real(-speed_range, speed_range);
+        add_particle(s, {x, y}, {vx, vy});
     }
     return s;
 }

@@ -123,22 +123,13 @@ bool same(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(1.0,
 // ------------------------------------------------------------------------ scenes, steps
 
 Scene one_particle_scene(const Contact& c, double dt, Vec2d position, Vec2d velocity) {
-    Scene s;
-    s.source = "restitution study";
-    s.world.wrap_x = false;
-    s.world.wrap_y = false;
+    Scene s = bare_scene("restitution study");
     s.run.integrator = IntegratorKind::symplectic;
     s.run.collisions = c.collisions;
     s.run.response = c.response;
-    s.run.scalar = ScalarKind::f64;
     s.run.dt = dt;
     s.run.t_end = dt;   // stepped by hand
-    ParticleDef p;
-    p.position = position;
-    p.velocity = velocity;
-    p.mass = m;
-    p.radius = r;
-    s.particle.push_back(p);
+    add_particle(s, position, velocity, m, r);
     s.gravity = GravityDef{{0.0, gy}};
     return s;
 }

@@ -148,17 +148,8 @@ Sizes sizes_for(bool quick) {
 // ------------------------------------------------------------------------ scenes
 
 Scene one_particle(double m, double r, Vec2d position, Vec2d velocity) {
-    Scene s;
-    s.source = "stability study";
-    s.world.wrap_x = false;
-    s.world.wrap_y = false;
-    s.run.scalar = ScalarKind::f64;
-    ParticleDef p;
-    p.position = position;
-    p.velocity = velocity;
-    p.mass = m;
-    p.radius = r;
-    s.particle.push_back(p);
+    Scene s = bare_scene("stability study");
+    add_particle(s, position, velocity, m, r);
     s.gravity = GravityDef{{0.0, -g_abs}};
     return s;
 }

@@ -97,22 +97,14 @@ struct TunnelCount {
 };
 
 Scene tunnel_scene(CollisionMode mode, double tol, double speed, const Beam& beam) {
-    Scene s;
-    s.source = "tunnelling study";
-    s.world.wrap_x = false;
-    s.world.wrap_y = false;
+    Scene s = bare_scene("tunnelling study");
     s.run.integrator = IntegratorKind::symplectic;
     s.run.response = ResponseMode::impulse;
     s.run.collisions = mode;
-    s.run.scalar = ScalarKind::f64;
     s.run.dt = dt;
     const double L = speed * dt, Rt = reach + tol;
     for (std::size_t i = 0; i < beam.b.size(); ++i) {
-        ParticleDef p;
-        p.position = {cx - Rt - beam.phase[i] * L, cy + beam.b[i]};
-        p.velocity = {speed, 0.0};
-        p.radius = r;
-        s.particle.push_back(p);
+        add_particle(s, {cx - Rt - beam.phase[i] * L, cy + beam.b[i]}, {speed, 0.0}, 1.0, r);
     }
     ObstacleDef o;
     o.center = {cx, cy};

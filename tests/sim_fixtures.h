@@ -13,17 +13,10 @@ namespace eulerlab::test {
 
 // One particle, nothing else: add the effects a test needs.
 inline Scene one_particle(Vec2d position, Vec2d velocity, double dt, double t_end) {
-    Scene s;
-    s.source = "test";
-    s.world.wrap_x = false;
-    s.world.wrap_y = false;
+    Scene s = bare_scene("test");
     s.run.dt = dt;
     s.run.t_end = t_end;
-    s.run.scalar = ScalarKind::f64;
-    ParticleDef p;
-    p.position = position;
-    p.velocity = velocity;
-    s.particle.push_back(p);
+    add_particle(s, position, velocity);
     return s;
 }
 
