@@ -5,11 +5,12 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-# Debian 12 packages the project needs: compiler and build tools, libraries, gnuplot.
+# Debian 12 packages the project needs: compiler and build tools, libraries, gnuplot,
+# jq (the CLI tests read JSON with it).
 PACKAGES := g++ make cmake pkg-config \
             libeigen3-dev libsundials-dev libgsl-dev libgtest-dev \
             libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
-            libbenchmark-dev gnuplot-nox
+            libbenchmark-dev gnuplot-nox jq
 
 .PHONY: deps configure build test report quick-report clean
 

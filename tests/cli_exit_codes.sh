@@ -7,37 +7,13 @@ exe=$1
 scenes=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fails=0
-passes=0
-
-expect() {  # expect STATUS DESCRIPTION -- COMMAND...
-    local want=$1 what=$2
-    shift 3
-    "$@" >"$work/out" 2>"$work/err"
-    local got=$?
-    if [ "$got" != "$want" ]; then
-        echo "FAIL: $what: exit $got, want $want"; sed 's/^/  stderr: /' "$work/err"; fails=$((fails + 1))
-    else
-        passes=$((passes + 1))
-    fi
-}
-expect_no_file() {
-    if [ -e "$1" ] || compgen -G "$1.tmp.*" >/dev/null; then
-        echo "FAIL: $2: $1 was written"; fails=$((fails + 1))
-    else
-        passes=$((passes + 1))
-    fi
-}
-expect_stderr() {
-    if grep -q -- "$1" "$work/err"; then passes=$((passes + 1))
-    else echo "FAIL: $2: stderr lacks '$1'"; sed 's/^/  stderr: /' "$work/err"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_checks.sh"
 
 expect 0 "run a preset" -- "$exe" run "$scenes/book-code.toml" --t-end 1 -o "$work/ok.csv" --events "$work/ok-ev.csv"
-[ "$(head -1 "$work/ok.csv")" = "t,id,x,y,vx,vy" ] && passes=$((passes + 1)) || { echo "FAIL: trajectory header"; fails=$((fails + 1)); }
-[ "$(head -1 "$work/ok-ev.csv")" = "t,id,kind,target,vn_in,vn_out" ] && passes=$((passes + 1)) || { echo "FAIL: events header"; fails=$((fails + 1)); }
+[ "$(head -1 "$work/ok.csv")" = "t,id,x,y,vx,vy" ] && ok || { fail "trajectory header"; }
+[ "$(head -1 "$work/ok-ev.csv")" = "t,id,kind,target,vn_in,vn_out" ] && ok || { fail "events header"; }
 # 1000 particles x (10 steps + initial state) + header
-[ "$(wc -l <"$work/ok.csv")" = 11001 ] && passes=$((passes + 1)) || { echo "FAIL: row count $(wc -l <"$work/ok.csv")"; fails=$((fails + 1)); }
+[ "$(wc -l <"$work/ok.csv")" = 11001 ] && ok || { fail "row count $(wc -l <"$work/ok.csv")"; }
 
 printf '[world]\nwidth = 10.0\n[run]\ndt = "fast"\n' >"$work/bad.toml"
 expect 2 "wrong type in a scene" -- "$exe" run "$work/bad.toml" -o "$work/bad.csv"
@@ -68,18 +44,17 @@ expect 0 "the same scene with the implicit drag update" -- "$exe" run "$scenes/s
 
 # reference and compare (CONTRACT.md): same CSV formats; the summary's keys; bad options.
 expect 0 "reference" -- "$exe" reference "$scenes/drop-ground.toml" --t-end 3 -o "$work/ref.csv" --events "$work/ref-ev.csv" --summary "$work/ref.json"
-[ "$(head -1 "$work/ref.csv")" = "t,id,x,y,vx,vy" ] && passes=$((passes + 1)) || { echo "FAIL: reference header"; fails=$((fails + 1)); }
-[ "$(wc -l <"$work/ref.csv")" = 32 ] && passes=$((passes + 1)) || { echo "FAIL: reference rows $(wc -l <"$work/ref.csv")"; fails=$((fails + 1)); }
+[ "$(head -1 "$work/ref.csv")" = "t,id,x,y,vx,vy" ] && ok || { fail "reference header"; }
+[ "$(wc -l <"$work/ref.csv")" = 32 ] && ok || { fail "reference rows $(wc -l <"$work/ref.csv")"; }
 expect 0 "compare" -- "$exe" compare "$scenes/drop-ground.toml" --t-end 3 --summary "$work/cmp.json" -o "$work/cmp.csv"
 for key in max_position_error rms_position_error final_position_error max_velocity_error events_sim \
            events_reference first_event_time_error reference_error_estimate sim_seconds reference_seconds \
            integrator dt scalar collisions response rtol solver; do
-    grep -q "\"$key\":" "$work/cmp.json" && passes=$((passes + 1)) || { echo "FAIL: compare summary lacks $key"; fails=$((fails + 1)); }
+    grep -q "\"$key\":" "$work/cmp.json" && ok || { fail "compare summary lacks $key"; }
 done
 expect 2 "unknown solver" -- "$exe" compare "$scenes/drop-ground.toml" --solver nope --summary "$work/x.json"
 expect_no_file "$work/x.json" "unknown solver"
 expect 2 "negative rtol" -- "$exe" reference "$scenes/drop-ground.toml" --rtol -1 -o "$work/y.csv"
 expect_no_file "$work/y.csv" "negative rtol"
 
-echo "cli_exit_codes: $passes passed, $fails failed"
-[ "$fails" = 0 ]
+cli_summary cli_exit_codes

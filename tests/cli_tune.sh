@@ -8,43 +8,21 @@ exe=$1
 scenes=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fails=0
-passes=0
+. "$(dirname "$0")/cli_checks.sh"
 
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-
-expect() {  # expect STATUS DESCRIPTION -- COMMAND...
-    local want=$1 what=$2
-    shift 3
-    "$@" >"$work/out" 2>"$work/err"
-    local got=$?
-    if [ "$got" != "$want" ]; then
-        fail "$what: exit $got, want $want"; sed 's/^/  stderr: /' "$work/err"
-    else
-        ok
-    fi
-}
-expect_no_file() {
-    if [ -e "$1" ] || compgen -G "$1.tmp.*" >/dev/null; then fail "$2: $1 was written"; else ok; fi
-}
-expect_stderr() {
-    if grep -q -- "$1" "$work/err"; then ok; else fail "$2: stderr lacks '$1'"; sed 's/^/  stderr: /' "$work/err"; fi
-}
-json() {  # json FILE EXPRESSION: a value of the JSON file (jq, else python3)
-    if command -v jq >/dev/null; then jq -r "$2" "$1"
-    else python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$3"; fi
+json() {  # json FILE FILTER: a value of the JSON file
+    jq -r "$2" "$1"
 }
 
 # A loose tolerance on a one-particle scene: something passes, and its error is within it.
 expect 0 "tune a small scene" -- "$exe" tune "$scenes/drop-obstacle.toml" --tolerance 0.5 --json "$work/t.json"
 grep -q "^recommended: " "$work/out" && ok || fail "no recommendation line in the table"
 grep -q "largest passing dt" "$work/out" && ok || fail "no table header"
-err=$(json "$work/t.json" '.recommendation.max_position_error' "d['recommendation']['max_position_error']")
-tol=$(json "$work/t.json" '.tolerance' "d['tolerance']")
+err=$(json "$work/t.json" '.recommendation.max_position_error')
+tol=$(json "$work/t.json" '.tolerance')
 awk -v e="$err" -v t="$tol" 'BEGIN { exit !(e + 0 > 0 && e + 0 <= t + 0) }' && ok ||
     fail "recommended error '$err' not within the tolerance '$tol'"
-n=$(json "$work/t.json" '.configurations | length' "len(d['configurations'])")
+n=$(json "$work/t.json" '.configurations | length')
 [ "$n" = 15 ] && ok || fail "$n configurations, want 15 (8 discrete + 7 swept)"
 
 # Nothing meets a tolerance that a book preset over a few seconds cannot reach: still exit 0.
@@ -68,5 +46,4 @@ expect 2 "negative tolerance" -- "$exe" tune "$scenes/drop-ground.toml" --tolera
 expect 2 "no tolerance" -- "$exe" tune "$scenes/drop-ground.toml"
 expect 2 "unknown integrator" -- "$exe" tune "$scenes/drop-ground.toml" --tolerance 1 --integrator nope
 
-echo "cli_tune: $passes passed, $fails failed"
-[ "$fails" = 0 ]
+cli_summary cli_tune
