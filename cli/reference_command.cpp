@@ -67,7 +67,7 @@ ReferenceResult integrate(const Plan<double>& plan, const std::vector<double>& t
 void write_trajectory(std::FILE* f, const Trajectory& tr, ScalarKind scalar) {
     write_trajectory_header(f);
     for (std::size_t k = 0; k < tr.t.size(); ++k) {
-        if (scalar == ScalarKind::f32) {
+        if (stored_as_float(scalar)) {
             State<float> s;
             s.x.assign(tr.samples[k].x.begin(), tr.samples[k].x.end());
             s.y.assign(tr.samples[k].y.begin(), tr.samples[k].y.end());

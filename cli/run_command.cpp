@@ -72,7 +72,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--summary", args->summary, "JSON summary: settings, steps, events, CPU seconds");
     cmd->callback([args, &exit_code] {
         const Scene scene = load_scene(args->scene);
-        if (scene.run.scalar == ScalarKind::f32) run_scene<float>(scene, *args);
+        if (stored_as_float(scene.run.scalar)) run_scene<float>(scene, *args);
         else run_scene<double>(scene, *args);
         exit_code = exit_ok;
     });

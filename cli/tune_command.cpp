@@ -78,7 +78,7 @@ void register_tune_command(CLI::App& app, int& exit_code) {
         if (args->json != "-") {
             std::fputs(tune_table_text(r).c_str(), stdout);
             // Float rounding is often the floor of these scenes: say how to look past it.
-            if (!r.recommended && r.sweep.scalars == std::vector<ScalarKind>{ScalarKind::f32})
+            if (!r.recommended && r.sweep.scalars.size() == 1 && stored_as_float(r.sweep.scalars[0]))
                 std::puts("(the scene computes in float; --both-scalars or --set run.scalar=double tries double)");
         }
         if (out) {

@@ -11,14 +11,19 @@ T Vector<T>::Magnitude() const {
     return std::sqrt(x * x + y * y + z * z);
 }
 
-// The book's Normalize divides by the length, or by 1 when the length is zero.
+// mymath.h's Normalize: divide by the length, or by 1 when the length is at or below the
+// tolerance; then components below the tolerance in magnitude become 0. The clean
+// arithmetics use tolerance 0 (a zero vector stays zero), the listing 1e-15f.
 template <class T>
-void Vector<T>::Normalize() {
+void Vector<T>::Normalize(T tol) {
     T m = Magnitude();
-    if (m <= T(0)) m = T(1);
+    if (m <= tol) m = T(1);
     x /= m;
     y /= m;
     z /= m;
+    if (std::fabs(x) < tol) x = T(0);
+    if (std::fabs(y) < tol) y = T(0);
+    if (std::fabs(z) < tol) z = T(0);
 }
 
 template <class T>
@@ -47,15 +52,26 @@ void Simulation<T>::CalcLoads(Particle<T>& p) const {
     if (plan->drag) {
         Vector<T> vDrag;
         vDrag -= p.vVelocity;
-        vDrag.Normalize();
-        const T fDrag = half_rho * p.fSpeed * p.fSpeed * (pi_v<T> * p.fRadius * p.fRadius) * cd;
+        vDrag.Normalize(tolerance);
+        T fDrag;
+        if (listing) {
+            // double: 0.5 and 3.14159 are double literals, rho and Cd float #defines.
+            fDrag = static_cast<T>(0.5 * rho_f * p.fSpeed * p.fSpeed * (3.14159 * p.fRadius * p.fRadius) * cd_f);
+        } else {
+            fDrag = half_rho * p.fSpeed * p.fSpeed * (pi_v<T> * p.fRadius * p.fRadius) * cd;
+        }
         vDrag *= fDrag;
         p.vForces += vDrag;
     }
     // Wind
     if (plan->wind) {
         const T W = plan->wind->speed;
-        const T fWind = half_rho * W * W * (pi_v<T> * p.fRadius * p.fRadius) * cd;
+        T fWind;
+        if (listing) {
+            fWind = static_cast<T>(0.5 * rho_f * W * W * (3.14159 * p.fRadius * p.fRadius) * cd_f);
+        } else {
+            fWind = half_rho * W * W * (pi_v<T> * p.fRadius * p.fRadius) * cd;
+        }
         Vector<T> vWind;
         vWind.x = fWind * plan->wind->dir_x;
         vWind.y = fWind * plan->wind->dir_y;
@@ -96,7 +112,7 @@ bool Simulation<T>::CheckForCollisions(Particle<T>* p) const {
             if (vrn < T(0)) {
                 J = -(vr * n) * (plan->ground->restitution + T(1)) * p->fMass;
                 Fi = n;
-                Fi *= J / timestep;
+                Fi *= impact_scale(J);
                 p->vImpactForces += Fi;
                 p->vPosition.y = G + p->fRadius;
                 const T den = p->vPosition.y - p->vPreviousPosition.y;
@@ -112,7 +128,7 @@ bool Simulation<T>::CheckForCollisions(Particle<T>* p) const {
         Vector<T> d = p->vPosition - Obstacles[i].vPosition;
         const T s = d.Magnitude() - r;
         if (s <= plan->obstacles.tolerance[i]) {
-            d.Normalize();
+            d.Normalize(tolerance);
             n = d;
             vr = p->vVelocity - Obstacles[i].vVelocity;
             vrn = vr * n;
@@ -120,7 +136,7 @@ bool Simulation<T>::CheckForCollisions(Particle<T>* p) const {
                 J = -(vr * n) * (plan->obstacles.restitution[i] + T(1)) /
                     (T(1) / p->fMass + T(1) / Obstacles[i].fMass);
                 Fi = n;
-                Fi *= J / timestep;
+                Fi *= impact_scale(J);
                 p->vImpactForces += Fi;
                 p->vPosition -= n * s;
                 hasCollision = true;
@@ -128,6 +144,14 @@ bool Simulation<T>::CheckForCollisions(Particle<T>* p) const {
         }
     }
     return hasCollision;
+}
+
+// J/_TIMESTEP: the listing's _TIMESTEP is a double, so the float J is promoted, divided
+// in double, and cast to float by Vector::operator*=(float).
+template <class T>
+T Simulation<T>::impact_scale(T J) const {
+    if (listing) return static_cast<T>(J / timestep_wide);
+    return J / timestep;
 }
 
 template <class T>
@@ -153,6 +177,14 @@ Simulation<T> make_simulation(const Plan<T>& plan) {
     Simulation<T> sim;
     sim.plan = &plan;
     sim.timestep = static_cast<T>(plan.run.dt);
+    sim.timestep_wide = plan.run.dt;
+    sim.listing = plan.listing.has_value();
+    if (sim.listing) {
+        // The listing's _AIRDENSITY and _DRAGCOEFFICIENT are float #defines.
+        sim.rho_f = T(2) * (plan.drag ? plan.drag->half_rho : plan.wind ? plan.wind->half_rho : T(0));
+        sim.cd_f = plan.drag ? plan.drag->cd : plan.wind ? plan.wind->cd : T(0);
+        sim.tolerance = static_cast<T>(1e-15f);
+    }
     for (std::size_t i = 0; i < plan.particle_count(); ++i) {
         Particle<T> u;
         u.fMass = plan.props.mass[i];
@@ -160,7 +192,9 @@ Simulation<T> make_simulation(const Plan<T>& plan) {
         u.vPosition = {plan.initial.x[i], plan.initial.y[i], T(0)};
         u.vVelocity = {plan.initial.vx[i], plan.initial.vy[i], T(0)};
         u.fSpeed = u.vVelocity.Magnitude();
-        u.vPreviousPosition = u.vPosition;
+        // The listing's constructor sets the previous position at the origin, before
+        // Initialize places the unit.
+        u.vPreviousPosition = sim.listing ? Vector<T>{} : u.vPosition;
         if (plan.gravity) u.vGravity = {u.fMass * plan.gravity->gx, u.fMass * plan.gravity->gy, T(0)};
         sim.Units.push_back(u);
     }

@@ -3,15 +3,24 @@
 // the order of UpdateSimulation. It is the oracle for the fast path (sim/step.h), which
 // must give the same numbers in the same arithmetic, and the speed baseline.
 //
-// Where this port departs from the listing, on purpose:
-// - every expression is evaluated in the scalar type T (the listing mixes in double
-//   literals such as 0.5 and _TIMESTEP); pi is pi, not 3.14159;
-// - constants come from the plan instead of #defines, and an effect the scene leaves
-//   out is skipped (the listing always has all of them);
-// - the wind may point along any direction (the listing's is +x);
-// - fSpeed starts at |v0| (the listing's particles start at rest, where both are 0);
-// - vPreviousPosition starts at the initial position, and the 0/0 of the ground
-//   "interpolation" (previous y exactly on the contact line) takes the ratio as 1.
+// It follows the plan's arithmetic. With scalar = "listing" it writes the published
+// program's expressions as the program writes them (float state; drag, wind and J/_TIMESTEP
+// in double; dt passed as a float; Normalize's 1e-15f rule; the previous position
+// starting at the origin), independently of the fast path's sim/listing.h. With "float"
+// or "double" every expression is in that one type and pi is pi.
+//
+// Departures from the listing that cannot be avoided, with the reason:
+// - constants come from the plan, not #defines, and an effect the scene leaves out is
+//   skipped: the scene, not the program, says which effects exist (with every effect
+//   present, as in both presets, nothing differs);
+// - the wind may point along any direction; along +x, as in the listing, the force is
+//   f·1 and f·0, the listing's numbers exactly;
+// - fSpeed starts at |v0|: the listing's units start at rest, where both are 0, and it
+//   has no initial velocities to take a speed from;
+// - the ground "interpolation" divides 0 by 0 when the previous y is exactly on the
+//   contact line; the listing would then set x to NaN, here the ratio is taken as 1,
+//   because a NaN position ends a run (exit 3). The published program's runs of both
+//   seeds the tests pin never reach that case.
 #pragma once
 
 #include <vector>
@@ -24,7 +33,7 @@ template <class T>
 struct Vector {
     T x = T(0), y = T(0), z = T(0);
     T Magnitude() const;
-    void Normalize();
+    void Normalize(T tolerance);
     Vector& operator+=(const Vector& u) { x += u.x; y += u.y; z += u.z; return *this; }
     Vector& operator-=(const Vector& u) { x -= u.x; y -= u.y; z -= u.z; return *this; }
     Vector& operator*=(T s) { x *= s; y *= s; z *= s; return *this; }
@@ -50,8 +59,13 @@ struct Simulation {
     const Plan<T>* plan = nullptr;
     std::vector<Particle<T>> Units;
     std::vector<Particle<T>> Obstacles;
-    T timestep = T(0.1);
+    T timestep = T(0.1);        // dt as the step's arithmetic holds it (the listing: 0.1f)
+    double timestep_wide = 0.1; // _TIMESTEP as a double (the listing's J/_TIMESTEP)
+    bool listing = false;       // the published program's mixed arithmetic
+    T rho_f = T(0), cd_f = T(0);  // listing: _AIRDENSITY and _DRAGCOEFFICIENT
+    T tolerance = T(0);         // Normalize's tolerance: the listing's 1e-15f, else 0
 
+    T impact_scale(T J) const;
     void CalcLoads(Particle<T>& p) const;
     static void UpdateBodyEuler(Particle<T>& p, T dt);
     bool CheckForCollisions(Particle<T>* p) const;

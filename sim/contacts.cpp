@@ -1,12 +1,41 @@
 #include "sim/contacts.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "sim/forces.h"
 
 namespace eulerlab {
 
 namespace {
+
+// The one-step impact force J/dt. The listing divides its float J by the double
+// _TIMESTEP (h_wide: the step as the scene writes it), the clean arithmetics by h.
+template <class T>
+T impact_force(const World<T>& w, T impulse, T h, double h_wide) {
+    if constexpr (std::is_same_v<T, float>) {
+        if (w.plan->listing) return listing::impact_force(impulse, h_wide);
+    }
+    return impulse / h;
+}
+
+// Unit normal from the obstacle's centre to the particle, d its length. A centre exactly
+// on the obstacle's centre has no normal: the book's Normalize leaves the zero vector,
+// v·n = 0 and nothing responds. The listing's Normalize also zeroes tiny components.
+template <class T>
+void obstacle_normal(const World<T>& w, T dx, T dy, T d, T& nx, T& ny) {
+    if constexpr (std::is_same_v<T, float>) {
+        if (w.plan->listing) {
+            nx = dx;
+            ny = dy;
+            listing::normalize(nx, ny);
+            return;
+        }
+    }
+    const T norm = d > T(0) ? d : T(1);
+    nx = dx / norm;
+    ny = dy / norm;
+}
 
 template <class T>
 void note_contact(World<T>& w, std::size_t i, EventKind kind, int target, T nx, T ny, T vn) {
@@ -16,7 +45,7 @@ void note_contact(World<T>& w, std::size_t i, EventKind kind, int target, T nx, 
 // Ground plane y = G with normal +y. The book writes the impulse as -(v·n)(e+1)m,
 // the infinite-mass case of the general law.
 template <class T, ResponseMode R>
-void ground_contacts(World<T>& w, T h, bool book_quirks) {
+void ground_contacts(World<T>& w, T h, double h_wide, bool book_quirks) {
     const GroundEffect<T>& g = *w.plan->ground;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
@@ -28,7 +57,7 @@ void ground_contacts(World<T>& w, T h, bool book_quirks) {
         const T vn = s.vx[i] * T(0) + s.vy[i];  // v·n with n = (0, 1), as the listing forms it
         if (!(vn < T(0))) continue;
         const T J = -vn * (g.restitution + T(1)) * pr.mass[i];
-        if constexpr (R == ResponseMode::force) sc.iy[i] += J / h;
+        if constexpr (R == ResponseMode::force) sc.iy[i] += impact_force(w, J, h, h_wide);
         else sc.iy[i] += J;
         sc.hit[i] = 1;
         s.y[i] = contact_y;
@@ -48,7 +77,7 @@ void ground_contacts(World<T>& w, T h, bool book_quirks) {
 }
 
 template <class T, ResponseMode R>
-void obstacle_contacts(World<T>& w, T h) {
+void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const Obstacles<T>& ob = w.plan->obstacles;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
@@ -61,15 +90,13 @@ void obstacle_contacts(World<T>& w, T h) {
             const T d = std::sqrt(dx * dx + dy * dy);
             const T sep = d - reach;
             if (!(sep <= ob.tolerance[k])) continue;
-            // A centre exactly on the obstacle's centre has no normal: the book's
-            // Normalize leaves the zero vector, v·n = 0 and nothing responds.
-            const T norm = d > T(0) ? d : T(1);
-            const T nx = dx / norm, ny = dy / norm;
+            T nx, ny;
+            obstacle_normal(w, dx, dy, d, nx, ny);
             const T vn = s.vx[i] * nx + s.vy[i] * ny;
             if (!(vn < T(0))) continue;
             const T J = contact_impulse(vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
             if constexpr (R == ResponseMode::force) {
-                const T f = J / h;
+                const T f = impact_force(w, J, h, h_wide);
                 sc.ix[i] += nx * f;
                 sc.iy[i] += ny * f;
             } else {
@@ -103,7 +130,7 @@ void finish_contact_events(World<T>& w, double t) {
 }
 
 template <class T>
-void discrete_contacts(World<T>& w, double t, T h, bool book_quirks) {
+void discrete_contacts(World<T>& w, double t, T h, double h_wide, bool book_quirks) {
     StepScratch<T>& sc = w.scratch;
     const std::size_t n = w.state.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -114,12 +141,12 @@ void discrete_contacts(World<T>& w, double t, T h, bool book_quirks) {
     w.pending.clear();
     const bool force = w.plan->response == ResponseMode::force;
     if (w.plan->ground) {
-        if (force) ground_contacts<T, ResponseMode::force>(w, h, book_quirks);
-        else ground_contacts<T, ResponseMode::impulse>(w, h, book_quirks);
+        if (force) ground_contacts<T, ResponseMode::force>(w, h, h_wide, book_quirks);
+        else ground_contacts<T, ResponseMode::impulse>(w, h, h_wide, book_quirks);
     }
     if (w.plan->obstacles.size() > 0) {
-        if (force) obstacle_contacts<T, ResponseMode::force>(w, h);
-        else obstacle_contacts<T, ResponseMode::impulse>(w, h);
+        if (force) obstacle_contacts<T, ResponseMode::force>(w, h, h_wide);
+        else obstacle_contacts<T, ResponseMode::impulse>(w, h, h_wide);
     }
     if (!force) {
         const T* inv_m = w.plan->props.inv_mass.data();
@@ -244,8 +271,8 @@ void swept_contacts(World<T>& w, double t, T h) {
     }
 }
 
-template void discrete_contacts(World<float>&, double, float, bool);
-template void discrete_contacts(World<double>&, double, double, bool);
+template void discrete_contacts(World<float>&, double, float, double, bool);
+template void discrete_contacts(World<double>&, double, double, double, bool);
 template void finish_contact_events(World<float>&, double);
 template void finish_contact_events(World<double>&, double);
 template void swept_contacts(World<float>&, double, float);

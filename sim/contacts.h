@@ -21,9 +21,10 @@
 namespace eulerlab {
 
 // Discrete test and response at the start of a step of length h starting at time t.
+// h_wide is the same step in double (the listing divides by its double _TIMESTEP).
 // book_quirks reproduces the listing's x "interpolation" after the ground snap.
 template <class T>
-void discrete_contacts(World<T>& w, double t, T h, bool book_quirks);
+void discrete_contacts(World<T>& w, double t, T h, double h_wide, bool book_quirks);
 
 // Events of the contacts found by discrete_contacts, now that the step is complete.
 template <class T>
@@ -33,8 +34,8 @@ void finish_contact_events(World<T>& w, double t);
 template <class T>
 void swept_contacts(World<T>& w, double t, T h);
 
-extern template void discrete_contacts(World<float>&, double, float, bool);
-extern template void discrete_contacts(World<double>&, double, double, bool);
+extern template void discrete_contacts(World<float>&, double, float, double, bool);
+extern template void discrete_contacts(World<double>&, double, double, double, bool);
 extern template void finish_contact_events(World<float>&, double);
 extern template void finish_contact_events(World<double>&, double);
 extern template void swept_contacts(World<float>&, double, float);

@@ -48,8 +48,8 @@ void write_trajectory_rows(std::FILE* f, double t, const State<T>& s) {
 void write_events(std::FILE* f, const EventLog& events, ScalarKind scalar) {
     std::fputs("t,id,kind,target,vn_in,vn_out\n", f);
     for (const ImpactEvent& e : events) {
-        const std::string vin = scalar == ScalarKind::f32 ? format_number(float(e.vn_in)) : format_number(e.vn_in);
-        const std::string vout = scalar == ScalarKind::f32 ? format_number(float(e.vn_out)) : format_number(e.vn_out);
+        const std::string vin = stored_as_float(scalar) ? format_number(float(e.vn_in)) : format_number(e.vn_in);
+        const std::string vout = stored_as_float(scalar) ? format_number(float(e.vn_out)) : format_number(e.vn_out);
         std::fprintf(f, "%s,%zu,%s,%d,%s,%s\n", format_number(e.t).c_str(), e.id, to_string(e.kind), e.target,
                      vin.c_str(), vout.c_str());
     }

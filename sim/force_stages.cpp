@@ -1,5 +1,8 @@
 #include "sim/force_stages.h"
 
+#include <cmath>
+#include <type_traits>
+
 #include "sim/forces.h"
 
 namespace eulerlab {
@@ -38,6 +41,22 @@ void add_still_air_drag(const ForceArgs<T>& a) {
     }
 }
 
+// The listing's still-air drag: vDrag = Normalize(0 - v) * fDrag, with fDrag formed in
+// double (sim/listing.h) from the speed |v| (the listing's fSpeed, kept equal to |v|).
+void add_listing_drag(const ForceArgs<float>& a) {
+    const listing::Constants& c = *a.plan->listing;
+    const double* area = c.area.data();
+    for (std::size_t i = 0; i < a.n; ++i) {
+        const float vx = a.vx[i], vy = a.vy[i];
+        const float speed = std::sqrt(vx * vx + vy * vy);
+        const float mag = listing::aero_magnitude(c, speed, area[i]);
+        float dx = 0.0f - vx, dy = 0.0f - vy;
+        listing::normalize(dx, dy);
+        a.fx[i] += dx * mag;
+        a.fy[i] += dy * mag;
+    }
+}
+
 template <class T>
 void add_book_wind(const ForceArgs<T>& a) {
     const WindEffect<T>& w = *a.plan->wind;
@@ -70,7 +89,13 @@ ForcePipeline<T> build_force_pipeline(const Plan<T>& plan, bool include_aero) {
     // Order as in the book's CalcLoads: weight, still-air drag, wind.
     p.stages.push_back(plan.gravity ? &assign_weight<T> : &assign_zero<T>);
     const bool relative_wind = plan.wind && plan.wind->model == WindModel::relative;
-    if (include_aero && plan.drag && !relative_wind) p.stages.push_back(&add_still_air_drag<T>);
+    if (include_aero && plan.drag && !relative_wind) {
+        ForceStage<T> drag = &add_still_air_drag<T>;
+        if constexpr (std::is_same_v<T, float>) {
+            if (plan.listing) drag = &add_listing_drag;
+        }
+        p.stages.push_back(drag);
+    }
     if (plan.wind && !relative_wind) p.stages.push_back(&add_book_wind<T>);
     if (include_aero && relative_wind) p.stages.push_back(&add_relative_wind<T>);
     return p;

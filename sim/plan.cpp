@@ -1,8 +1,11 @@
 #include "sim/plan.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/libc_rand.h"
+#include "sim/listing.h"
 #include "sim/rng.h"
 
 namespace eulerlab {
@@ -19,10 +22,35 @@ double spawn_coordinate(Rng& rng, double lo, double hi, bool integer) {
     return rng.uniform_real(lo, hi);
 }
 
+// The published program's Initialize: srand(seed) inside a first GetRandomNumber call,
+// whose own draw is thrown away; then x and y of each unit, then x and y of each
+// obstacle. A unit's height is drawn from the top down (_WINHEIGHT - GetRandomNumber(a, b)),
+// which is spawn_max.y minus a draw in [0, span]; everything else is min plus a draw.
+struct LibcDraws {
+    explicit LibcDraws(std::uint64_t seed) : rand(static_cast<std::uint32_t>(seed)) { rand.next(); }
+    Vec2d particle(const ParticleGroupDef& g) {
+        const auto lo = [](double v) { return static_cast<std::int64_t>(v); };
+        const double x = double(rand.listing_number(lo(g.spawn_min.x), lo(g.spawn_max.x)));
+        const double y = g.spawn_max.y - double(rand.listing_number(0, lo(g.spawn_max.y) - lo(g.spawn_min.y)));
+        return {x, y};
+    }
+    Vec2d obstacle(const ObstacleGroupDef& g) {
+        const auto lo = [](double v) { return static_cast<std::int64_t>(v); };
+        const double x = double(rand.listing_number(lo(g.region_min.x), lo(g.region_max.x)));
+        const double y = double(rand.listing_number(lo(g.region_min.y), lo(g.region_max.y)));
+        return {x, y};
+    }
+    LibcRand rand;
+};
+
 }  // namespace
 
 Layout make_layout(const Scene& scene) {
     Layout out;
+    const bool libc = (scene.particles && scene.particles->generator == GeneratorKind::libc) ||
+                      (scene.obstacles && scene.obstacles->generator == GeneratorKind::libc);
+    std::optional<LibcDraws> draws;
+    if (libc) draws.emplace(scene.run.seed);
     for (const ParticleDef& p : scene.particle) {
         out.particle_position.push_back(p.position);
         out.particle_velocity.push_back(p.velocity);
@@ -33,10 +61,14 @@ Layout make_layout(const Scene& scene) {
         const ParticleGroupDef& g = *scene.particles;
         Rng rng = make_rng(scene.run.seed, RngStream::particles);
         for (int i = 0; i < g.count; ++i) {
-            // x first, then y, as the book's Initialize does.
-            const double x = spawn_coordinate(rng, g.spawn_min.x, g.spawn_max.x, g.integer_spawn);
-            const double y = spawn_coordinate(rng, g.spawn_min.y, g.spawn_max.y, g.integer_spawn);
-            out.particle_position.push_back({x, y});
+            if (g.generator == GeneratorKind::libc) {
+                out.particle_position.push_back(draws->particle(g));
+            } else {
+                // x first, then y, as the book's Initialize does.
+                const double x = spawn_coordinate(rng, g.spawn_min.x, g.spawn_max.x, g.integer_spawn);
+                const double y = spawn_coordinate(rng, g.spawn_min.y, g.spawn_max.y, g.integer_spawn);
+                out.particle_position.push_back({x, y});
+            }
             out.particle_velocity.push_back(g.velocity);
             out.particle_mass.push_back(g.mass);
             out.particle_radius.push_back(g.radius);
@@ -53,9 +85,13 @@ Layout make_layout(const Scene& scene) {
         const ObstacleGroupDef& g = *scene.obstacles;
         Rng rng = make_rng(scene.run.seed, RngStream::obstacles);
         for (int i = 0; i < g.count; ++i) {
-            const double x = spawn_coordinate(rng, g.region_min.x, g.region_max.x, g.integer_spawn);
-            const double y = spawn_coordinate(rng, g.region_min.y, g.region_max.y, g.integer_spawn);
-            out.obstacle_center.push_back({x, y});
+            if (g.generator == GeneratorKind::libc) {
+                out.obstacle_center.push_back(draws->obstacle(g));
+            } else {
+                const double x = spawn_coordinate(rng, g.region_min.x, g.region_max.x, g.integer_spawn);
+                const double y = spawn_coordinate(rng, g.region_min.y, g.region_max.y, g.integer_spawn);
+                out.obstacle_center.push_back({x, y});
+            }
             out.obstacle_radius.push_back(g.radius);
             out.obstacle_mass.push_back(g.mass);
             out.obstacle_restitution.push_back(g.restitution);
@@ -98,6 +134,17 @@ Plan<T> compile_plan(const Scene& scene) {
     const T half_rho = static_cast<T>(0.5) * static_cast<T>(air.air_density);
     const T cd = static_cast<T>(air.coefficient);
 
+    if constexpr (std::is_same_v<T, float>) {
+        if (scene.run.scalar == ScalarKind::listing) {
+            // The listing's #defines are float (1.23f, 0.6f): promoted, not the decimal values.
+            listing::Constants c;
+            c.half_rho = 0.5 * double(static_cast<float>(air.air_density));
+            c.cd = double(static_cast<float>(air.coefficient));
+            c.dt = scene.run.dt;
+            for (std::size_t i = 0; i < n; ++i) c.area.push_back(listing::area(plan.props.radius[i]));
+            plan.listing = std::move(c);
+        }
+    }
     if (scene.gravity) {
         plan.gravity = GravityEffect<T>{static_cast<T>(scene.gravity->acceleration.x),
                                         static_cast<T>(scene.gravity->acceleration.y)};
@@ -114,8 +161,15 @@ Plan<T> compile_plan(const Scene& scene) {
         w.cd = cd;
         if (w.model == WindModel::book) {
             w.force.resize(n);
-            for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t i = 0; i < n; ++i) {
+                if constexpr (std::is_same_v<T, float>) {
+                    if (plan.listing) {
+                        w.force[i] = listing::aero_magnitude(*plan.listing, w.speed, plan.listing->area[i]);
+                        continue;
+                    }
+                }
                 w.force[i] = book_wind_magnitude(half_rho, w.speed, plan.props.area[i], cd);
+            }
         }
         plan.wind = std::move(w);
     }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim/listing.h"
 #include "sim/scene.h"
 
 namespace eulerlab {
@@ -72,6 +73,9 @@ struct Plan {
     std::optional<WindEffect<T>> wind;
     std::optional<GroundEffect<T>> ground;
     Obstacles<T> obstacles;
+    // Set for scalar = "listing" (float plans only): the constants the published program
+    // holds in double; the force and contact stages then use its expressions.
+    std::optional<listing::Constants> listing;
 
     std::size_t particle_count() const { return props.size(); }
     bool has_contacts() const { return ground.has_value() || obstacles.size() > 0; }

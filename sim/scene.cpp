@@ -35,8 +35,10 @@ constexpr std::array<std::pair<CollisionMode, const char*>, 2> collision_names{{
     {CollisionMode::discrete, "discrete"}, {CollisionMode::swept, "swept"}}};
 constexpr std::array<std::pair<ResponseMode, const char*>, 2> response_names{{
     {ResponseMode::force, "force"}, {ResponseMode::impulse, "impulse"}}};
-constexpr std::array<std::pair<ScalarKind, const char*>, 2> scalar_names{{
-    {ScalarKind::f32, "float"}, {ScalarKind::f64, "double"}}};
+constexpr std::array<std::pair<ScalarKind, const char*>, 3> scalar_names{{
+    {ScalarKind::listing, "listing"}, {ScalarKind::f32, "float"}, {ScalarKind::f64, "double"}}};
+constexpr std::array<std::pair<GeneratorKind, const char*>, 2> generator_names{{
+    {GeneratorKind::suite, "suite"}, {GeneratorKind::libc, "libc"}}};
 constexpr std::array<std::pair<WindModel, const char*>, 2> wind_names{{
     {WindModel::book, "book"}, {WindModel::relative, "relative"}}};
 
@@ -47,10 +49,12 @@ const char* to_string(CollisionMode k) { return name_of(k, collision_names); }
 const char* to_string(ResponseMode k) { return name_of(k, response_names); }
 const char* to_string(ScalarKind k) { return name_of(k, scalar_names); }
 const char* to_string(WindModel k) { return name_of(k, wind_names); }
+const char* to_string(GeneratorKind k) { return name_of(k, generator_names); }
 std::optional<IntegratorKind> parse_integrator(const std::string& s) { return value_of(s, integrator_names); }
 std::optional<CollisionMode> parse_collisions(const std::string& s) { return value_of(s, collision_names); }
 std::optional<ResponseMode> parse_response(const std::string& s) { return value_of(s, response_names); }
 std::optional<ScalarKind> parse_scalar(const std::string& s) { return value_of(s, scalar_names); }
 std::optional<WindModel> parse_wind_model(const std::string& s) { return value_of(s, wind_names); }
+std::optional<GeneratorKind> parse_generator(const std::string& s) { return value_of(s, generator_names); }
 
 }  // namespace eulerlab

@@ -29,7 +29,14 @@ enum class IntegratorKind {
 };
 enum class CollisionMode { discrete, swept };
 enum class ResponseMode { force, impulse };
-enum class ScalarKind { f32, f64 };
+// listing: float state with the published program's own mixed float/double expressions
+// (sim/listing.h), bit for bit; f32 and f64: the suite's clean arithmetics, one type throughout.
+enum class ScalarKind { listing, f32, f64 };
+// The type the state is stored in: float for listing and f32.
+inline bool stored_as_float(ScalarKind k) { return k != ScalarKind::f64; }
+// Random placements: the suite's seeded generator, or glibc's rand() after srand(seed)
+// with the listing's draws (sim/libc_rand.h).
+enum class GeneratorKind { suite, libc };
 enum class WindModel { book, relative };
 
 struct WorldDef {
@@ -43,7 +50,7 @@ struct RunDef {
     IntegratorKind integrator = IntegratorKind::book;
     double dt = 0.1;                          // s
     double t_end = 30.0;                      // s
-    ScalarKind scalar = ScalarKind::f32;
+    ScalarKind scalar = ScalarKind::listing;  // the book's program computes in float, with double parts
     CollisionMode collisions = CollisionMode::discrete;
     std::optional<ResponseMode> response;     // unset: force for book, impulse otherwise
     std::uint64_t seed = 1;                   // the generator behind every random placement
@@ -58,6 +65,7 @@ struct ParticleGroupDef {
     Vec2d spawn_min{412.0, 718.0};            // m
     Vec2d spawn_max{612.0, 768.0};            // m
     bool integer_spawn = false;               // true: integer coordinates, as the book's generator
+    GeneratorKind generator = GeneratorKind::suite;  // libc: integers drawn as the listing draws them
     Vec2d velocity{0.0, 0.0};                 // m/s
 };
 
@@ -98,6 +106,7 @@ struct ObstacleGroupDef {
     Vec2d region_min{312.0, 120.0};           // m
     Vec2d region_max{712.0, 304.0};           // m
     bool integer_spawn = true;                // the book's generator gives integers
+    GeneratorKind generator = GeneratorKind::suite;  // libc: integers drawn as the listing draws them
 };
 
 struct ObstacleDef {
@@ -156,10 +165,12 @@ const char* to_string(CollisionMode k);
 const char* to_string(ResponseMode k);
 const char* to_string(ScalarKind k);
 const char* to_string(WindModel k);
+const char* to_string(GeneratorKind k);
 std::optional<IntegratorKind> parse_integrator(const std::string& s);
 std::optional<CollisionMode> parse_collisions(const std::string& s);
 std::optional<ResponseMode> parse_response(const std::string& s);
 std::optional<ScalarKind> parse_scalar(const std::string& s);
 std::optional<WindModel> parse_wind_model(const std::string& s);
+std::optional<GeneratorKind> parse_generator(const std::string& s);
 
 }  // namespace eulerlab

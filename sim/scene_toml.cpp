@@ -57,7 +57,7 @@ constexpr std::string_view run_keys[] = {"integrator", "dt",   "t_end",
                                          "scalar",     "collisions", "response",
                                          "seed",       "adaptive_tolerance", "substep_safety"};
 constexpr std::string_view particles_keys[] = {"count",     "mass",          "radius",  "spawn_min",
-                                               "spawn_max", "integer_spawn", "velocity"};
+                                               "spawn_max", "integer_spawn", "velocity", "generator"};
 constexpr std::string_view particle_keys[] = {"position", "velocity", "mass", "radius"};
 constexpr std::string_view gravity_keys[] = {"acceleration"};
 constexpr std::string_view drag_keys[] = {"air_density", "coefficient"};
@@ -65,7 +65,7 @@ constexpr std::string_view wind_keys[] = {"speed", "direction", "model"};
 constexpr std::string_view ground_keys[] = {"y", "restitution"};
 constexpr std::string_view obstacles_keys[] = {"count",      "radius",     "mass",
                                                "restitution", "overlap_tolerance", "region_min",
-                                               "region_max",  "integer_spawn"};
+                                               "region_max",  "integer_spawn", "generator"};
 constexpr std::string_view obstacle_keys[] = {"center", "radius", "mass", "restitution",
                                               "overlap_tolerance"};
 
@@ -336,6 +336,27 @@ void check_integer_box(const Section& s, std::string_view lo_key, std::string_vi
     check_integer_axis(s, lo_key, hi_key, "y", lo.y, hi.y);
 }
 
+// The listing's GetRandomNumber(min, max) works in int: abs(rand()) % (max - min + 1) + min.
+// Its bounds must be whole numbers and the span must fit an int, as they do in the listing.
+void check_libc_axis(const Section& s, std::string_view lo_key, std::string_view hi_key, const char* axis,
+                     double lo, double hi) {
+    const std::string where = full_name(s, lo_key) + " .. " + full_name(s, hi_key);
+    const auto whole_int = [](double v) { return v == std::floor(v) && std::fabs(v) <= double(INT_MAX); };
+    if (!whole_int(lo) || !whole_int(hi))
+        fail_at(*s.ctx, blame(s, lo_key, hi_key),
+                "with generator = \"libc\", " + where + " must be whole numbers within an int (" + axis + ": " +
+                    format_number(lo) + " .. " + format_number(hi) + ")");
+    if (hi - lo + 1.0 > double(INT_MAX))
+        fail_at(*s.ctx, blame(s, lo_key, hi_key),
+                "with generator = \"libc\", " + where + " spans more than an int holds (" + axis + ")");
+}
+
+void check_libc_box(const Section& s, std::string_view lo_key, std::string_view hi_key, const Vec2d& lo,
+                    const Vec2d& hi) {
+    check_libc_axis(s, lo_key, hi_key, "x", lo.x, hi.x);
+    check_libc_axis(s, lo_key, hi_key, "y", lo.y, hi.y);
+}
+
 // ---- tables ---------------------------------------------------------------------------
 
 void check_keys(const Section& s, KeyList allowed) {
@@ -377,8 +398,10 @@ void read_particles(const Section& s, ParticleGroupDef& g) {
     read_vec2(s, "spawn_max", g.spawn_max);
     read_bool(s, "integer_spawn", g.integer_spawn);
     read_vec2(s, "velocity", g.velocity);
+    read_enum(s, "generator", g.generator, parse_generator);
     check_box(s, "spawn_min", "spawn_max", g.spawn_min, g.spawn_max);
     if (g.integer_spawn) check_integer_box(s, "spawn_min", "spawn_max", g.spawn_min, g.spawn_max);
+    if (g.generator == GeneratorKind::libc) check_libc_box(s, "spawn_min", "spawn_max", g.spawn_min, g.spawn_max);
 }
 
 void read_particle(const Section& s, ParticleDef& p) {
@@ -426,8 +449,10 @@ void read_obstacles(const Section& s, ObstacleGroupDef& g) {
     read_vec2(s, "region_min", g.region_min);
     read_vec2(s, "region_max", g.region_max);
     read_bool(s, "integer_spawn", g.integer_spawn);
+    read_enum(s, "generator", g.generator, parse_generator);
     check_box(s, "region_min", "region_max", g.region_min, g.region_max);
     if (g.integer_spawn) check_integer_box(s, "region_min", "region_max", g.region_min, g.region_max);
+    if (g.generator == GeneratorKind::libc) check_libc_box(s, "region_min", "region_max", g.region_min, g.region_max);
 }
 
 void read_obstacle(const Section& s, ObstacleDef& o) {
@@ -533,6 +558,15 @@ Scene read_scene(const Ctx& ctx, const toml::table& root) {
     scene.ground = optional_table(ctx, root, "ground", read_ground);
     scene.obstacles = optional_table(ctx, root, "obstacles", read_obstacles);
     scene.obstacle = table_array(ctx, root, "obstacle", read_obstacle);
+    // srand takes an unsigned int: a libc-generated scene needs a seed that fits one.
+    const bool libc = (scene.particles && scene.particles->generator == GeneratorKind::libc) ||
+                      (scene.obstacles && scene.obstacles->generator == GeneratorKind::libc);
+    if (libc && scene.run.seed > UINT32_MAX) {
+        const toml::node* seed = root.at_path("run.seed").node();
+        fail_at(ctx, seed ? seed->source() : root.source(),
+                "run.seed = " + std::to_string(scene.run.seed) +
+                    ": generator = \"libc\" seeds srand, which takes 0 .. 4294967295");
+    }
     return scene;
 }
 

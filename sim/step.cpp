@@ -33,14 +33,16 @@ void wrap_positions(World<T>& w, double t) {
     if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
 }
 
+// h_wide: the step in double where the scene gives it exactly (the outer step: run.dt),
+// else the float step widened; the listing's impact force divides by it.
 template <class T>
-void full_step(World<T>& w, IntegratorKind kind, double t, T h) {
+void full_step(World<T>& w, IntegratorKind kind, double t, T h, double h_wide) {
     const Plan<T>& p = *w.plan;
     const bool contacts = p.has_contacts();
     const bool swept = p.run.collisions == CollisionMode::swept;
     const bool discrete = contacts && !swept;
     const bool impacts_as_forces = discrete && p.response == ResponseMode::force;
-    if (discrete) discrete_contacts(w, t, h, kind == IntegratorKind::book);
+    if (discrete) discrete_contacts(w, t, h, h_wide, kind == IntegratorKind::book);
     if (swept && contacts) {
         std::copy(w.state.x.begin(), w.state.x.end(), w.scratch.x0.begin());
         std::copy(w.state.y.begin(), w.state.y.end(), w.scratch.y0.begin());
@@ -55,7 +57,7 @@ template <class T>
 void substepped_step(World<T>& w, T dt) {
     const long long n = substep_count(w, dt);
     const T h = dt / static_cast<T>(n);
-    for (long long j = 0; j < n; ++j) full_step(w, IntegratorKind::symplectic, w.t + double(j) * double(h), h);
+    for (long long j = 0; j < n; ++j) full_step(w, IntegratorKind::symplectic, w.t + double(j) * double(h), h, double(h));
     w.substeps += n;
 }
 
@@ -85,13 +87,13 @@ void adaptive_step(World<T>& w, T dt) {
         const double t0 = w.t + done;
         const std::size_t ev0 = w.events.size();
         start = w.state;
-        full_step(w, IntegratorKind::symplectic, t0, static_cast<T>(h));
+        full_step(w, IntegratorKind::symplectic, t0, static_cast<T>(h), h);
         single = w.state;
         w.events.resize(ev0);
         w.state = start;
         const T hh = static_cast<T>(h / 2);
-        full_step(w, IntegratorKind::symplectic, t0, hh);
-        full_step(w, IntegratorKind::symplectic, t0 + h / 2, hh);
+        full_step(w, IntegratorKind::symplectic, t0, hh, h / 2);
+        full_step(w, IntegratorKind::symplectic, t0 + h / 2, hh, h / 2);
         w.substeps += 3;
         const double err = max_velocity_difference(single, w.state);
         const double factor = err > 0.0 ? 0.9 * std::sqrt(tol / err) : 2.0;
@@ -115,7 +117,7 @@ void step(World<T>& w) {
     switch (w.plan->run.integrator) {
         case IntegratorKind::substep: substepped_step(w, dt); break;
         case IntegratorKind::adaptive: adaptive_step(w, dt); break;
-        default: full_step(w, w.plan->run.integrator, w.t, dt); break;
+        default: full_step(w, w.plan->run.integrator, w.t, dt, w.plan->run.dt); break;
     }
     ++w.steps;
     w.t = step_time(w.steps, w.plan->run.dt);

@@ -17,9 +17,14 @@ World<T> make_world(const Plan<T>& plan, bool record_events) {
     World<T> w;
     w.plan = &plan;
     w.state = plan.initial;
-    // The book's previous position starts where the particle starts.
+    // The previous position starts where the particle starts; in the listing it starts
+    // at the origin (the Particle constructor sets it before Initialize places the unit).
     w.px = plan.initial.x;
     w.py = plan.initial.y;
+    if (plan.listing) {
+        w.px.assign(plan.particle_count(), T(0));
+        w.py.assign(plan.particle_count(), T(0));
+    }
     w.scratch.resize(plan.particle_count());
     w.forces = build_force_pipeline(plan, true);
     w.explicit_forces = build_force_pipeline(plan, false);

@@ -34,7 +34,7 @@ RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
 
 Comparison compare_scene(const Scene& scene, long long every, const ReferenceOptions& opt) {
     Comparison c;
-    c.sim_run = scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, c.sim)
+    c.sim_run = stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, c.sim)
                                                     : simulate<double>(scene, every, c.sim);
     if (c.sim_run.instability) return c;
     const Plan<double> plan = compile_plan<double>(scene);

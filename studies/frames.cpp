@@ -57,7 +57,7 @@ FramesResult draw_frames(const std::string& scene_path, const std::string& name,
     scene.run.t_end = std::min(scene.run.t_end, last);
     const std::string particles = out_dir + "/" + name + "-frames.csv";
     const std::string obstacles = out_dir + "/" + name + "-obstacles.csv";
-    if (scene.run.scalar == ScalarKind::f32) write_frames<float>(scene, times, particles, obstacles);
+    if (stored_as_float(scene.run.scalar)) write_frames<float>(scene, times, particles, obstacles);
     else write_frames<double>(scene, times, particles, obstacles);
     std::string tlist;
     for (double t : times) tlist += (tlist.empty() ? "" : " ") + format_number(t);

@@ -253,7 +253,7 @@ struct Point {
 };
 
 double unit_roundoff(ScalarKind s) {
-    return s == ScalarKind::f32 ? 0.5 * std::numeric_limits<float>::epsilon()
+    return stored_as_float(s) ? 0.5 * std::numeric_limits<float>::epsilon()
                                 : 0.5 * std::numeric_limits<double>::epsilon();
 }
 

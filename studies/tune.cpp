@@ -172,7 +172,7 @@ RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double
 }
 
 RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double budget) {
-    return scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, out, budget)
+    return stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, out, budget)
                                                : simulate<double>(scene, every, out, budget);
 }
 

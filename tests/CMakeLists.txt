@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(eulerlab_tests
   test_rng.cpp
+  test_libc_rand.cpp
   test_integrators.cpp
   test_contacts.cpp
   test_book_port.cpp

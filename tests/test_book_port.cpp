@@ -1,7 +1,9 @@
 // The fast path against the literal port of the chapter: the same numbers in the same
-// arithmetic, step by step, on both presets.
+// arithmetic, step by step, on both presets and in every arithmetic; and both against
+// the published program itself (digests of its final state).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "sim/book_port.h"
@@ -14,9 +16,13 @@ namespace {
 template <class T>
 bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof(T)) == 0 || (a == b); }
 
+Scene preset_scene(const std::string& preset, std::vector<std::string> overrides = {}) {
+    return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + preset, overrides);
+}
+
 template <class T>
-void expect_identical_runs(const std::string& preset, int steps) {
-    const Scene scene = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + preset);
+void expect_identical_runs(const std::string& preset, int steps, const std::string& scalar) {
+    const Scene scene = preset_scene(preset, {"run.scalar=\"" + scalar + "\""});
     const Plan<T> plan = compile_plan<T>(scene);
     ASSERT_EQ(plan.run.integrator, IntegratorKind::book);
     ASSERT_EQ(plan.response, ResponseMode::force);
@@ -41,10 +47,78 @@ void expect_identical_runs(const std::string& preset, int steps) {
     EXPECT_GT(contacts, 1000) << preset;
 }
 
-TEST(BookPort, FastPathMatchesPortBookTextFloat) { expect_identical_runs<float>("book-text.toml", 300); }
-TEST(BookPort, FastPathMatchesPortBookCodeFloat) { expect_identical_runs<float>("book-code.toml", 300); }
-TEST(BookPort, FastPathMatchesPortBookTextDouble) { expect_identical_runs<double>("book-text.toml", 300); }
-TEST(BookPort, FastPathMatchesPortBookCodeDouble) { expect_identical_runs<double>("book-code.toml", 300); }
+TEST(BookPort, FastPathMatchesPortBookTextListing) { expect_identical_runs<float>("book-text.toml", 300, "listing"); }
+TEST(BookPort, FastPathMatchesPortBookCodeListing) { expect_identical_runs<float>("book-code.toml", 300, "listing"); }
+TEST(BookPort, FastPathMatchesPortBookTextFloat) { expect_identical_runs<float>("book-text.toml", 300, "float"); }
+TEST(BookPort, FastPathMatchesPortBookCodeFloat) { expect_identical_runs<float>("book-code.toml", 300, "float"); }
+TEST(BookPort, FastPathMatchesPortBookTextDouble) { expect_identical_runs<double>("book-text.toml", 300, "double"); }
+TEST(BookPort, FastPathMatchesPortBookCodeDouble) { expect_identical_runs<double>("book-code.toml", 300, "double"); }
+
+// FNV-1a (64 bit) over the little-endian bytes of the float bits of x, y, vx, vy of
+// every unit, units in order.
+std::uint64_t state_digest(const State<float>& s) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        for (float v : {s.x[i], s.y[i], s.vx[i], s.vy[i]}) {
+            std::uint32_t u;
+            std::memcpy(&u, &v, sizeof u);
+            for (int k = 0; k < 4; ++k) {
+                h ^= (u >> (8 * k)) & 0xffu;
+                h *= 0x100000001b3ULL;
+            }
+        }
+    }
+    return h;
+}
+
+// The published program, pinned. How the digests were made (redo it to check):
+// the chapter's example code (repository doughodson/physics-game-dev, folder
+// ch08-falling-particles at commit 8cdf8b8: Particle.cpp, Particle.h, main.cpp,
+// main.h, mymath.h, winmain.h) compiled with g++ 12 -O2 on x86-64 (SSE, no FMA) with
+// the drawing calls stubbed out and srand((unsigned)time(NULL)) replaced by srand(S);
+// Initialize(), then UpdateSimulation() 300 times; then the digest above of Units[].
+// For book-text the same program with the text's constants: _WINDSPEED 10.0f,
+// _RESTITUTION 0.6f, _COLLISION_TOL 0, the text's spawn heights
+// (_WINHEIGHT - GetRandomNumber(_WINHEIGHT/2 - _SPAWN_AREA_R, _WINHEIGHT/2)) and the
+// y wrap-around (y > _WINHEIGHT -> 0, y < 0 -> _WINHEIGHT) switched on.
+struct Pinned {
+    const char* preset;
+    std::uint32_t seed;
+    std::uint64_t digest;
+};
+constexpr Pinned published[] = {
+    {"book-code.toml", 1, 0x8b4fde664a0b004bULL},
+    {"book-code.toml", 2, 0x2ace910072a15607ULL},
+    {"book-text.toml", 1, 0xbb699822ff9844e9ULL},
+    {"book-text.toml", 2, 0x67f10c528c73d9deULL},
+};
+
+TEST(BookPort, ListingReproducesThePublishedProgram) {
+    for (const Pinned& p : published) {
+        const Scene scene = preset_scene(p.preset, {"particles.generator=\"libc\"", "obstacles.generator=\"libc\"",
+                                                    "run.seed=" + std::to_string(p.seed)});
+        ASSERT_EQ(scene.run.scalar, ScalarKind::listing) << p.preset;
+        const Plan<float> plan = compile_plan<float>(scene);
+        World<float> fast = make_world(plan, false);
+        book::Simulation<float> port = book::make_simulation(plan);
+        for (int k = 0; k < 300; ++k) {
+            step(fast);
+            port.UpdateSimulation();
+        }
+        EXPECT_EQ(state_digest(fast.state), p.digest) << p.preset << " seed " << p.seed << " (fast path)";
+        EXPECT_EQ(state_digest(book::units_state(port)), p.digest) << p.preset << " seed " << p.seed << " (port)";
+    }
+}
+
+// Positive control: the suite's clean float arithmetic is not the program's.
+TEST(BookPort, CleanFloatDiffersFromThePublishedProgram) {
+    const Scene scene = preset_scene("book-code.toml", {"particles.generator=\"libc\"", "obstacles.generator=\"libc\"",
+                                                        "run.seed=1", "run.scalar=\"float\""});
+    const Plan<float> plan = compile_plan<float>(scene);
+    World<float> fast = make_world(plan, false);
+    for (int k = 0; k < 300; ++k) step(fast);
+    EXPECT_NE(state_digest(fast.state), published[0].digest);
+}
 
 // The ground snap's x "interpolation": a particle resting exactly on the contact line
 // has previous y = current y, which is the listing's 0/0. It must stay finite.

@@ -120,7 +120,7 @@ TEST(Contacts, SeveralContactsInOneStepAddUp) {
     }
     const Plan<double> plan = compile_plan<double>(s);
     World<double> w = make_world(plan, true);
-    discrete_contacts(w, 0.0, dt, false);
+    discrete_contacts(w, 0.0, dt, dt, false);
     // Ground: +3·1.6 = 4.8; each obstacle above pushes down-and-out... the particle moves
     // down, away from the obstacles above it, so only the ground responds.
     EXPECT_NEAR(w.state.vy[0], -3.0 + 4.8, 1e-12);
@@ -129,7 +129,7 @@ TEST(Contacts, SeveralContactsInOneStepAddUp) {
     // Now moving up into both obstacles: two contacts, symmetric, x impulses cancel.
     w = make_world(plan, true);
     w.state.vy[0] = 3.0;
-    discrete_contacts(w, 0.0, dt, false);
+    discrete_contacts(w, 0.0, dt, dt, false);
     ASSERT_EQ(w.events.size(), 2u);
     const double c = std::sqrt(0.5), vn = -3.0 * c;  // v·n for n = (±c, -c)
     const double J = -vn * (e + 1.0);

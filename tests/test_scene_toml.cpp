@@ -44,7 +44,7 @@ void expect_shared_book_values(const Scene& s) {
     EXPECT_EQ(s.run.integrator, IntegratorKind::book);
     EXPECT_EQ(s.run.dt, 0.1);
     EXPECT_EQ(s.run.t_end, 30.0);
-    EXPECT_EQ(s.run.scalar, ScalarKind::f32);
+    EXPECT_EQ(s.run.scalar, ScalarKind::listing);
     EXPECT_EQ(s.run.collisions, CollisionMode::discrete);
     EXPECT_EQ(effective_response(s.run), ResponseMode::force);
     ASSERT_TRUE(s.particles);
@@ -402,7 +402,7 @@ const ErrorCase error_cases[] = {
     {"string_for_seed", "[run]\nseed = \"1\"\n", {}, "bad.toml:2:8: run.seed must be an integer (got a string)"},
     {"float_for_seed", "[run]\nseed = 1.5\n", {}, "bad.toml:2:8: run.seed must be an integer (got a floating-point number)"},
     {"number_for_enum", "[run]\nscalar = 64\n", {},
-     "bad.toml:2:10: run.scalar must be a string, one of: float, double (got an integer)"},
+     "bad.toml:2:10: run.scalar must be a string, one of: listing, float, double (got an integer)"},
     {"value_for_world", "world = 5\n", {}, "bad.toml:1:9: 'world' must be a table, written [world] (got an integer)"},
     {"array_for_particles", "[[particles]]\n", {},
      "bad.toml:1:1: 'particles' must be a table, written [particles] (got an array)"},
@@ -480,11 +480,18 @@ const ErrorCase error_cases[] = {
      "bad.toml:3:13: with integer_spawn, particles.spawn_min .. particles.spawn_max holds no integer x coordinate (1.2 .. 1.5)"},
     {"integer_spawn_beyond_exact", "[obstacles]\nregion_min = [0, -1e300]\nregion_max = [1, 1]\n", {},
      "bad.toml:2:14: with integer_spawn, obstacles.region_min .. obstacles.region_max must lie within +-2^53 (y)"},
+    // the libc generator: the listing's int bounds and srand's unsigned seed
+    {"libc_fractional_bounds", "[particles]\ngenerator = \"libc\"\nspawn_min = [0.5, 0]\nspawn_max = [10, 10]\n", {},
+     "bad.toml:3:13: with generator = \"libc\", particles.spawn_min .. particles.spawn_max must be whole numbers within an int (x: 0.5 .. 10)"},
+    {"libc_seed_beyond_unsigned", "[run]\nseed = 4294967296\n[obstacles]\ngenerator = \"libc\"\n", {},
+     "bad.toml:2:8: run.seed = 4294967296: generator = \"libc\" seeds srand, which takes 0 .. 4294967295"},
+    {"unknown_generator", "[particles]\ngenerator = \"rand\"\n", {},
+     "bad.toml:2:13: particles.generator: unknown value \"rand\" (expected one of: suite, libc)"},
     // enum names
     {"unknown_integrator", "[run]\nintegrator = \"rk5\"\n", {},
      "bad.toml:2:14: run.integrator: unknown value \"rk5\" (expected one of: book, euler, symplectic, heun, rk4, adaptive, implicit, substep)"},
     {"unknown_scalar", "[run]\nscalar = \"single\"\n", {},
-     "bad.toml:2:10: run.scalar: unknown value \"single\" (expected one of: float, double)"},
+     "bad.toml:2:10: run.scalar: unknown value \"single\" (expected one of: listing, float, double)"},
     {"unknown_collisions", "[run]\ncollisions = \"continuous\"\n", {},
      "bad.toml:2:14: run.collisions: unknown value \"continuous\" (expected one of: discrete, swept)"},
     {"unknown_response", "[run]\nresponse = \"spring\"\n", {},
