@@ -1,28 +1,30 @@
 # Simulator against reference for a few particles: height against time (simulator
-# samples as points over the reference as a line) and the position error against time. Fed by the CSV of `eulerlab compare --plot PREFIX`:
-#   data    CSV t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error
-#   ids     particle ids to draw, space separated
+# samples as points over the reference as a line) and the position error against time.
+# Fed by PREFIX-compare.csv of `eulerlab compare --plot PREFIX`:
+#   data       rows t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error, one block
+#              per particle (blocks apart by two blank lines: gnuplot's `index`)
+#   particles  number of blocks
 #   title, ref_error (the reference's own error estimate, m), out, fmt
-if (fmt eq "svg") { set terminal svg size 1000,420 dynamic font "sans,11"; set output out.".svg" } \
-else { set terminal pngcairo size 1000,420 font "sans,10"; set output out.".png" }
+#   table      (optional) write the plotted points as gnuplot tables to this file instead
+#              of drawing: tests/check_plot_series.sh reads it to find broken series
+if (exists("table")) { set table table } else { \
+  if (fmt eq "svg") { set terminal svg size 1000,420 dynamic font "sans,11"; set output out.".svg" } \
+  else { set terminal pngcairo size 1000,420 font "sans,10"; set output out.".png" }; \
+  set termoption noenhanced; \
+  set multiplot layout 1,2 title title font ",12" }
 set datafile separator ","
-set termoption noenhanced
-set multiplot layout 1,2 title title font ",12"
-set key top right font ",9"
+set key outside below font ",9"
 set title "height: simulator (points) over reference (line)"
 set xlabel "t (s)"
 set ylabel "y (m)"
-plot for [k=1:words(ids)] data using ((int($2) == int(word(ids, k))) ? $1 : NaN):6 every ::1 \
-        with lines lw 1.5 lc k title sprintf("reference, particle %s", word(ids, k)), \
-     for [k=1:words(ids)] data using ((int($2) == int(word(ids, k))) ? $1 : NaN):4 every ::1 \
-        with points pt 7 ps 0.45 lc k notitle
+plot for [k=0:particles-1] data index k using 1:6 with lines lw 1.5 lc k+1 title sprintf("particle %d", k), \
+     for [k=0:particles-1] data index k using 1:4 with points pt 7 ps 0.45 lc k+1 notitle
 set title "position error against time"
-set key bottom right
 set xlabel "t (s)"
 set ylabel "|p_sim - p_ref| (m)"
 set format y "%.0e"
 set logscale y
-plot for [k=1:words(ids)] data using ((int($2) == int(word(ids, k))) ? $1 : NaN):(($7 > 0) ? $7 : NaN) every ::1 \
-        with lines lw 1.5 lc k title sprintf("particle %s", word(ids, k)), \
+plot for [k=0:particles-1] data index k using 1:(($7 > 0) ? $7 : NaN) with lines lw 1.5 lc k+1 \
+        title sprintf("particle %d", k), \
      ref_error with lines dt 2 lc rgb "black" title "10 x reference error estimate"
-unset multiplot
+if (exists("table")) { unset table } else { unset multiplot }

@@ -46,24 +46,42 @@ Comparison compare_scene(const Scene& scene, long long every, const ReferenceOpt
     return c;
 }
 
+namespace {
+
+// One row t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error of sample k, particle i.
+void write_comparison_row(std::FILE* f, const Comparison& c, const WorldDef& world, std::size_t k, std::size_t i) {
+    const State<double>& a = c.sim.samples[k];
+    const State<double>& b = c.reference.trajectory.samples[k];
+    double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
+    // The shorter way round a wrapping axis, as compare_trajectories measures it.
+    if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
+    if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
+    const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
+    std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(c.sim.t[k]).c_str(), i, format_number(a.x[i]).c_str(),
+                 format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(), format_number(b.y[i]).c_str(),
+                 format_number(std::hypot(dx, dy)).c_str(), format_number(dv).c_str());
+}
+
+constexpr const char* comparison_columns = "t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error";
+
+// The same rows for gnuplot: one block per particle (blocks apart by two blank lines,
+// gnuplot's `index`), so that `with lines` joins one particle's samples; rows ordered
+// by t then id would join neighbouring particles or, filtered, nothing at all.
+void write_comparison_blocks(std::FILE* f, const Comparison& c, const WorldDef& world, std::size_t particles) {
+    std::fprintf(f, "# %s; one block per particle\n", comparison_columns);
+    for (std::size_t i = 0; i < particles; ++i) {
+        if (i > 0) std::fputs("\n\n", f);
+        for (std::size_t k = 0; k < c.sim.t.size(); ++k) write_comparison_row(f, c, world, k, i);
+    }
+}
+
+}  // namespace
+
 void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& world, std::size_t max_particles) {
-    std::fputs("t,id,x_sim,y_sim,x_ref,y_ref,position_error,velocity_error\n", f);
-    const Trajectory& sim = c.sim;
-    const Trajectory& ref = c.reference.trajectory;
-    for (std::size_t k = 0; k < sim.t.size(); ++k) {
-        const State<double>& a = sim.samples[k];
-        const State<double>& b = ref.samples[k];
-        for (std::size_t i = 0; i < std::min(a.size(), max_particles); ++i) {
-            double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
-            // The shorter way round a wrapping axis, as compare_trajectories measures it.
-            if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
-            if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
-            const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
-            std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(sim.t[k]).c_str(), i,
-                         format_number(a.x[i]).c_str(), format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(),
-                         format_number(b.y[i]).c_str(), format_number(std::hypot(dx, dy)).c_str(),
-                         format_number(dv).c_str());
-        }
+    std::fprintf(f, "%s\n", comparison_columns);
+    for (std::size_t k = 0; k < c.sim.t.size(); ++k) {
+        const std::size_t n = std::min(c.sim.samples[k].size(), max_particles);
+        for (std::size_t i = 0; i < n; ++i) write_comparison_row(f, c, world, k, i);
     }
 }
 
@@ -74,18 +92,16 @@ std::vector<std::string> plot_comparison(const std::string& prefix, const Compar
     {
         std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(data.c_str(), "w"), &std::fclose);
         if (!f) throw std::runtime_error(data + ": cannot write");
-        write_comparison_csv(f.get(), c, scene.world, n);
+        write_comparison_blocks(f.get(), c, scene.world, n);
         if (std::ferror(f.get())) throw std::runtime_error(data + ": write failed");
     }
-    std::string ids;
-    for (std::size_t i = 0; i < n; ++i) ids += (i ? " " : "") + std::to_string(i);
     std::vector<std::string> files{data};
     std::string name = scene.source;
     if (const std::size_t slash = name.find_last_of('/'); slash != std::string::npos) name = name.substr(slash + 1);
     for (const char* fmt : {"png", "svg"}) {
         run_gnuplot(reports_source_dir() + "/compare.gp",
                     {{"data", gp_string(data)},
-                     {"ids", gp_string(ids)},
+                     {"particles", std::to_string(n)},
                      {"ref_error", format_number(std::max(10.0 * c.estimate.max_position_error, 1e-300))},
                      {"title", gp_string(name + ": " + to_string(scene.run.integrator) + ", dt " +
                                          format_number(scene.run.dt) + " s, " + to_string(scene.run.scalar) +

@@ -39,7 +39,8 @@ void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& wor
 
 // Height against time (simulator points over the reference line) and the error against
 // time for the first `particles` particles: reports/compare.gp into PREFIX.png/.svg,
-// from PREFIX-compare.csv (written here, with the rows of those particles only).
+// from PREFIX-compare.csv (written here: the rows of those particles only, one block per
+// particle, blank-line separated, so that gnuplot joins each particle's samples).
 // Returns the files written.
 std::vector<std::string> plot_comparison(const std::string& prefix, const Comparison& c, const Scene& scene,
                                          const std::string& solver_name, int particles);

@@ -54,3 +54,8 @@ set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies
 
 add_test(NAME cli.check_fails_out_of_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)
+
+# Figures draw what they claim: the comparison plot's series are connected lines.
+add_test(NAME report.plot_series
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_series.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes
+                 ${PROJECT_SOURCE_DIR}/reports)
