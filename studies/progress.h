@@ -1,7 +1,11 @@
-// A one-line progress display for long sweeps: on stderr when it is a terminal, silent
-// otherwise (CI logs, pipes).
+// Progress of a long sweep, on stderr. On a terminal: one live line, redrawn in place.
+// Otherwise (CI logs, pipes, `make report > log`): plain lines, one when the sweep
+// starts, one at each quarter with the elapsed time and an estimate of the rest, and one
+// when it ends, so that a long run is never silent. Times shown here are wall-clock
+// readings for the reader only; nothing is decided on them.
 #pragma once
 
+#include <chrono>
 #include <string>
 
 namespace eulerlab {
@@ -15,10 +19,13 @@ public:
     void tick(long long n = 1);
 
 private:
+    double elapsed() const;
     std::string label_;
     long long total_, done_ = 0;
     int last_percent_ = -1;
-    bool enabled_;
+    int last_quarter_ = 0;
+    bool live_;
+    std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace eulerlab

@@ -58,6 +58,7 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     PresetComparison p;
     p.preset = preset;
     p.scene = load_scene_file(scenes_source_dir() + "/" + preset + ".toml");
+    p.scene.source = "scenes/" + preset + ".toml";  // no machine paths in the report
     if (opt.quick) {
         p.scene.run.t_end = 10.0;
         if (p.scene.particles) p.scene.particles->count = 100;

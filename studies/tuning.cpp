@@ -60,7 +60,13 @@ TuneOptions options_for(bool quick) {
     return o;
 }
 
-Scene load_preset(const Preset& p) { return load_scene_file(scenes_source_dir() + "/" + p.name + ".toml"); }
+// Loaded from the source tree, but named by its path in the project: report files carry
+// no machine paths.
+Scene load_preset(const Preset& p) {
+    Scene s = load_scene_file(scenes_source_dir() + "/" + p.name + ".toml");
+    s.source = "scenes/" + p.name + ".toml";
+    return s;
+}
 
 struct PresetRun {
     Preset preset;

@@ -59,3 +59,7 @@ add_test(NAME cli.check_fails_out_of_bounds
 add_test(NAME report.plot_series
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_series.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes
                  ${PROJECT_SOURCE_DIR}/reports)
+add_test(NAME report.hygiene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_hygiene.sh $<TARGET_FILE:eulerlab> ${EULERLAB_QUICK_RESULTS}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.hygiene PROPERTIES FIXTURES_REQUIRED quick_studies)
