@@ -16,6 +16,7 @@ struct TuneArgs {
     SceneOptions scene;
     double tolerance = 0.0;   // m
     int particles = 0;        // 0: automatic (all, or the first 100 of a large scene)
+    double miss = 0.01;       // share of uniformly spread passes discrete collisions may miss
     std::string json;
     std::vector<std::string> integrators;  // empty: all
     bool no_swept = false, whole_ladder = false, both_scalars = false;
@@ -25,6 +26,8 @@ void check_args(const TuneArgs& a) {
     if (!(a.tolerance > 0.0) || !std::isfinite(a.tolerance))
         throw CommandError(exit_usage, "--tolerance must be a positive number of metres");
     if (a.particles < 0) throw CommandError(exit_usage, "--particles must be >= 0 (0: automatic)");
+    if (!(a.miss > 0.0) || !(a.miss < 1.0))
+        throw CommandError(exit_usage, "--miss must be a fraction strictly between 0 and 1 (default 0.01)");
 }
 
 TuneOptions options_of(const TuneArgs& a) {
@@ -32,6 +35,7 @@ TuneOptions options_of(const TuneArgs& a) {
     opt.particles = a.particles;
     opt.swept = !a.no_swept;
     opt.whole_ladder = a.whole_ladder;
+    opt.miss = a.miss;
     if (a.both_scalars) opt.scalars = {ScalarKind::f32, ScalarKind::f64};
     if (!a.integrators.empty()) opt.integrators.clear();
     for (const std::string& name : a.integrators) {
@@ -65,6 +69,9 @@ void register_tune_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--particles", args->particles,
                     "tune on the first N particles (default: all, or the first 100 of a larger scene)");
     cmd->add_option("--integrator", args->integrators, "try only this integrator (repeatable; default: all)");
+    cmd->add_option("--miss", args->miss,
+                    "share of passes spread uniformly over the impact parameter that discrete collisions may "
+                    "miss (default 0.01)");
     cmd->add_flag("--no-swept", args->no_swept, "discrete collisions only");
     cmd->add_flag("--both-scalars", args->both_scalars, "try float and double (default: the scene's run.scalar)");
     cmd->add_flag("--whole-ladder", args->whole_ladder, "measure every candidate dt, not only down to the first pass");

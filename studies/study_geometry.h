@@ -64,6 +64,21 @@ inline double beam_tunnel_fraction(double reach, double reach_tol, double step_l
     return std::clamp(1.0 - detect, 0.0, 1.0);
 }
 
+// The step length L at which the beam's tunnel fraction reaches `share` (0 < share < 1):
+// the fraction grows monotonically with L, from 0 at L = 0 (grazing paths, whose
+// half-chord is shorter than any L, tunnel first) towards 1, so bisection on L finds it. With tol = 0 and rho = L/(R + r) the fraction
+// is the integral of max(0, 1 - sqrt(1 - beta²)/rho) over beta in [0, 1]: 1 - pi/4 at
+// rho = 1, and 1 % at rho = 0.24.
+inline double step_length_for_beam_fraction(double reach, double reach_tol, double share) {
+    double lo = 0.0, hi = reach_tol;
+    while (beam_tunnel_fraction(reach, reach_tol, hi) < share) hi *= 2.0;
+    for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (beam_tunnel_fraction(reach, reach_tol, mid) < share ? lo : hi) = mid;
+    }
+    return lo;
+}
+
 // Step ratio v·dt/(2R) above which a head-on particle can tunnel: L > R + r + tol.
 inline double head_on_onset_ratio(double R, double r, double tol) { return (R + r + tol) / (2.0 * R); }
 

@@ -17,6 +17,7 @@
 #include "sim/plan.h"
 #include "sim/run.h"
 #include "studies/progress.h"
+#include "studies/study_geometry.h"
 
 namespace eulerlab {
 
@@ -104,6 +105,40 @@ double detection_length_of(const Scene& scene) {
     for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
         reach = std::min(reach, plan.obstacles.radius[k] + plan.obstacles.tolerance[k]);
     return plan.obstacles.size() > 0 ? reach + r_min : inf;
+}
+
+// (R + r, R + r + tol) of every obstacle with the smallest particle: the pairs the
+// missed share of criterion (b) is the worst over.
+std::vector<std::pair<double, double>> reaches_of(const Scene& scene) {
+    const Plan<double> plan = compile_plan<double>(scene);
+    double r_min = inf;
+    for (double r : plan.props.radius) r_min = std::min(r_min, r);
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t k = 0; k < plan.obstacles.size(); ++k) {
+        const double reach = plan.obstacles.radius[k] + r_min;
+        out.emplace_back(reach, reach + plan.obstacles.tolerance[k]);
+    }
+    return out;
+}
+
+double missed_share_of(const TuneSweep& sw, double step_length) {
+    double worst = 0.0;
+    for (const auto& [reach, reach_tol] : sw.reaches)
+        worst = std::max(worst, geometry::beam_tunnel_fraction(reach, reach_tol, step_length));
+    return worst;
+}
+
+// The longest step length whose missed share is at most sw.miss for every obstacle.
+double max_step_length_of(const TuneSweep& sw) {
+    double best = inf;
+    for (const auto& [reach, reach_tol] : sw.reaches)
+        best = std::min(best, geometry::step_length_for_beam_fraction(reach, reach_tol, sw.miss));
+    return best;
+}
+
+void judge_tunnelling(const TuneSweep& sw, const TuneConfig& c, TuneCandidate& cand) {
+    cand.missed_share = c.collisions == CollisionMode::swept ? 0.0 : missed_share_of(sw, cand.step_length);
+    cand.tunnel_safe = cand.missed_share <= sw.miss;
 }
 
 // ------------------------------------------------------------------------------------
@@ -196,7 +231,7 @@ TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const 
     cand.divisor = k;
     cand.dt = base.run.dt / double(k);
     cand.step_length = ref.max_speed * cand.dt;
-    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    judge_tunnelling(sw, c, cand);
     cand.max_position_error = cand.rms_position_error = inf;
     const Scene s = candidate_scene(base, c, cand.dt);
     Trajectory tr;
@@ -327,7 +362,7 @@ TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const Refer
     cand.divisor = k;
     cand.dt = s.run.dt;
     cand.step_length = ref.max_speed * cand.dt;
-    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    judge_tunnelling(sw, c, cand);
     if (text) {
         decode(*text, cand);
         return cand;
@@ -466,6 +501,9 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.min_tolerance = opt.refuse_factor * ref.error;
     refuse_below_resolution(sw, *std::min_element(tolerances.begin(), tolerances.end()));
     sw.detection_length = detection_length_of(base);
+    sw.miss = opt.miss;
+    sw.reaches = reaches_of(base);
+    sw.max_step_length = max_step_length_of(sw);
     sw.max_cost_factor = opt.max_cost_factor;
     sw.confirm = opt.confirm;
     sw.plateau_ratio = opt.plateau_ratio;
@@ -579,11 +617,13 @@ TuneResult tune_scene(const Scene& scene, double tolerance_m, const TuneOptions&
 
 std::string criterion_text(const TuneSweep& s) {
     std::string t = "(a) stable: no particle non-finite or beyond 1e12 m / 1e9 m/s over the run; ";
-    if (std::isfinite(s.detection_length))
-        t += "(b) no head-on tunnelling with discrete collisions: v_max dt <= min(R + r + tol) = " +
-             g3(s.detection_length) + " m with v_max = " + g3(s.max_speed) +
-             " m/s (fastest sample or impact of the reference run), i.e. dt <= " +
-             g3(s.detection_length / s.max_speed) + " s; void for swept collisions; ";
+    if (std::isfinite(s.max_step_length))
+        t += "(b) discrete collisions miss at most " + g3(100.0 * s.miss) +
+             " % of passes spread uniformly over the impact parameter, for every obstacle at v_max = " +
+             g3(s.max_speed) + " m/s (fastest sample or impact of the reference run): v_max dt <= " +
+             g3(s.max_step_length) + " m (head-on alone would allow " + g3(s.detection_length) +
+             " m, which misses 21 % of such passes), i.e. dt <= " + g3(s.max_step_length / s.max_speed) +
+             " s; void for swept collisions; ";
     else
         t += "(b) tunnelling: void (no obstacles; the ground is a half-plane test that nothing passes); ";
     t += "(c) max position error over all particles and samples (every " + g3(s.spacing) +
@@ -689,6 +729,7 @@ nlohmann::json candidate_json(const TuneCandidate& c) {
     if (!c.stable) j["instability"] = c.instability;
     if (c.abandoned) j["abandoned_at"] = num_or_null(c.t_reached);
     j["step_length"] = c.step_length;
+    j["missed_share"] = c.missed_share;
     j["tunnel_safe"] = c.tunnel_safe;
     j["max_position_error"] = num_or_null(c.max_position_error);
     j["rms_position_error"] = num_or_null(c.rms_position_error);
@@ -723,8 +764,11 @@ nlohmann::json to_json(const TuneResult& r) {
     j["cost_unit"] = "CPU seconds per particle per simulated second";
     j["reference"] = {{"solver", "cvode_adams"}, {"rtol", s.reference_rtol}, {"error_estimate", s.reference_error},
                       {"cost", s.reference_cost}, {"min_tolerance", s.min_tolerance}};
-    j["criteria"] = {{"text", criterion_text(s)}, {"max_speed", s.max_speed},
-                     {"detection_length", num_or_null(s.detection_length)}};
+    j["criteria"] = {{"text", criterion_text(s)},
+                     {"max_speed", s.max_speed},
+                     {"detection_length", num_or_null(s.detection_length)},
+                     {"miss", s.miss},
+                     {"max_step_length", num_or_null(s.max_step_length)}};
     j["configurations"] = nlohmann::json::array();
     for (const TuneRow& row : r.rows) {
         const TuneConfig& cfg = s.configs[row.config];

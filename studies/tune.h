@@ -11,12 +11,14 @@
 //    dt does not lower, or at a run over the cost budget;
 //  - a candidate passes when
 //      (a) the run stays finite and bounded (RunOutcome::instability),
-//      (b) discrete collisions cannot miss a head-on pass: v_max·dt <= min(R + r + tol),
-//          v_max the largest speed of the reference run (samples and impact speeds),
-//          because the discrete rule only sees the first half-chord, which is R + r + tol
-//          long head-on (studies/study_geometry.h); void for swept collisions, and for the
-//          ground (a half-plane test catches every particle below it); grazing passes
-//          can still slip through the rim at any dt (the tunnelling study measures them);
+//      (b) discrete collisions miss at most the share `miss` (default 1 %) of passes
+//          spread uniformly in impact parameter, at v_max, for every obstacle with the
+//          smallest particle: the beam tunnel fraction of studies/study_geometry.h at
+//          step length v_max·dt, v_max the largest speed of the reference run (samples
+//          and impact speeds). The discrete rule sees only the first half-chord, so a
+//          head-on bound v_max·dt <= R + r + tol still lets 1 - pi/4 = 21 % of a uniform
+//          beam through; 1 % needs v_max·dt <= 0.24 (R + r) (tol = 0). Void for swept
+//          collisions, and for the ground (a half-plane test catches every particle below it);
 //      (c) the max position error over all particles and samples against the reference
 //          is <= the tolerance;
 //    and the next smaller candidate passes too (TuneOptions::confirm);
@@ -72,6 +74,7 @@ struct TuneOptions {
     bool confirm = true;
     int repetitions = 3;                       // timed runs of a passing candidate; the cost is their minimum
     double refuse_factor = 10.0;               // tolerance must be >= this x the reference's error estimate
+    double miss = 0.01;                        // criterion (b): share of a uniform beam discrete collisions may miss
     // A candidate whose run costs more than this many times the reference is abandoned,
     // and so are the smaller dt of its configuration (they cost more still): the
     // reference itself would then be the cheaper way to that accuracy. The budget is at
@@ -94,6 +97,7 @@ struct TuneCandidate {
     bool stable = true;
     std::string instability;                   // where and why, when unstable
     double step_length = 0.0;                  // m: v_max·dt
+    double missed_share = 0.0;                 // of a uniform beam at v_max, worst obstacle (0: swept or none)
     bool tunnel_safe = true;                   // criterion (b)
     bool abandoned = false;                    // cost over the budget: stopped at t_reached, error unknown
     double t_reached = 0.0;                    // s
@@ -137,6 +141,9 @@ struct TuneSweep {
     double reference_cost = 0.0;               // CPU s per particle per simulated second
     double max_speed = 0.0;                    // m/s: v_max of the reference run
     double detection_length = 0.0;             // m: min over particles and obstacles of R + r + tol (inf: none)
+    double miss = 0.0;                         // criterion (b)'s share
+    double max_step_length = 0.0;              // m: the longest v_max·dt that meets it (inf: no obstacles)
+    std::vector<std::pair<double, double>> reaches;  // (R + r, R + r + tol) per obstacle, r the smallest particle
     double min_tolerance = 0.0;                // m: refuse_factor x reference_error
     double max_cost_factor = 0.0;              // the budget in reference costs
     double max_cost = 0.0;                     // CPU s per particle per simulated second: the budget

@@ -399,9 +399,13 @@ void add_findings(StudySummary& s, double onset_predicted, double ratio5_predict
         "half of the chord before the closest approach, because the test also requires the particle to be moving "
         "towards the obstacle), some particles are never seen inside it and pass straight through. For a head-on "
         "hit this starts when v·dt exceeds R + r, a step ratio v·dt/(2R) of " + s.text("discrete_onset_ratio_head_on", 3) +
-        " here; glancing hits tunnel earlier because their chord is shorter. To choose: keep v_max·dt below the "
-        "radius of the smallest obstacle plus the particle's, or use swept collisions, which find the exact time "
-        "of contact on the step's path and never tunnel at any speed.";
+        " here; glancing hits tunnel earlier because their chord is shorter, so the head-on bound v·dt <= R + r "
+        "still lets 1 - pi/4 = 21 % of passes spread evenly over the obstacle through. To choose: for at most 1 % "
+        "missed, keep v_max·dt <= " + s.text("beam_miss_1pct_step_ratio", 3) + " (R + r) (0.1 %: " +
+        s.text("beam_miss_0_1pct_step_ratio", 3) + " (R + r)), with v_max the scene's largest speed and R the "
+        "smallest obstacle's radius; for the book's particle falling at its terminal speed past a 20 m obstacle "
+        "that is dt <= " + s.text("dt_miss_1pct_terminal_speed", 3) + " s. Or use swept collisions, which find the "
+        "exact time of contact on the step's path and never tunnel at any speed.";
 }
 
 }  // namespace
@@ -464,6 +468,25 @@ StudySummary run_tunnelling_study(const StudyContext& ctx) {
           "(includes ordinary within-step penetration that the next step resolves)");
     s.add("book_text_max_obstacle_penetration", book.max_penetration, "m",
           "book-text preset: deepest overlap R + r - |p - c| of a particle and an obstacle at any sample");
+
+    // The step for a missed share of a uniform beam (tol 0), and the beam measured there.
+    const double L1 = geometry::step_length_for_beam_fraction(reach, reach, 0.01);
+    const double L01 = geometry::step_length_for_beam_fraction(reach, reach, 0.001);
+    const Row at1 = measure(CollisionMode::discrete, 0.0, true, L1 / (2.0 * R), 0.0, 5 * z.beam_particles, rng);
+    // The book's particle (m = 1 kg, r = 0.1 m, rho 1.23, Cd 0.6) at its terminal speed sqrt(m g / k).
+    const double k_drag = 0.5 * 1.23 * (3.14159265358979323846 * r * r) * 0.6;
+    const double v_terminal = std::sqrt(1.0 * 9.8 / k_drag);
+    s.add("beam_miss_1pct_step_ratio", L1 / reach, "1",
+          "v dt/(R + r) at which discrete collisions miss 1 % of a beam spread uniformly over the impact parameter "
+          "(tol 0): the integral of max(0, 1 - sqrt(1 - beta^2)/rho) over beta in [0, 1] equals 0.01");
+    s.add("beam_miss_0_1pct_step_ratio", L01 / reach, "1", "the same for 0.1 % missed");
+    s.add("beam_miss_1pct_measured", at1.count.fraction(), "1",
+          "measured missed share of a uniform beam of " + std::to_string(5 * z.beam_particles) +
+              " particles at the 1 % step ratio (binomial standard error " + num(standard_error(at1)) + ")");
+    s.add("dt_miss_1pct_terminal_speed", L1 / v_terminal, "s",
+          "dt for 1 % missed past a 20 m obstacle for the book's particle at its terminal speed " + num(v_terminal) +
+              " m/s (m = 1 kg, r = 0.1 m, rho = 1.23 kg/m^3, Cd = 0.6)");
+    s.add("dt_miss_0_1pct_terminal_speed", L01 / v_terminal, "s", "the same for 0.1 % missed");
 
     s.extra["derivation"] = derivation_note;
     s.extra["setup"] = "R = 20 m, r = 0.1 m, obstacle mass inf, dt = 0.1 s, integrator symplectic, response impulse, "

@@ -152,3 +152,26 @@ TEST(BounceGeometry, ZenoTimeAndTheRestRule) {
 
 }  // namespace
 }  // namespace eulerlab
+
+namespace eulerlab {
+namespace {
+
+// The missed share of a uniform beam, tol = 0: 1 - pi/4 at rho = v dt/(R + r) = 1, and the
+// closed form 1 - pi/(4 rho) beyond; the step for 1 % is rho = 0.24 (to two digits).
+TEST(StudyGeometry, BeamMissedShareClosedForms) {
+    using namespace geometry;
+    const double reach = 20.1;
+    EXPECT_NEAR(beam_tunnel_fraction(reach, reach, reach), 1.0 - M_PI / 4.0, 1e-12);
+    EXPECT_NEAR(beam_tunnel_fraction(reach, reach, 3.0 * reach), 1.0 - M_PI / 12.0, 1e-12);
+    const double rho1 = step_length_for_beam_fraction(reach, reach, 0.01) / reach;
+    EXPECT_NEAR(rho1, 0.24, 0.005);
+    EXPECT_NEAR(beam_tunnel_fraction(reach, reach, rho1 * reach), 0.01, 1e-12);
+    const double rho01 = step_length_for_beam_fraction(reach, reach, 0.001) / reach;
+    EXPECT_LT(rho01, rho1);
+    EXPECT_NEAR(beam_tunnel_fraction(reach, reach, rho01 * reach), 0.001, 1e-12);
+    // A wider detection disc (tolerance) lets a longer step through at the same share.
+    EXPECT_GT(step_length_for_beam_fraction(reach, reach + 1.0, 0.01), rho1 * reach);
+}
+
+}  // namespace
+}  // namespace eulerlab
