@@ -19,7 +19,7 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
     if (simulator_options) {
         cmd.add_option("--integrator", o.integrator,
                        "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
-        cmd.add_option("--collisions", o.collisions, "discrete or swept");
+        cmd.add_option("--collisions", o.collisions, "discrete, swept or split");
         cmd.add_option("--response", o.response, "force or impulse");
     }
     cmd.add_option("--scalar", o.scalar, "float or double");
@@ -42,9 +42,10 @@ Scene load_scene(const SceneOptions& o) {
         throw CommandError(exit_usage, e.what());
     }
     // Checks across keys.
-    if (scene.run.collisions == CollisionMode::swept && effective_response(scene.run) == ResponseMode::force)
-        throw CommandError(exit_usage, scene.source + ": swept collisions apply the impulse at the contact "
-                                                      "time; use --response impulse (or run.response = \"impulse\")");
+    if (scene.run.collisions != CollisionMode::discrete && effective_response(scene.run) == ResponseMode::force)
+        throw CommandError(exit_usage, scene.source + ": " + to_string(scene.run.collisions) +
+                                           " collisions apply the impulse at the contact time; use --response "
+                                           "impulse (or run.response = \"impulse\")");
     if (!step_count(scene.run.t_end, scene.run.dt)) {
         char b[256];
         std::snprintf(b, sizeof b, ": run.t_end = %g s is not a whole number of steps of run.dt = %g s",

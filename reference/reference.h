@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/plan.h"
+#include "sim/rest_rule.h"
 #include "sim/trajectory.h"
 
 namespace eulerlab {
@@ -60,7 +61,7 @@ struct ReferenceOptions {
     //    |v| changes by a relative (vn/vt)²/2 < 1e-8 at vt = 1 m/s). Measured (a ball
     //    dropped from 10 m, e = 0.6): at rest 3.39e-5 s before t1 (1+e)/(1-e), 24 impacts.
     // It is a model parameter, not a tolerance: the error-estimate run keeps it.
-    double rest_speed = 1e-4;
+    double rest_speed = kRestSpeed;
     long max_steps_per_sample = 1000000;  // solver steps between two outputs before failing
     long max_events = 1000000;            // events per particle before failing (never a hang)
     int threads = 1;                      // particles are independent; results do not depend on it

@@ -8,6 +8,9 @@ add_library(eulerlab_sim STATIC
   integrators.cpp
   drag_scale.cpp
   step.cpp
+  particle_step.cpp
+  first_entry.cpp
+  split_contacts.cpp
   stability.cpp
   run.cpp
   csv.cpp

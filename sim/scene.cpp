@@ -31,8 +31,8 @@ constexpr std::array<std::pair<IntegratorKind, const char*>, 8> integrator_names
     {IntegratorKind::implicit, "implicit"},
     {IntegratorKind::substep, "substep"},
 }};
-constexpr std::array<std::pair<CollisionMode, const char*>, 2> collision_names{{
-    {CollisionMode::discrete, "discrete"}, {CollisionMode::swept, "swept"}}};
+constexpr std::array<std::pair<CollisionMode, const char*>, 3> collision_names{{
+    {CollisionMode::discrete, "discrete"}, {CollisionMode::swept, "swept"}, {CollisionMode::split, "split"}}};
 constexpr std::array<std::pair<ResponseMode, const char*>, 2> response_names{{
     {ResponseMode::force, "force"}, {ResponseMode::impulse, "impulse"}}};
 constexpr std::array<std::pair<ScalarKind, const char*>, 2> scalar_names{{

@@ -27,7 +27,7 @@ enum class IntegratorKind {
     implicit,    // semi-implicit Euler with the drag term solved implicitly: stable at any dt
     substep,     // semi-implicit Euler in substeps below the drag time scale m/(k|v|)
 };
-enum class CollisionMode { discrete, swept };
+enum class CollisionMode { discrete, swept, split };
 enum class ResponseMode { force, impulse };
 enum class ScalarKind { f32, f64 };
 enum class WindModel { book, relative };

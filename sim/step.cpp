@@ -6,6 +6,7 @@
 #include "sim/contacts.h"
 #include "sim/integrators.h"
 #include "sim/run.h"
+#include "sim/split_contacts.h"
 
 namespace eulerlab {
 
@@ -37,6 +38,11 @@ template <class T>
 void full_step(World<T>& w, IntegratorKind kind, double t, T h) {
     const Plan<T>& p = *w.plan;
     const bool contacts = p.has_contacts();
+    if (contacts && p.run.collisions == CollisionMode::split) {
+        split_step(w, kind, t, h);
+        if (p.world.wrap_x || p.world.wrap_y) wrap_positions(w, t + static_cast<double>(h));
+        return;
+    }
     const bool swept = p.run.collisions == CollisionMode::swept;
     const bool discrete = contacts && !swept;
     const bool impacts_as_forces = discrete && p.response == ResponseMode::force;

@@ -10,6 +10,7 @@ add_executable(eulerlab_tests
   test_hard_cases.cpp
   test_scene_toml.cpp
   test_study_geometry.cpp
+  test_split.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
@@ -20,6 +21,7 @@ add_executable(eulerlab_reference_tests
   test_closed_forms.cpp
   test_reference_events.cpp
   test_reference.cpp
+  test_split_order.cpp
 )
 target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -30,6 +30,8 @@ expect 2 "unknown option" -- "$exe" run "$scenes/book-code.toml" --no-such-optio
 expect 2 "no subcommand" -- "$exe"
 expect 2 "swept with the force response" -- "$exe" run "$scenes/book-code.toml" --collisions swept --response force -o "$work/sw.csv"
 expect_no_file "$work/sw.csv" "swept+force"
+expect 2 "split with the force response" -- "$exe" run "$scenes/book-code.toml" --collisions split --response force -o "$work/sp.csv"
+expect_no_file "$work/sp.csv" "split+force"
 expect 2 "t_end not a whole number of steps" -- "$exe" run "$scenes/book-code.toml" --t-end 1.05 -o "$work/te.csv"
 expect 2 "sample-dt not a multiple of dt" -- "$exe" run "$scenes/book-code.toml" --sample-dt 0.15 -o "$work/sd.csv"
 expect_no_file "$work/sd.csv" "bad sample-dt"

@@ -486,7 +486,7 @@ const ErrorCase error_cases[] = {
     {"unknown_scalar", "[run]\nscalar = \"single\"\n", {},
      "bad.toml:2:10: run.scalar: unknown value \"single\" (expected one of: float, double)"},
     {"unknown_collisions", "[run]\ncollisions = \"continuous\"\n", {},
-     "bad.toml:2:14: run.collisions: unknown value \"continuous\" (expected one of: discrete, swept)"},
+     "bad.toml:2:14: run.collisions: unknown value \"continuous\" (expected one of: discrete, swept, split)"},
     {"unknown_response", "[run]\nresponse = \"spring\"\n", {},
      "bad.toml:2:12: run.response: unknown value \"spring\" (expected one of: force, impulse)"},
     {"unknown_wind_model", "[wind]\nmodel = \"absolute\"\n", {},

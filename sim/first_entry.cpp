@@ -1,0 +1,87 @@
+#include "sim/first_entry.h"
+
+#include <algorithm>
+
+namespace eulerlab {
+
+namespace {
+
+constexpr int kMaxDegree = 4;
+constexpr int kBisections = 2000;  // enough to reach adjacent doubles from any bracket in [0, 1e300]
+
+// Narrows [lo, hi] with gap(lo) > 0 >= gap(hi) (or the reverse, by `rising`) to adjacent
+// doubles; returns hi.
+double bisect(const double* c, int n, double lo, double hi, bool rising) {
+    for (int k = 0; k < kBisections; ++k) {
+        const double m = 0.5 * (lo + hi);
+        if (!(m > lo && m < hi)) break;
+        const bool positive = poly_eval(c, n, m) > 0.0;
+        if (positive != rising) lo = m;
+        else hi = m;
+    }
+    return hi;
+}
+
+// Roots of the polynomial strictly inside (a, b), ascending; returns how many.
+int roots_inside(const double* c, int n, double a, double b, double* out) {
+    while (n > 0 && c[n] == 0.0) --n;
+    if (n == 0) return 0;
+    if (n == 1) {
+        const double r = -c[0] / c[1];
+        if (r > a && r < b) { out[0] = r; return 1; }
+        return 0;
+    }
+    double d[kMaxDegree] = {};
+    for (int k = 1; k <= n; ++k) d[k - 1] = double(k) * c[k];
+    double crit[kMaxDegree] = {};
+    const int nc = roots_inside(d, n - 1, a, b, crit);
+    double cuts[kMaxDegree + 2];
+    cuts[0] = a;
+    std::copy(crit, crit + nc, cuts + 1);
+    cuts[nc + 1] = b;
+    int found = 0;
+    for (int j = 0; j <= nc; ++j) {
+        const double l = cuts[j], r = cuts[j + 1];
+        const double fl = poly_eval(c, n, l), fr = poly_eval(c, n, r);
+        if ((fl > 0.0) != (fr > 0.0)) {
+            const double root = bisect(c, n, l, r, fr > 0.0);
+            if (root > a && root < b) out[found++] = root;
+        }
+    }
+    return found;
+}
+
+}  // namespace
+
+double poly_eval(const double* c, int degree, double s) {
+    double v = c[degree];
+    for (int k = degree - 1; k >= 0; --k) v = v * s + c[k];
+    return v;
+}
+
+PolyEntry first_entry(const double* c, int degree, double s_max) {
+    PolyEntry e;
+    int n = degree;
+    while (n > 0 && c[n] == 0.0) --n;
+    if (n == 0 || !(s_max > 0.0)) return e;
+    double d[kMaxDegree] = {};
+    for (int k = 1; k <= n; ++k) d[k - 1] = double(k) * c[k];
+    double crit[kMaxDegree] = {};
+    const int nc = roots_inside(d, n - 1, 0.0, s_max, crit);
+    double cuts[kMaxDegree + 2];
+    cuts[0] = 0.0;
+    std::copy(crit, crit + nc, cuts + 1);
+    cuts[nc + 1] = s_max;
+    for (int j = 0; j <= nc; ++j) {
+        const double l = cuts[j], r = cuts[j + 1];
+        if (poly_eval(c, n, l) > 0.0 && !(poly_eval(c, n, r) > 0.0)) {
+            e.found = true;
+            e.piece_start = l;
+            e.time = bisect(c, n, l, r, false);
+            return e;
+        }
+    }
+    return e;
+}
+
+}  // namespace eulerlab
