@@ -27,7 +27,7 @@ enum class IntegratorKind {
     implicit,    // semi-implicit Euler with the drag term solved implicitly: stable at any dt
     substep,     // semi-implicit Euler in substeps below the drag time scale m/(k|v|)
 };
-enum class CollisionMode { discrete, swept };
+enum class CollisionMode { discrete, swept, split };
 enum class ResponseMode { force, impulse };
 // listing: float state with the published program's own mixed float/double expressions
 // (sim/listing.h), bit for bit; f32 and f64: the suite's clean arithmetics, one type throughout.
