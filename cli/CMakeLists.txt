@@ -1,6 +1,9 @@
 add_executable(eulerlab
   main.cpp
   cli_common.cpp
+  output_files.cpp
+  resource_check.cpp
+  temp_cleanup.cpp
   run_command.cpp
   reference_command.cpp
   report_command.cpp

@@ -1,57 +1,75 @@
 #include "cli/cli_common.h"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstring>
-#include <unistd.h>
 
 #include "sim/run.h"
 #include "sim/scene_toml.h"
 
 namespace eulerlab::cli {
 
+namespace {
+
+// The shortest text that reads back as v (also valid TOML, inf and nan included).
+std::string number_text(double v) {
+    char b[40];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
+}
+
+}  // namespace
+
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
     cmd.add_option("SCENE", o.scene_path, "scene file (TOML)")->required();
     cmd.add_option("--set", o.sets, "override one scene key, KEY=VALUE (repeatable)");
-    cmd.add_option("--dt", o.dt, "step in s (run.dt)");
-    cmd.add_option("--t-end", o.t_end, "end time in s (run.t_end)");
-    cmd.add_option("--sample-dt", o.sample_dt, "output sampling interval in s (a multiple of dt)");
+    // Callbacks, not plain variables: a given option is known to be given, whatever its value.
+    const auto number = [&cmd](const char* name, std::optional<double>& to, const char* help) {
+        cmd.add_option_function<double>(name, [&to](const double& v) { to = v; }, help);
+    };
+    const auto text = [&cmd](const char* name, std::optional<std::string>& to, const char* help) {
+        cmd.add_option_function<std::string>(name, [&to](const std::string& v) { to = v; }, help);
+    };
+    number("--dt", o.dt, "step in s (run.dt)");
+    number("--t-end", o.t_end, "end time in s (run.t_end)");
+    number("--sample-dt", o.sample_dt, "output sampling interval in s (a multiple of dt, at most t_end)");
     if (simulator_options) {
-        cmd.add_option("--integrator", o.integrator,
-                       "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
-        cmd.add_option("--collisions", o.collisions, "discrete or swept");
-        cmd.add_option("--response", o.response, "force or impulse");
+        text("--integrator", o.integrator, "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
+        text("--collisions", o.collisions, "discrete or swept");
+        text("--response", o.response, "force or impulse");
     }
-    cmd.add_option("--scalar", o.scalar, "float or double");
+    text("--scalar", o.scalar, "float or double");
+    cmd.add_flag("--force", o.force, "run even when the memory or disk estimate exceeds what the machine has");
 }
 
 Scene load_scene(const SceneOptions& o) {
-    // The typed options are scene keys too: applied after --set, validated alike.
+    // The typed options are scene keys too: applied after --set, validated alike, and
+    // named in messages as the user typed them.
     std::vector<std::string> overrides = o.sets;
-    auto num = [](double v) { char b[40]; std::snprintf(b, sizeof b, "%.17g", v); return std::string(b); };
-    if (o.dt != 0.0) overrides.push_back("run.dt=" + num(o.dt));
-    if (o.t_end != 0.0) overrides.push_back("run.t_end=" + num(o.t_end));
-    if (!o.integrator.empty()) overrides.push_back("run.integrator=\"" + o.integrator + "\"");
-    if (!o.collisions.empty()) overrides.push_back("run.collisions=\"" + o.collisions + "\"");
-    if (!o.response.empty()) overrides.push_back("run.response=\"" + o.response + "\"");
-    if (!o.scalar.empty()) overrides.push_back("run.scalar=\"" + o.scalar + "\"");
-    Scene scene;
+    std::vector<std::string> labels(o.sets.size());
+    const auto add = [&](const char* option, const char* key, const std::string& toml_value, const std::string& shown) {
+        overrides.push_back(std::string(key) + "=" + toml_value);
+        labels.push_back(std::string(option) + " " + shown);
+    };
+    const auto quoted = [](const std::string& v) {
+        // A TOML basic string; the loader then names the value, whatever it holds.
+        std::string q = "\"";
+        for (const char c : v) {
+            if (c == '"' || c == '\\') q += '\\';
+            if (static_cast<unsigned char>(c) >= 0x20) q += c;
+        }
+        return q + "\"";
+    };
+    if (o.dt) add("--dt", "run.dt", number_text(*o.dt), number_text(*o.dt));
+    if (o.t_end) add("--t-end", "run.t_end", number_text(*o.t_end), number_text(*o.t_end));
+    if (o.integrator) add("--integrator", "run.integrator", quoted(*o.integrator), "'" + *o.integrator + "'");
+    if (o.collisions) add("--collisions", "run.collisions", quoted(*o.collisions), "'" + *o.collisions + "'");
+    if (o.response) add("--response", "run.response", quoted(*o.response), "'" + *o.response + "'");
+    if (o.scalar) add("--scalar", "run.scalar", quoted(*o.scalar), "'" + *o.scalar + "'");
     try {
-        scene = load_scene_file(o.scene_path, overrides);
+        return load_scene_file(o.scene_path, overrides, labels);
     } catch (const SceneError& e) {
         throw CommandError(exit_usage, e.what());
     }
-    // Checks across keys.
-    if (scene.run.collisions == CollisionMode::swept && effective_response(scene.run) == ResponseMode::force)
-        throw CommandError(exit_usage, scene.source + ": swept collisions apply the impulse at the contact "
-                                                      "time; use --response impulse (or run.response = \"impulse\")");
-    if (!step_count(scene.run.t_end, scene.run.dt)) {
-        char b[256];
-        std::snprintf(b, sizeof b, ": run.t_end = %g s is not a whole number of steps of run.dt = %g s",
-                      scene.run.t_end, scene.run.dt);
-        throw CommandError(exit_usage, scene.source + b);
-    }
-    return scene;
 }
 
 CommandError unstable_run(const Scene& scene, const Instability& u) {
@@ -63,49 +81,17 @@ CommandError unstable_run(const Scene& scene, const Instability& u) {
     return CommandError(exit_unstable, scene.source + ": " + b);
 }
 
-long long steps_per_sample(const Scene& scene, double sample_dt) {
-    if (sample_dt == 0.0) return 1;
-    const std::optional<long long> k = step_count(sample_dt, scene.run.dt);
-    if (!k) {
-        char b[256];
-        std::snprintf(b, sizeof b, "--sample-dt %g: must be a positive whole multiple of dt = %g s", sample_dt,
-                      scene.run.dt);
-        throw CommandError(exit_usage, b);
-    }
+long long steps_per_sample(const Scene& scene, const std::optional<double>& sample_dt) {
+    if (!sample_dt) return 1;
+    const double s = *sample_dt;
+    const auto refuse = [&](const std::string& rule) {
+        throw CommandError(exit_usage, "--sample-dt " + number_text(s) + ": " + rule);
+    };
+    if (!std::isfinite(s) || !(s > 0.0)) refuse("must be a finite number of seconds > 0");
+    if (s > scene.run.t_end * (1.0 + 1e-9)) refuse("must be at most t_end = " + number_text(scene.run.t_end) + " s");
+    const std::optional<long long> k = step_count(s, scene.run.dt);
+    if (!k) refuse("must be a whole multiple of dt = " + number_text(scene.run.dt) + " s");
     return *k;
-}
-
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
-    if (path_ == "-") {
-        f_ = stdout;
-        return;
-    }
-    tmp_ = path_ + ".tmp." + std::to_string(::getpid());
-    f_ = std::fopen(tmp_.c_str(), "w");
-    if (!f_) throw CommandError(exit_failure, path_ + ": cannot write: " + std::strerror(errno));
-}
-
-OutputFile::~OutputFile() {
-    if (f_ && f_ != stdout) {
-        std::fclose(f_);
-        if (!committed_) std::remove(tmp_.c_str());
-    }
-}
-
-void OutputFile::commit() {
-    if (f_ == stdout) {
-        std::fflush(stdout);
-        committed_ = true;
-        return;
-    }
-    const bool write_error = std::ferror(f_) != 0;
-    const bool close_error = std::fclose(f_) != 0;
-    f_ = nullptr;
-    if (write_error || close_error || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-        std::remove(tmp_.c_str());
-        throw CommandError(exit_failure, path_ + ": write failed");
-    }
-    committed_ = true;
 }
 
 }  // namespace eulerlab::cli

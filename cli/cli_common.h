@@ -1,8 +1,8 @@
-// What the subcommands share: scene options, loading with overrides, exit codes, and
-// output files that appear only when a command succeeds.
+// What the subcommands share: scene options, loading with overrides, exit codes.
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,43 +22,29 @@ struct CommandError : std::runtime_error {
     ExitCode code;
 };
 
-// Options that run, reference and compare share (CONTRACT.md).
+// Options that run, reference and compare share (CONTRACT.md). An option that was not
+// given is empty; one that was given is validated like the scene key it sets, so that
+// `--dt 0` or `--integrator ''` is an error, never "use the scene's".
 struct SceneOptions {
     std::string scene_path;
     std::vector<std::string> sets;    // --set KEY=VALUE
-    std::string integrator, collisions, response, scalar;
-    double dt = 0.0, t_end = 0.0;     // 0: the scene's
-    double sample_dt = 0.0;           // 0: every step
+    std::optional<std::string> integrator, collisions, response, scalar;
+    std::optional<double> dt, t_end;
+    std::optional<double> sample_dt;  // unset: every step
+    bool force = false;               // --force: run past the memory and disk estimates
 };
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options);
 
 // Loads and validates the scene with the options applied as overrides; throws
-// CommandError(exit_usage) with the FILE:LINE:COL message on bad input.
+// CommandError(exit_usage) with the FILE:LINE:COL message on bad input (the option's
+// name when an option is at fault).
 Scene load_scene(const SceneOptions& o);
 
 // The exit-3 error of a run that went unstable: particle, time, state, likely cause.
 CommandError unstable_run(const Scene& scene, const Instability& u);
 
-// Steps between samples for --sample-dt, validated against dt.
-long long steps_per_sample(const Scene& scene, double sample_dt);
-
-// A file written under a temporary name and renamed into place by commit(); destroyed
-// without commit() it is removed, so a failed command leaves nothing half-written.
-// "-" writes to stdout.
-class OutputFile {
-public:
-    explicit OutputFile(std::string path);
-    OutputFile(const OutputFile&) = delete;
-    OutputFile& operator=(const OutputFile&) = delete;
-    ~OutputFile();
-    std::FILE* get() const { return f_; }
-    void commit();
-
-private:
-    std::string path_, tmp_;
-    std::FILE* f_ = nullptr;
-    bool committed_ = false;
-};
+// Steps between samples for --sample-dt: finite, > 0, at most t_end, a whole multiple of dt.
+long long steps_per_sample(const Scene& scene, const std::optional<double>& sample_dt);
 
 }  // namespace eulerlab::cli

@@ -3,10 +3,13 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_common.h"
+#include "cli/output_files.h"
+#include "cli/resource_check.h"
 #include "reference/compare.h"
 #include "reference/reference.h"
 #include "sim/csv.h"
@@ -17,6 +20,9 @@
 namespace eulerlab::cli {
 
 namespace {
+
+constexpr double min_rtol = 1e-14, max_rtol = 1e-2;  // reference relative tolerance
+constexpr double min_atol = 1e-16, max_atol = 1.0;   // m and m/s
 
 struct SolverArgs {
     double rtol = 1e-10, atol = 1e-12;
@@ -46,19 +52,36 @@ ReferenceOptions reference_options(const SolverArgs& a) {
     ReferenceOptions o;
     const std::optional<ReferenceSolver> s = parse_reference_solver(a.solver);
     if (!s) throw CommandError(exit_usage, "--solver " + a.solver + ": expected cvode, cvode_bdf, arkode or gsl");
-    if (!(a.rtol > 0.0) || !std::isfinite(a.rtol)) throw CommandError(exit_usage, "--rtol must be > 0");
-    if (!(a.atol > 0.0) || !std::isfinite(a.atol)) throw CommandError(exit_usage, "--atol must be > 0");
+    // Tighter than these the solvers meet only rounding (double's eps is 2.2e-16); looser,
+    // the reference is no longer a yardstick for the simulator's error.
+    const auto in_range = [](const char* option, double v, double lo, double hi) {
+        if (v >= lo && v <= hi) return;
+        char b[160];
+        std::snprintf(b, sizeof b, "%s %g: must be in [%g, %g]", option, v, lo, hi);
+        throw CommandError(exit_usage, b);
+    };
+    in_range("--rtol", a.rtol, min_rtol, max_rtol);
+    in_range("--atol", a.atol, min_atol, max_atol);
     o.solver = *s;
     o.rtol = a.rtol;
     o.atol = a.atol;
     return o;
 }
 
-ReferenceResult integrate(const Plan<double>& plan, const std::vector<double>& times, const ReferenceOptions& o) {
+// A reference that cannot go on is a numerical failure of the scene, told like an
+// unstable run (exit 3): which particle, when, its state, why.
+CommandError reference_unstable(const Scene& scene, const ReferenceFailure& e) {
+    char b[128];
+    std::snprintf(b, sizeof b, ": unstable: particle %zu at t = %.6g s in the reference: ", e.particle(), e.time());
+    return CommandError(exit_unstable, scene.source + b + e.detail() + "; nothing was written");
+}
+
+template <class F>
+auto guard_reference(const Scene& scene, F&& f) {
     try {
-        return integrate_reference(plan, times, o);
+        return f();
     } catch (const ReferenceFailure& e) {
-        throw CommandError(exit_failure, std::string("reference failed: ") + e.what());
+        throw reference_unstable(scene, e);
     } catch (const std::invalid_argument& e) {
         throw CommandError(exit_usage, std::string("reference: ") + e.what());
     }
@@ -67,7 +90,7 @@ ReferenceResult integrate(const Plan<double>& plan, const std::vector<double>& t
 void write_trajectory(std::FILE* f, const Trajectory& tr, ScalarKind scalar) {
     write_trajectory_header(f);
     for (std::size_t k = 0; k < tr.t.size(); ++k) {
-        if (scalar == ScalarKind::f32) {
+        if (stores_float(scalar)) {
             State<float> s;
             s.x.assign(tr.samples[k].x.begin(), tr.samples[k].x.end());
             s.y.assign(tr.samples[k].y.begin(), tr.samples[k].y.end());
@@ -96,15 +119,19 @@ void run_reference(const ReferenceArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
     const ReferenceOptions opt = reference_options(a.solver);
+    OutputSet outputs;
+    std::FILE* out = outputs.add("-o", a.output);
+    std::FILE* ev = outputs.add("--events", a.events);
+    std::FILE* sum = outputs.add("--summary", a.summary);
+    check_resources(memory_estimate(scene, every, Command::reference),
+                    {{out, csv_bytes(scene, every, trajectory_row_bytes(ScalarKind::f64)), a.output}}, outputs,
+                    a.scene.force);
     const Plan<double> plan = compile_plan<double>(scene);
-    std::unique_ptr<OutputFile> out, ev, sum;
-    if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
-    if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
-    if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
-    const ReferenceResult r = integrate(plan, run_sample_times(scene, every), opt);
+    const ReferenceResult r =
+        guard_reference(scene, [&] { return integrate_reference(plan, run_sample_times(scene, every), opt); });
     // The reference always computes in double; its CSV is written in double.
-    if (out) write_trajectory(out->get(), r.trajectory, ScalarKind::f64);
-    if (ev) write_events(ev->get(), r.trajectory.events, ScalarKind::f64);
+    if (out) write_trajectory(out, r.trajectory, ScalarKind::f64);
+    if (ev) write_events(ev, r.trajectory.events, ScalarKind::f64);
     if (sum) {
         nlohmann::json j = stats_json(r.stats, plan.particle_count(), scene.run.t_end);
         j["scene"] = scene.source;
@@ -112,11 +139,9 @@ void run_reference(const ReferenceArgs& a) {
         j["rtol"] = opt.rtol;
         j["atol"] = opt.atol;
         j["rest_speed"] = opt.rest_speed;
-        std::fputs((j.dump(2) + "\n").c_str(), sum->get());
+        std::fputs((j.dump(2) + "\n").c_str(), sum);
     }
-    if (out) out->commit();
-    if (ev) ev->commit();
-    if (sum) sum->commit();
+    outputs.commit();
 }
 
 // An error is reported as a number only when it is at least 10x the reference's own
@@ -132,20 +157,14 @@ void run_compare(const CompareArgs& a) {
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
     const ReferenceOptions opt = reference_options(a.solver);
     if (a.plot_particles < 1) throw CommandError(exit_usage, "--plot-particles must be >= 1");
-    std::unique_ptr<OutputFile> out, ev, rev, sum;
-    if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
-    if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
-    if (!a.reference_events.empty()) rev = std::make_unique<OutputFile>(a.reference_events);
-    if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
-
-    Comparison c;
-    try {
-        c = compare_scene(scene, every, opt);
-    } catch (const ReferenceFailure& e) {
-        throw CommandError(exit_failure, std::string("reference failed: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-        throw CommandError(exit_usage, std::string("reference: ") + e.what());
-    }
+    OutputSet outputs;
+    std::FILE* out = outputs.add("-o", a.output);
+    std::FILE* ev = outputs.add("--events", a.events);
+    std::FILE* rev = outputs.add("--reference-events", a.reference_events);
+    std::FILE* sum = outputs.add("--summary", a.summary);
+    check_resources(memory_estimate(scene, every, Command::compare),
+                    {{out, csv_bytes(scene, every, error_row_bytes), a.output}}, outputs, a.scene.force);
+    const Comparison c = guard_reference(scene, [&] { return compare_scene(scene, every, opt); });
     if (c.sim_run.instability) throw unstable_run(scene, *c.sim_run.instability);
     const Trajectory& sim = c.sim;
     const RunOutcome& so = c.sim_run;
@@ -216,15 +235,12 @@ void run_compare(const CompareArgs& a) {
                 so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
                 j["reference"]["rhs_evals_per_particle_second"].get<double>());
 
-    if (out) write_comparison_csv(out->get(), c, scene.world);
-    if (ev) write_events(ev->get(), sim.events, scene.run.scalar);
-    if (rev) write_events(rev->get(), ref.trajectory.events, ScalarKind::f64);
+    if (out) write_comparison_csv(out, c, scene.world);
+    if (ev) write_events(ev, sim.events, scene.run.scalar);
+    if (rev) write_events(rev, ref.trajectory.events, ScalarKind::f64);
     if (!a.plot.empty()) plot_comparison(a.plot, c, scene, to_string(opt.solver), a.plot_particles);
-    if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum->get());
-    if (out) out->commit();
-    if (ev) ev->commit();
-    if (rev) rev->commit();
-    if (sum) sum->commit();
+    if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum);
+    outputs.commit();
 }
 
 }  // namespace

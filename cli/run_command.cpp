@@ -1,11 +1,12 @@
 #include "cli/run_command.h"
 
 #include <memory>
-#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_common.h"
+#include "cli/output_files.h"
+#include "cli/resource_check.h"
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "sim/run.h"
@@ -22,21 +23,24 @@ struct RunArgs {
 template <class T>
 void run_scene(const Scene& scene, const RunArgs& a) {
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
+    // Every output prepared and every estimate checked before any work.
+    OutputSet outputs;
+    std::FILE* out = outputs.add("-o", a.output);
+    std::FILE* ev = outputs.add("--events", a.events);
+    std::FILE* sum = outputs.add("--summary", a.summary);
+    check_resources(memory_estimate(scene, every, Command::run),
+                    {{out, csv_bytes(scene, every, trajectory_row_bytes(scene.run.scalar)), a.output}}, outputs,
+                    a.scene.force);
     const Plan<T> plan = compile_plan<T>(scene);
-    std::unique_ptr<OutputFile> out, ev, sum;
-    if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
-    if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
-    if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
-    if (out) write_trajectory_header(out->get());
+    if (out) write_trajectory_header(out);
     RunOptions opt;
     opt.steps_per_sample = every;
-    opt.record_events = ev != nullptr || sum != nullptr;
-    std::FILE* f = out ? out->get() : nullptr;
-    const RunOutcome r = run_simulation<T>(plan, opt, [f](double t, const State<T>& s) {
-        if (f) write_trajectory_rows(f, t, s);
+    opt.record_events = true;  // counted in the closing line too
+    const RunOutcome r = run_simulation<T>(plan, opt, [out](double t, const State<T>& s) {
+        if (out) write_trajectory_rows(out, t, s);
     });
     if (r.instability) throw unstable_run(scene, *r.instability);
-    if (ev) write_events(ev->get(), r.events, scene.run.scalar);
+    if (ev) write_events(ev, r.events, scene.run.scalar);
     if (sum) {
         nlohmann::json j;
         j["scene"] = scene.source;
@@ -54,11 +58,13 @@ void run_scene(const Scene& scene, const RunArgs& a) {
         j["sim_seconds"] = r.cpu_seconds;
         const double work = double(plan.particle_count()) * scene.run.t_end;
         j["sim_seconds_per_particle_second"] = work > 0 ? r.cpu_seconds / work : 0.0;
-        std::fputs((j.dump(2) + "\n").c_str(), sum->get());
+        std::fputs((j.dump(2) + "\n").c_str(), sum);
     }
-    if (out) out->commit();
-    if (ev) ev->commit();
-    if (sum) sum->commit();
+    outputs.commit();
+    // One line on stderr, so that a run without outputs is not silent.
+    std::fprintf(stderr, "run: %lld steps, %zu events, %.3g s CPU; %s\n", r.steps, r.events.size(), r.cpu_seconds,
+                 outputs.empty() ? "no output asked for (-o, --events, --summary)"
+                                 : ("wrote " + outputs.describe()).c_str());
 }
 
 }  // namespace
@@ -72,7 +78,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--summary", args->summary, "JSON summary: settings, steps, events, CPU seconds");
     cmd->callback([args, &exit_code] {
         const Scene scene = load_scene(args->scene);
-        if (scene.run.scalar == ScalarKind::f32) run_scene<float>(scene, *args);
+        if (stores_float(scene.run.scalar)) run_scene<float>(scene, *args);
         else run_scene<double>(scene, *args);
         exit_code = exit_ok;
     });

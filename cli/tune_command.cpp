@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli/cli_common.h"
+#include "cli/output_files.h"
 #include "studies/tune.h"
 
 namespace eulerlab::cli {
@@ -61,7 +62,8 @@ void register_tune_command(CLI::App& app, int& exit_code) {
     cmd->add_option("SCENE", args->scene.scene_path, "scene file (TOML)")->required();
     cmd->add_option("--tolerance", args->tolerance, "max position error against the reference, m")->required();
     cmd->add_option("--set", args->scene.sets, "override one scene key, KEY=VALUE (repeatable)");
-    cmd->add_option("--t-end", args->scene.t_end, "end time in s (run.t_end)");
+    cmd->add_option_function<double>("--t-end", [args](const double& v) { args->scene.t_end = v; },
+                                     "end time in s (run.t_end)");
     cmd->add_option("--particles", args->particles,
                     "tune on the first N particles (default: all, or the first 100 of a larger scene)");
     cmd->add_option("--integrator", args->integrators, "try only this integrator (repeatable; default: all)");
@@ -72,8 +74,8 @@ void register_tune_command(CLI::App& app, int& exit_code) {
     cmd->callback([args, &exit_code] {
         check_args(*args);
         const Scene scene = load_scene(args->scene);
-        std::unique_ptr<OutputFile> out;
-        if (!args->json.empty()) out = std::make_unique<OutputFile>(args->json);
+        OutputSet outputs;
+        std::FILE* out = outputs.add("--json", args->json);
         const TuneResult r = run_tune(scene, *args);
         if (args->json != "-") {
             std::fputs(tune_table_text(r).c_str(), stdout);
@@ -82,8 +84,8 @@ void register_tune_command(CLI::App& app, int& exit_code) {
                 std::puts("(the scene computes in float; --both-scalars or --set run.scalar=double tries double)");
         }
         if (out) {
-            std::fputs((to_json(r).dump(2) + "\n").c_str(), out->get());
-            out->commit();
+            std::fputs((to_json(r).dump(2) + "\n").c_str(), out);
+            outputs.commit();
         }
         exit_code = exit_ok;  // also when nothing meets the tolerance: the table says so
     });

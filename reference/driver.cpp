@@ -73,7 +73,7 @@ public:
         ParticleRun out;
         out.samples.resize(times_.size());
         const ParticleState s0{plan_.initial.x[id_], plan_.initial.y[id_], plan_.initial.vx[id_], plan_.initial.vy[id_]};
-        if (!finite(s0)) throw ReferenceFailure(id_, 0.0, "non-finite initial state");
+        if (!finite(s0)) throw ReferenceFailure(id_, 0.0, "non-finite initial state " + describe_state(0.0, s0));
         out.samples[0] = s0;
         // t = 0: a particle outside a wrapping world, or touching a surface, is dealt
         // with before it moves, as the book's first step would.

@@ -13,13 +13,6 @@ namespace {
 // after an impact leaves |p - c| - rho within a few ulp of 0).
 constexpr double kOnSurface = 1e-12;  // m
 
-std::string describe_state(double t, const ParticleState& s) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "t = %.17g s, x = %.17g, y = %.17g, vx = %.17g, vy = %.17g",
-                  t, s.x, s.y, s.vx, s.vy);
-    return buf;
-}
-
 void record_failure(ParticleProblem& p, double t, const double* y, const char* what) {
     if (p.failed) return;  // keep the first one
     p.failed = true;
@@ -45,6 +38,13 @@ ContactGeometry active_geometry(const ParticleProblem& p, int contact, const dou
 }
 
 }  // namespace
+
+std::string describe_state(double t, const ParticleState& s) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "t = %.17g s, x = %.17g, y = %.17g, vx = %.17g, vy = %.17g",
+                  t, s.x, s.y, s.vx, s.vy);
+    return buf;
+}
 
 ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries) {
     ParticleProblem p;

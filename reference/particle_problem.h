@@ -70,6 +70,9 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
 
 ParticleState absolute_state(const ParticleProblem& p, const double* y);
 
+// "t = ..., x = ..., y = ..., vx = ..., vy = ..." for failure messages.
+std::string describe_state(double t, const ParticleState& s);
+
 // dy/dt. Returns false (and records the failure) when the result is not finite.
 bool particle_rhs(ParticleProblem& p, double t, const double* y, double* dydt);
 // All root functions. Returns false (and records the failure) when one is not finite.

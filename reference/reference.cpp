@@ -35,7 +35,7 @@ std::string failure_message(std::size_t particle, double t, const std::string& w
 }  // namespace
 
 ReferenceFailure::ReferenceFailure(std::size_t particle, double t, const std::string& what)
-    : std::runtime_error(failure_message(particle, t, what)), particle_(particle), time_(t) {}
+    : std::runtime_error(failure_message(particle, t, what)), particle_(particle), time_(t), detail_(what) {}
 
 void fail_segment(const ParticleProblem& p, double t, const std::string& what) {
     if (p.failed) throw ReferenceFailure(p.id, p.fail_t, p.fail_what + " (" + what + ")");

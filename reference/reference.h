@@ -93,10 +93,13 @@ public:
     ReferenceFailure(std::size_t particle, double t, const std::string& what);
     std::size_t particle() const { return particle_; }
     double time() const { return time_; }
+    // What happened, without the particle and time (what() has them in front).
+    const std::string& detail() const { return detail_; }
 
 private:
     std::size_t particle_;
     double time_;
+    std::string detail_;
 };
 
 // Integrates every particle of the plan from plan.initial, sampled at sample_times

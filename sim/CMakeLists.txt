@@ -1,5 +1,7 @@
 add_library(eulerlab_sim STATIC
   scene.cpp
+  scene_limits.cpp
+  closest_name.cpp
   plan.cpp
   scene_toml.cpp
   force_stages.cpp

@@ -1,7 +1,11 @@
 #include "sim/run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <ctime>
+#include <stdexcept>
+
+#include "sim/scene_limits.h"
 
 #include "sim/step.h"
 #include "sim/world.h"
@@ -16,13 +20,27 @@ double cpu_now() {
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+// The adaptive integrator gave up (step.h, adaptive_trials_per_step).
+template <class T>
+Instability stalled_run(const World<T>& w) {
+    const std::size_t i = *w.stalled;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "the adaptive integrator used more than %lld trial steps per step of dt on average: "
+                  "run.adaptive_tolerance = %g m/s is not met above its smallest step dt*1e-6",
+                  adaptive_trials_per_step, w.plan->run.adaptive_tolerance);
+    return Instability{i, w.t, double(w.state.x[i]), double(w.state.y[i]), double(w.state.vx[i]),
+                       double(w.state.vy[i]), b};
+}
+
 }  // namespace
 
 std::optional<long long> step_count(double t_end, double dt) {
     if (!(dt > 0.0) || !(t_end > 0.0)) return std::nullopt;
     const double q = t_end / dt;
     const double r = std::round(q);
-    if (r < 1.0 || std::fabs(q - r) > 1e-9 * std::max(1.0, q)) return std::nullopt;
+    // The limit first: it also keeps the cast below in range (q may be inf).
+    if (!(r <= max_steps) || r < 1.0 || std::fabs(q - r) > 1e-9 * std::max(1.0, q)) return std::nullopt;
     return static_cast<long long>(r);
 }
 
@@ -36,7 +54,9 @@ template <class T>
 RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const SampleSink<T>& sink) {
     RunOutcome out;
     World<T> w = make_world(plan, opt.record_events);
-    const long long n = step_count(plan.run.t_end, plan.run.dt).value_or(0);
+    const std::optional<long long> steps = step_count(plan.run.t_end, plan.run.dt);
+    if (!steps) throw std::invalid_argument("run_simulation: t_end is not a whole number of steps of dt (or beyond max_steps)");
+    const long long n = *steps;
     const long long every = std::max<long long>(1, opt.steps_per_sample);
     sink(0.0, w.state);
     // The clock is read once per sample block, not per step: a process-CPU clock read
@@ -45,7 +65,7 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     double block_start = cpu_now();
     for (long long k = 1; k <= n; ++k) {
         step(w);
-        std::optional<Instability> bad = find_instability(w);
+        std::optional<Instability> bad = w.stalled ? stalled_run(w) : find_instability(w);
         if (bad) {
             out.instability = std::move(bad);
             break;

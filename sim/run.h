@@ -29,12 +29,13 @@ struct RunOutcome {
 template <class T>
 using SampleSink = std::function<void(double t, const State<T>& state)>;
 
-// Steps the plan for round(t_end/dt) steps (callers check that t_end is a whole number of
-// steps: see step_count).
+// Steps the plan for round(t_end/dt) steps; std::invalid_argument when t_end is not a
+// whole number of steps (see step_count; the scene loader refuses such scenes).
 template <class T>
 RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const SampleSink<T>& sink);
 
-// round(t_end/dt) when t_end is within 1e-9 relative of a whole number of steps.
+// round(t_end/dt) when t_end is within 1e-9 relative of a whole number of steps, at
+// least 1 and at most max_steps (scene_limits.h).
 std::optional<long long> step_count(double t_end, double dt);
 
 // Time of step k: the double nearest to k·dt for the decimal dt of the scene. When 1/dt

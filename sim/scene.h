@@ -30,6 +30,8 @@ enum class IntegratorKind {
 enum class CollisionMode { discrete, swept };
 enum class ResponseMode { force, impulse };
 enum class ScalarKind { f32, f64 };
+// The state of a run is stored in float (every value of the scene must fit in float).
+inline bool stores_float(ScalarKind k) { return k == ScalarKind::f32; }
 enum class WindModel { book, relative };
 
 struct WorldDef {

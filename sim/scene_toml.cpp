@@ -25,6 +25,10 @@
 
 #include <toml++/toml.h>
 
+#include "sim/closest_name.h"
+#include "sim/run.h"
+#include "sim/scene_limits.h"
+
 namespace eulerlab {
 
 namespace {
@@ -85,43 +89,12 @@ bool contains(KeyList keys, std::string_view key) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
-// ---- suggestions for misspelt names ---------------------------------------------------
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
-// The candidate nearest to word, if near enough to be a plausible typo: a third of the
-// longer name may differ, so "dtt" suggests "dt" but "dt" does not suggest "y".
-std::optional<std::string_view> closest(std::string_view word, KeyList candidates) {
-    std::optional<std::string_view> best;
-    std::size_t best_distance = SIZE_MAX;
-    for (std::string_view c : candidates) {
-        const std::size_t d = edit_distance(word, c);
-        if (d < best_distance && 3 * d <= std::max(word.size(), c.size()) + 1) {
-            best = c;
-            best_distance = d;
-        }
-    }
-    return best;
-}
-
 // ---- where messages point -------------------------------------------------------------
 
 struct Ctx {
     std::string file;                    // the scene's source name
     std::set<std::string> override_labels;  // source paths that mean "this came from --set"
+    std::optional<ArithmeticRange> arithmetic;  // the scene's, once run.scalar is known
 };
 
 bool from_override(const Ctx& ctx, const toml::source_region& where) {
@@ -201,6 +174,15 @@ double number_value(const Section& s, const toml::node& n, const std::string& na
                             " (got " + format_number(*v) + ")");
     }
     if (!range.ok(*v)) fail_node(s, n, name + " must be " + range.requirement + " (got " + format_number(*v) + ")");
+    if (const auto& a = s.ctx->arithmetic; a && std::isfinite(*v)) {
+        const std::string in = " in the scene's " + std::string(a->name) + " arithmetic (run.scalar)";
+        if (std::fabs(*v) > a->largest)
+            fail_node(s, n, name + " = " + format_number(*v) + " does not fit" + in + ": the largest is " +
+                                format_number(a->largest));
+        if (*v != 0.0 && std::fabs(*v) < a->smallest_normal)
+            fail_node(s, n, name + " = " + format_number(*v) + " is lost" + in + ": nonzero values must be at least " +
+                                format_number(a->smallest_normal));
+    }
     return *v;
 }
 
@@ -366,6 +348,38 @@ void read_run(const Section& s, RunDef& r) {
     read_seed(s, "seed", r.seed);
     read_number(s, "adaptive_tolerance", r.adaptive_tolerance, positive);
     read_number(s, "substep_safety", r.substep_safety, safety_factor);
+    const double steps = r.t_end / r.dt;
+    if (!(steps <= max_steps + 0.5))
+        fail_at(*s.ctx, blame(s, "t_end", "dt"),
+                "run.t_end / run.dt = " + format_number(r.t_end) + " s / " + format_number(r.dt) + " s = " +
+                    format_number(steps) + " steps: more than the limit of " + format_number(max_steps) + " steps");
+    if (!step_count(r.t_end, r.dt))
+        fail_at(*s.ctx, blame(s, "t_end", "dt"),
+                "run.t_end = " + format_number(r.t_end) + " s is not a whole number of steps of run.dt = " +
+                    format_number(r.dt) + " s");
+    if (r.collisions == CollisionMode::swept && effective_response(r) == ResponseMode::force)
+        fail_at(*s.ctx, blame(s, "collisions", "response"),
+                "swept collisions apply the impulse at the contact time: they need run.response = \"impulse\" "
+                "(--response impulse)");
+}
+
+// A float particle's area pi r² must fit too: the drag and wind forces are built from it.
+void check_area(const Section& s, double radius) {
+    const auto& a = s.ctx->arithmetic;
+    if (!a || 3.14159265358979 * radius * radius <= a->largest) return;
+    fail_at(*s.ctx, blame(s, "radius", "radius"),
+            full_name(s, "radius") + " = " + format_number(radius) + ": its area pi r^2 does not fit in the scene's " +
+                a->name + " arithmetic (run.scalar)");
+}
+
+void check_adaptive_tolerance(const Section& run, const Scene& scene) {
+    const double floor = min_adaptive_tolerance(scene);
+    if (scene.run.integrator != IntegratorKind::adaptive || scene.run.adaptive_tolerance >= floor) return;
+    fail_at(*run.ctx, blame(run, "adaptive_tolerance", "scalar"),
+            "run.adaptive_tolerance = " + format_number(scene.run.adaptive_tolerance) +
+                " m/s is below what the scene's " + to_string(scene.run.scalar) +
+                " arithmetic can meet: at least " + format_number(floor) +
+                " m/s (1000 eps times the speed scale max(1 m/s, initial speeds, |g| dt))");
 }
 
 void read_particles(const Section& s, ParticleGroupDef& g) {
@@ -373,6 +387,7 @@ void read_particles(const Section& s, ParticleGroupDef& g) {
     read_count(s, "count", g.count);
     read_number(s, "mass", g.mass, positive);
     read_number(s, "radius", g.radius, positive);
+    check_area(s, g.radius);
     read_vec2(s, "spawn_min", g.spawn_min);
     read_vec2(s, "spawn_max", g.spawn_max);
     read_bool(s, "integer_spawn", g.integer_spawn);
@@ -387,6 +402,7 @@ void read_particle(const Section& s, ParticleDef& p) {
     read_vec2(s, "velocity", p.velocity);
     read_number(s, "mass", p.mass, positive);
     read_number(s, "radius", p.radius, positive);
+    check_area(s, p.radius);
 }
 
 void read_gravity(const Section& s, GravityDef& g) {
@@ -519,12 +535,16 @@ std::vector<Def> table_array(const Ctx& ctx, const toml::table& root, std::strin
     return out;
 }
 
-Scene read_scene(const Ctx& ctx, const toml::table& root) {
+Scene read_scene(Ctx& ctx, const toml::table& root) {
     check_top_level(ctx, root);
     Scene scene;
     scene.source = ctx.file;
+    // The arithmetic first: every number is checked against it.
+    const std::optional<Section> run = table_section(ctx, root, "run");
+    if (run) read_enum(*run, "scalar", scene.run.scalar, parse_scalar);
+    ctx.arithmetic = arithmetic_range(scene.run.scalar);
     if (const auto s = table_section(ctx, root, "world")) read_world(*s, scene.world);
-    if (const auto s = table_section(ctx, root, "run")) read_run(*s, scene.run);
+    if (run) read_run(*run, scene.run);
     scene.particles = optional_table(ctx, root, "particles", read_particles);
     scene.particle = table_array(ctx, root, "particle", read_particle);
     scene.gravity = optional_table(ctx, root, "gravity", read_gravity);
@@ -533,6 +553,7 @@ Scene read_scene(const Ctx& ctx, const toml::table& root) {
     scene.ground = optional_table(ctx, root, "ground", read_ground);
     scene.obstacles = optional_table(ctx, root, "obstacles", read_obstacles);
     scene.obstacle = table_array(ctx, root, "obstacle", read_obstacle);
+    if (run) check_adaptive_tolerance(*run, scene);
     return scene;
 }
 
@@ -565,8 +586,8 @@ std::string trim(std::string_view s) {
     return std::string(s);
 }
 
-Override split_override(const std::string& text) {
-    Override o{"--set " + text, {}, {}};
+Override split_override(const std::string& text, const std::string& label) {
+    Override o{label.empty() ? "--set " + text : label, {}, {}};
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos) fail_override(o, "expected KEY=VALUE");
     const std::string key = trim(std::string_view(text).substr(0, eq));
@@ -705,10 +726,11 @@ void merge_table(toml::table& target, toml::table& patch, const Override& o, con
 }
 
 // Applies the overrides in order and returns their labels (see fail_at).
-std::set<std::string> apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
+std::set<std::string> apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                                      const std::vector<std::string>& names) {
     std::set<std::string> labels;
-    for (const std::string& text : overrides) {
-        const Override o = split_override(text);
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+        const Override o = split_override(overrides[i], i < names.size() ? names[i] : std::string());
         toml::table patch = parse_override(o);
         merge_table(root, patch, o, "");
         labels.insert(o.label);
@@ -732,14 +754,15 @@ std::string read_file(const std::string& path) {
 }  // namespace
 
 Scene parse_scene(std::string_view toml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides) {
+                  const std::vector<std::string>& overrides, const std::vector<std::string>& labels) {
     toml::table root = parse_document(toml_text, source_name);
-    Ctx ctx{source_name, apply_overrides(root, overrides)};
+    Ctx ctx{source_name, apply_overrides(root, overrides, labels), std::nullopt};
     return read_scene(ctx, root);
 }
 
-Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
-    return parse_scene(read_file(path), path, overrides);
+Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides,
+                      const std::vector<std::string>& labels) {
+    return parse_scene(read_file(path), path, overrides, labels);
 }
 
 }  // namespace eulerlab

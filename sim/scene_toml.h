@@ -41,11 +41,14 @@ struct SceneError : std::runtime_error {
 };
 
 // Parses and validates a scene held in memory; source_name names it in messages and
-// becomes Scene::source.
+// becomes Scene::source. labels[i], when given and not empty, is how messages name
+// overrides[i] instead of "--set KEY=VALUE": the command-line option it came from
+// ("--dt 0"), so that an error speaks of what the user typed.
 Scene parse_scene(std::string_view toml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides = {});
+                  const std::vector<std::string>& overrides = {}, const std::vector<std::string>& labels = {});
 
 // Reads the file at path and parses it; an unreadable file is a SceneError too.
-Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                      const std::vector<std::string>& labels = {});
 
 }  // namespace eulerlab

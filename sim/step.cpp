@@ -59,23 +59,32 @@ void substepped_step(World<T>& w, T dt) {
     w.substeps += n;
 }
 
+// The largest velocity difference between a and b, and the particle that has it.
 template <class T>
-double max_velocity_difference(const State<T>& a, const State<T>& b) {
+std::pair<double, std::size_t> max_velocity_difference(const State<T>& a, const State<T>& b) {
     double e = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        e = std::max(e, std::hypot(double(a.vx[i] - b.vx[i]), double(a.vy[i] - b.vy[i])));
-    return e;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = std::hypot(double(a.vx[i] - b.vx[i]), double(a.vy[i] - b.vy[i]));
+        if (d > e) {
+            e = d;
+            worst = i;
+        }
+    }
+    return {e, worst};
 }
 
 // Step doubling around semi-implicit Euler (chapter 7): one step of h against two of
 // h/2; their velocity difference estimates the local error of a first-order method,
 // which scales with h², hence the rule h_new = h·sqrt(tol/err). The two-half-step
 // result is kept when accepted. The step is shared by all particles (the worst sets it)
-// and lands exactly on the outer step's end.
+// and lands exactly on the outer step's end. No step is below h_min, accepted or not; a
+// run that spends more than adaptive_trials_per_step on average stops (World::stalled).
 template <class T>
 void adaptive_step(World<T>& w, T dt) {
     const double tol = w.plan->run.adaptive_tolerance;
     const double h_min = static_cast<double>(dt) * 1e-6;
+    const long long cap = 3 * adaptive_trials_per_step * (w.steps + 1);
     double done = 0.0;
     double h = std::min<double>(w.adaptive_h, dt);
     State<T> start = w.state, single;
@@ -93,11 +102,15 @@ void adaptive_step(World<T>& w, T dt) {
         full_step(w, IntegratorKind::symplectic, t0, hh);
         full_step(w, IntegratorKind::symplectic, t0 + h / 2, hh);
         w.substeps += 3;
-        const double err = max_velocity_difference(single, w.state);
+        const auto [err, worst] = max_velocity_difference(single, w.state);
+        if (w.substeps > cap) {
+            w.stalled = worst;
+            return;
+        }
         const double factor = err > 0.0 ? 0.9 * std::sqrt(tol / err) : 2.0;
         if (err <= tol || h <= h_min) {
             done += h;
-            if (h < remaining) w.adaptive_h = static_cast<T>(h * std::clamp(factor, 0.2, 2.0));
+            if (h < remaining) w.adaptive_h = static_cast<T>(std::max(h_min, h * std::clamp(factor, 0.2, 2.0)));
             h = static_cast<double>(w.adaptive_h);
         } else {
             w.events.resize(ev0);

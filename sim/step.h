@@ -14,6 +14,12 @@
 
 namespace eulerlab {
 
+// The adaptive integrator's budget: a run may average this many trial steps (of three
+// substeps each) per outer step, counted over the run so far; beyond it the run stops
+// with World::stalled set (exit 3) instead of crawling at h_min. Whatever replaces the
+// shared step (per-particle steps) must keep a cap like it.
+inline constexpr long long adaptive_trials_per_step = 100000;
+
 // Advance by one outer step of plan.run.dt.
 template <class T>
 void step(World<T>& w);

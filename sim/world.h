@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "sim/events.h"
@@ -47,6 +48,7 @@ struct World {
     long long steps = 0;               // outer steps taken
     long long substeps = 0;            // inner steps (substep, adaptive), for the cost
     T adaptive_h = T(0);               // adaptive: step carried to the next outer step
+    std::optional<std::size_t> stalled;  // adaptive: the particle that exhausted the substep budget
     std::vector<double> drag_rate;     // substep: k/m per particle (1/m), constant
     std::vector<double> drag_speed_floor;  // substep: v_eq per particle (m/s), constant
     bool record_events = false;

@@ -1,7 +1,10 @@
 // Determinism, and the unstable-run path.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "sim/run.h"
+#include "sim/step.h"
 #include "sim/scene_toml.h"
 #include "sim/stability.h"
 #include "tests/sim_fixtures.h"
@@ -82,6 +85,33 @@ TEST(Run, SmokeInWindStaysBoundedWithTheStableOptions) {
         EXPECT_LT(max_speed, 10.5) << to_string(k);
         EXPECT_GT(max_speed, 9.5) << to_string(k);
     }
+}
+
+// A tolerance nothing can meet (below rounding; the loader refuses it in a file) used to
+// shrink the step without bound and never finish one step: now every step stays at or
+// above h_min and the run stops at the substep budget, naming the particle and why.
+TEST(Run, AdaptiveRunStopsAtItsSubstepBudget) {
+    Scene s = smoke_in_wind(IntegratorKind::adaptive);
+    s.run.scalar = ScalarKind::f64;
+    s.run.adaptive_tolerance = 1e-300;
+    const Plan<double> plan = compile_plan<double>(s);
+    const RunOutcome r = run_simulation<double>(plan, RunOptions{}, [](double, const State<double>&) {});
+    ASSERT_TRUE(r.instability.has_value());
+    EXPECT_EQ(r.instability->id, 0u);
+    EXPECT_NE(r.instability->cause.find("adaptive integrator used more than"), std::string::npos) << r.instability->cause;
+    EXPECT_LE(r.substeps, 3 * adaptive_trials_per_step + 3);
+}
+
+// The step count is bounded (scene_limits.h) and never overflows: 1e18 steps is no count.
+TEST(Run, StepCountHasALimit) {
+    EXPECT_EQ(step_count(1e9, 1.0).value_or(0), 1000000000);
+    EXPECT_FALSE(step_count(1e9 + 1, 1.0).has_value());
+    EXPECT_FALSE(step_count(1e300, 1e-10).has_value());
+    EXPECT_FALSE(step_count(30.0, 1e-300).has_value());
+    Scene s = test::one_particle({0, 0}, {1, 0}, 0.1, 1.0);
+    s.run.t_end = 1e300;
+    const Plan<double> plan = compile_plan<double>(s);
+    EXPECT_THROW(run_simulation<double>(plan, RunOptions{}, [](double, const State<double>&) {}), std::invalid_argument);
 }
 
 }  // namespace

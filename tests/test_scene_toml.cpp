@@ -25,9 +25,10 @@ Scene scene_file(const std::string& name, const std::vector<std::string>& overri
 }
 
 // The what() of the SceneError that parsing throws, or "" when it parses.
-std::string error_of(const std::string& toml, const std::vector<std::string>& overrides = {}) {
+std::string error_of(const std::string& toml, const std::vector<std::string>& overrides = {},
+                     const std::vector<std::string>& labels = {}) {
     try {
-        parse_scene(toml, "bad.toml", overrides);
+        parse_scene(toml, "bad.toml", overrides, labels);
     } catch (const SceneError& e) {
         return e.what();
     }
@@ -365,6 +366,7 @@ struct ErrorCase {
     const char* toml;
     std::vector<std::string> overrides;
     const char* what;  // the whole expected what()
+    std::vector<std::string> labels = {};  // how messages name the overrides (empty: --set)
 };
 
 void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.name; }
@@ -372,7 +374,7 @@ void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.name; }
 class SceneTomlError : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(SceneTomlError, NamesFileLineColumnAndKey) {
-    EXPECT_EQ(error_of(GetParam().toml, GetParam().overrides), GetParam().what);
+    EXPECT_EQ(error_of(GetParam().toml, GetParam().overrides, GetParam().labels), GetParam().what);
 }
 
 const ErrorCase error_cases[] = {
@@ -478,8 +480,8 @@ const ErrorCase error_cases[] = {
      "bad.toml:2:14: obstacles.region_min must not exceed obstacles.region_max (y: 400 > 304)"},
     {"integer_spawn_without_integer", "[particles]\ninteger_spawn = true\nspawn_min = [1.2, 0]\nspawn_max = [1.5, 2]\n", {},
      "bad.toml:3:13: with integer_spawn, particles.spawn_min .. particles.spawn_max holds no integer x coordinate (1.2 .. 1.5)"},
-    {"integer_spawn_beyond_exact", "[obstacles]\nregion_min = [0, -1e300]\nregion_max = [1, 1]\n", {},
-     "bad.toml:2:14: with integer_spawn, obstacles.region_min .. obstacles.region_max must lie within +-2^53 (y)"},
+    {"integer_spawn_beyond_exact", "[run]\nscalar = \"double\"\n[obstacles]\nregion_min = [0, -1e300]\nregion_max = [1, 1]\n", {},
+     "bad.toml:4:14: with integer_spawn, obstacles.region_min .. obstacles.region_max must lie within +-2^53 (y)"},
     // enum names
     {"unknown_integrator", "[run]\nintegrator = \"rk5\"\n", {},
      "bad.toml:2:14: run.integrator: unknown value \"rk5\" (expected one of: book, euler, symplectic, heun, rk4, adaptive, implicit, substep)"},
@@ -529,6 +531,38 @@ const ErrorCase error_cases[] = {
      "--set particle.0.mass=2: 'particle' has no entries to address by index: the scene has no particle"},
     {"override_bad_value_in_entry", "[[obstacle]]\n[[obstacle]]\n", {"obstacle.1.mass=-inf"},
      "--set obstacle.1.mass=-inf: obstacle.1.mass must be a finite number or inf (got -inf)"},
+    // values the scene's arithmetic cannot hold (scene files compute in float by default)
+    {"float_position_overflows", "[[particle]]\nposition = [1e308, 0]\n", {},
+     "bad.toml:2:13: particle.0.position[0] = 1e+308 does not fit in the scene's float arithmetic (run.scalar): "
+     "the largest is 3.40282e+38"},
+    {"float_mass_underflows", "[particles]\nmass = 1e-50\n", {},
+     "bad.toml:2:8: particles.mass = 1e-50 is lost in the scene's float arithmetic (run.scalar): nonzero values must "
+     "be at least 1.17549e-38"},
+    {"float_ground_overflows", "[ground]\ny = 1e39\n", {},
+     "bad.toml:2:5: ground.y = 1e+39 does not fit in the scene's float arithmetic (run.scalar): the largest is 3.40282e+38"},
+    {"float_area_overflows", "[[particle]]\nradius = 1e20\n", {},
+     "bad.toml:2:10: particle.0.radius = 1e+20: its area pi r^2 does not fit in the scene's float arithmetic (run.scalar)"},
+    {"double_mass_subnormal", "[run]\nscalar = \"double\"\n[[particle]]\nmass = 1e-320\n", {},
+     "bad.toml:4:8: particle.0.mass = 9.99989e-321 is lost in the scene's double arithmetic (run.scalar): nonzero "
+     "values must be at least 2.22507e-308"},
+    // relations between run keys, blamed on the key's line
+    {"too_many_steps", "[run]\nt_end = 1e18\n", {},
+     "bad.toml:2:9: run.t_end / run.dt = 1e+18 s / 0.1 s = 1e+19 steps: more than the limit of 1e+09 steps"},
+    {"tiny_dt", "[run]\nscalar = \"double\"\ndt = 1e-300\n", {},
+     "bad.toml:3:6: run.t_end / run.dt = 30 s / 1e-300 s = 3e+301 steps: more than the limit of 1e+09 steps"},
+    {"t_end_not_whole_steps", "[run]\ndt = 0.1\nt_end = 1.05\n", {},
+     "bad.toml:3:9: run.t_end = 1.05 s is not a whole number of steps of run.dt = 0.1 s"},
+    {"swept_needs_impulse", "[run]\ncollisions = \"swept\"\n", {},
+     "bad.toml:2:14: swept collisions apply the impulse at the contact time: they need run.response = \"impulse\" "
+     "(--response impulse)"},
+    {"adaptive_tolerance_below_rounding",
+     "[run]\nscalar = \"double\"\nintegrator = \"adaptive\"\nadaptive_tolerance = 1e-300\n", {},
+     "bad.toml:4:22: run.adaptive_tolerance = 1e-300 m/s is below what the scene's double arithmetic can meet: at "
+     "least 2.22045e-13 m/s (1000 eps times the speed scale max(1 m/s, initial speeds, |g| dt))"},
+    {"float_adaptive_tolerance_below_rounding", "[run]\nintegrator = \"adaptive\"\nadaptive_tolerance = 1e-5\n", {},
+     "bad.toml:3:22: run.adaptive_tolerance = 1e-05 m/s is below what the scene's float arithmetic can meet: at least "
+     "0.000119209 m/s (1000 eps times the speed scale max(1 m/s, initial speeds, |g| dt))"},
+    {"labelled_override", "", {"run.t_end=0"}, "--t-end 0: run.t_end must be > 0 (got 0)", {"--t-end 0"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, SceneTomlError, ::testing::ValuesIn(error_cases),
