@@ -91,8 +91,8 @@ std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
         o.ino = st.st_ino;
     }
     struct stat null_dev {};
-    const bool is_null = o.exists && ::stat("/dev/null", &null_dev) == 0 && null_dev.st_dev == o.dev &&
-                         null_dev.st_ino == o.ino;
+    const bool is_null = o.exists && S_ISCHR(st.st_mode) && ::stat("/dev/null", &null_dev) == 0 &&
+                         null_dev.st_dev == o.dev && null_dev.st_ino == o.ino;
     for (const Output& other : outputs_) {
         const bool same = o.exists ? (other.exists && other.dev == o.dev && other.ino == o.ino)
                                    : (!other.exists && other.key == o.key);

@@ -76,6 +76,22 @@ CommandError reference_unstable(const Scene& scene, const ReferenceFailure& e) {
     return CommandError(exit_unstable, scene.source + b + e.detail() + "; nothing was written");
 }
 
+// The reference has no step to blow up, but a scene can still put a particle beyond the
+// bounds that make a run unstable (stability.h): refused alike, at the first such sample.
+void check_reference_bounds(const Scene& scene, const Trajectory& tr) {
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+        const State<double>& s = tr.samples[k];
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const bool bad = !(std::fabs(s.x[i]) <= unstable_position && std::fabs(s.y[i]) <= unstable_position &&
+                               std::hypot(s.vx[i], s.vy[i]) <= unstable_speed);
+            if (!bad) continue;
+            throw unstable_run(scene, Instability{i, tr.t[k], s.x[i], s.y[i], s.vx[i], s.vy[i],
+                                                  "the reference's solution of the scene goes there (look at the "
+                                                  "initial state and the forces)"});
+        }
+    }
+}
+
 template <class F>
 auto guard_reference(const Scene& scene, F&& f) {
     try {
@@ -129,6 +145,7 @@ void run_reference(const ReferenceArgs& a) {
     const Plan<double> plan = compile_plan<double>(scene);
     const ReferenceResult r =
         guard_reference(scene, [&] { return integrate_reference(plan, run_sample_times(scene, every), opt); });
+    check_reference_bounds(scene, r.trajectory);
     // The reference always computes in double; its CSV is written in double.
     if (out) write_trajectory(out, r.trajectory, ScalarKind::f64);
     if (ev) write_events(ev, r.trajectory.events, ScalarKind::f64);
@@ -166,6 +183,7 @@ void run_compare(const CompareArgs& a) {
                     {{out, csv_bytes(scene, every, error_row_bytes), a.output}}, outputs, a.scene.force);
     const Comparison c = guard_reference(scene, [&] { return compare_scene(scene, every, opt); });
     if (c.sim_run.instability) throw unstable_run(scene, *c.sim_run.instability);
+    check_reference_bounds(scene, c.reference.trajectory);
     const Trajectory& sim = c.sim;
     const RunOutcome& so = c.sim_run;
     const ReferenceResult& ref = c.reference;

@@ -27,6 +27,14 @@ gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+# The corpus of bad inputs: exit status, message at FILE:LINE:COL, nothing written.
+add_test(NAME cli.bad_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
+# Output files: written through to devices and FIFOs, through symbolic links, removed on
+# a fatal signal; the closing line of run.
+add_test(NAME cli.outputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 
 # Tuning (studies/tune.h): reading a sweep at a tolerance; `eulerlab tune`: a
 # recommendation within the tolerance, exit 2 for bad input.
