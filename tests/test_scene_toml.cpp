@@ -567,7 +567,7 @@ const ErrorCase error_cases[] = {
      "bad.toml:4:22: run.adaptive_tolerance = 1e-300 m/s is below what the scene's double arithmetic can meet: at "
      "least 2.22045e-13 m/s (1000 eps times the speed scale max(1 m/s, initial speeds, |g| dt))"},
     {"float_adaptive_tolerance_below_rounding", "[run]\nintegrator = \"adaptive\"\nadaptive_tolerance = 1e-5\n", {},
-     "bad.toml:3:22: run.adaptive_tolerance = 1e-05 m/s is below what the scene's float arithmetic can meet: at least "
+     "bad.toml:3:22: run.adaptive_tolerance = 1e-05 m/s is below what the scene's listing arithmetic can meet: at least "
      "0.000119209 m/s (1000 eps times the speed scale max(1 m/s, initial speeds, |g| dt))"},
     {"labelled_override", "", {"run.t_end=0"}, "--t-end 0: run.t_end must be > 0 (got 0)", {"--t-end 0"}},
 };
