@@ -1,5 +1,6 @@
 #include "reference/contact_resolution.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -216,12 +217,30 @@ ActiveSet choose_resting(const Plan<double>& plan, std::size_t id, ParticleState
     return out;
 }
 
+// Step 0: into touching from the contact shell. Already on (or in) the surface: nothing
+// to move, the impulse law and placement below deal with it.
+void enter_from_shell(const Plan<double>& plan, std::size_t id, ParticleState& s, const std::vector<int>& returns) {
+    for (std::size_t k = 0; k < plan.obstacles.size(); ++k) {
+        if (!(plan.obstacles.tolerance[k] > 0.0)) continue;
+        const int c = static_cast<int>(k);
+        const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+        const double shell_gap = g.gap - plan.obstacles.tolerance[k];
+        if (g.gap <= kTouchDistance || shell_gap > kTouchDistance) continue;
+        const bool returning = std::find(returns.begin(), returns.end(), c) != returns.end();
+        if (!returning && !(normal_speed(s, g) < -kApproachSpeed)) continue;
+        const double rho = plan.props.radius[id] + plan.obstacles.radius[k];
+        s.x = plan.obstacles.cx[k] + g.nx * rho;
+        s.y = plan.obstacles.cy[k] + g.ny * rho;
+    }
+}
+
 }  // namespace
 
 ResolveOutcome resolve_contacts(const Plan<double>& plan, std::size_t id, double t, ParticleState s,
-                                const ActiveSet& active, const ActiveSet& released, double rest_speed,
-                                EventLog& events) {
+                                const ActiveSet& active, const ActiveSet& released,
+                                const std::vector<int>& shell_returns, double rest_speed, EventLog& events) {
     ResolveOutcome out;
+    enter_from_shell(plan, id, s, shell_returns);
     std::vector<Touch> touch;
     for (int c : plan_contacts(plan)) {
         const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "reference/geometry.h"
 #include "reference/particle_problem.h"
@@ -27,6 +28,12 @@ struct ResolveOutcome {
 };
 
 // Resolves every touching contact of particle `id` at time t:
+//  0. the contact shell (an obstacle's overlap tolerance, tol > 0): a particle within
+//     r + R + tol of an obstacle's centre and approaching it (v.n < 0), or listed in
+//     `shell_returns` (the driver found it turning towards the obstacle inside the shell,
+//     v.n = 0 to rounding), is moved along the normal in to touching, |p - c| = r + R,
+//     as the book code's p -= n s does; obstacles in index order, each from the position
+//     the previous one left, as the book's loop. The impulse is then applied there;
 //  1. impulses: each contact with v.n < 0 gets J = -(v.n)(e+1) / (1/m + 1/M) (ground:
 //     -(v.n)(e+1) m), all computed from the same velocity and added, as the book adds the
 //     impulses of the contacts it finds in one step; repeated while one still approaches
@@ -40,7 +47,7 @@ struct ResolveOutcome {
 // `active` are the contacts the particle was on; `released` contacts are excluded from
 // resting (the particle is lifting off them). Impacts are appended to `events`.
 ResolveOutcome resolve_contacts(const Plan<double>& plan, std::size_t id, double t, ParticleState s,
-                                const ActiveSet& active, const ActiveSet& released, double rest_speed,
-                                EventLog& events);
+                                const ActiveSet& active, const ActiveSet& released,
+                                const std::vector<int>& shell_returns, double rest_speed, EventLog& events);
 
 }  // namespace eulerlab

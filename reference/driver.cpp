@@ -137,8 +137,10 @@ private:
     int nb() const { return static_cast<int>(bnd_.size()); }
 
     // Resolves contacts at (t, s) and starts a new segment there.
-    void restart(double t, ParticleState s, const ActiveSet& active, const ActiveSet& released, ParticleRun& out) {
-        const ResolveOutcome r = resolve_contacts(plan_, id_, t, s, active, released, opt_.rest_speed, out.events);
+    void restart(double t, ParticleState s, const ActiveSet& active, const ActiveSet& released, ParticleRun& out,
+                 const std::vector<int>& returns = {}) {
+        const ResolveOutcome r =
+            resolve_contacts(plan_, id_, t, s, active, released, returns, opt_.rest_speed, out.events);
         if (r.fallback) ++out.stats.fallbacks;
         if (!finite(r.state)) throw ReferenceFailure(id_, t, "non-finite state after contact resolution");
         if (static_cast<long>(out.events.size()) > opt_.max_events)
@@ -173,6 +175,19 @@ private:
         }
     }
 
+    // Obstacles whose re-approach root (a maximum of the distance inside the shell) is
+    // flagged while the particle is inside that shell.
+    std::vector<int> shell_returns(const std::vector<int>& flags, const ParticleState& s) const {
+        std::vector<int> out;
+        for (int b = 0; b < nb(); ++b) {
+            if (p_.shell_masked[b] || !down(flags[p_.shell_root(b)])) continue;
+            const std::size_t k = static_cast<std::size_t>(bnd_[b].contact);
+            const double d = std::hypot(s.x - plan_.obstacles.cx[k], s.y - plan_.obstacles.cy[k]);
+            if (d < contact_shell(plan_, id_, k)) out.push_back(bnd_[b].contact);
+        }
+        return out;
+    }
+
     void handle_event(double t, ParticleState s, const std::vector<int>& flags, ParticleRun& out) {
         ActiveSet active = p_.active, released;
         for (int j = 0; j < p_.active.n; ++j) {
@@ -201,7 +216,7 @@ private:
                 if (active.contact[j] == kGroundContact && !wrapped_y) kept.add(kGroundContact);
             active = kept;
         }
-        restart(t, s, active, released, out);
+        restart(t, s, active, released, out, shell_returns(flags, s));
     }
 
     // A root worth a re-initialisation: a lift-off, a wrap, or a contact reached while
@@ -210,6 +225,7 @@ private:
         for (int j = 0; j < p_.active.n; ++j)
             if (down(a.flags[2 * nb() + j])) return true;
         const ParticleState s = absolute_state(p_, a.y.data());
+        if (!shell_returns(a.flags, s).empty()) return true;
         for (int b = 0; b < nb(); ++b) {
             if (!down(a.flags[b])) continue;
             if (bnd_[b].is_wrap()) {
@@ -337,7 +353,7 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
     cfg.atol = opt.atol;
     cfg.max_step = opt.max_step > 0.0 ? opt.max_step : automatic_max_step(plan, sample_times.back());
     cfg.max_steps = opt.max_steps_per_sample;
-    cfg.root_count = 2 * static_cast<int>(boundaries.size()) + 2;
+    cfg.root_count = root_function_count(static_cast<int>(boundaries.size()));
     cfg.root_directions = root_directions(static_cast<int>(boundaries.size()));
 
     const std::size_t n = plan.particle_count();

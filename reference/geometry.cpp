@@ -24,6 +24,10 @@ ContactGeometry contact_geometry(const Plan<double>& plan, std::size_t id, int c
     return g;
 }
 
+double contact_shell(const Plan<double>& plan, std::size_t id, std::size_t k) {
+    return plan.props.radius[id] + plan.obstacles.radius[k] + plan.obstacles.tolerance[k];
+}
+
 std::vector<int> plan_contacts(const Plan<double>& plan) {
     std::vector<int> out;
     for (std::size_t k = 0; k < plan.obstacles.size(); ++k) out.push_back(static_cast<int>(k));

@@ -24,6 +24,12 @@ struct ContactGeometry {
 // Geometry of one contact at absolute position (x, y).
 ContactGeometry contact_geometry(const Plan<double>& plan, std::size_t id, int contact, double x, double y);
 
+// Distance from obstacle k's centre at which particle `id` makes contact: r + R + tol.
+// The scene's overlap tolerance is part of its contact law (the book code tests
+// s <= tol, then moves the particle in to touching): contact happens on this "shell",
+// the impulse acts on the surface r + R.
+double contact_shell(const Plan<double>& plan, std::size_t id, std::size_t k);
+
 // The contacts a plan has: obstacles 0..K-1, then the ground when present.
 std::vector<int> plan_contacts(const Plan<double>& plan);
 

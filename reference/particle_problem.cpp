@@ -57,6 +57,7 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.c0.assign(nb, 0.0);
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
+    p.shell_masked.assign(nb, 1);
     return p;
 }
 
@@ -72,13 +73,16 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
         const Boundary& bd = (*p.boundaries)[b];
         switch (bd.kind) {
             case BoundaryKind::obstacle: {
-                const double ax = s.x - plan.obstacles.cx[bd.contact];
-                const double ay = s.y - plan.obstacles.cy[bd.contact];
-                const double rho = r + plan.obstacles.radius[bd.contact];
+                const std::size_t k = static_cast<std::size_t>(bd.contact);
+                const double ax = s.x - plan.obstacles.cx[k];
+                const double ay = s.y - plan.obstacles.cy[k];
+                const double rho = contact_shell(plan, p.id, k);
                 p.ax[b] = ax;
                 p.ay[b] = ay;
                 const double d = std::sqrt(ax * ax + ay * ay);
                 p.c0[b] = std::fabs(d - rho) <= kOnSurface ? 0.0 : (d - rho) * (d + rho);
+                const bool in_shell = plan.obstacles.tolerance[k] > 0.0 && d - rho < 0.0;
+                p.shell_masked[b] = !in_shell || stuck || active.has(bd.contact);
                 break;
             }
             case BoundaryKind::ground: p.ay[b] = s.y - (plan.ground->y + r); break;
@@ -141,7 +145,7 @@ double boundary_value(const ParticleProblem& p, int b, const double* y) {
         case BoundaryKind::obstacle: {
             const double ax = p.ax[b], ay = p.ay[b], dx = y[0], dy = y[1];
             const double px = ax + dx, py = ay + dy;
-            const double rho = p.plan->props.radius[p.id] + p.plan->obstacles.radius[bd.contact];
+            const double rho = contact_shell(*p.plan, p.id, static_cast<std::size_t>(bd.contact));
             const double dist = std::sqrt(px * px + py * py);
             // Near the segment's origin (|d| < rho): |p - c| - rho = (|p - c|² - rho²) /
             // (|p - c| + rho), the numerator expanded around the origin, exact to the
@@ -187,6 +191,12 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
     for (int b = 0; b < nb; ++b) {
         g[b] = p.masked[b] ? 1.0 : boundary_value(p, b, y);
         g[nb + b] = p.turning_masked[b] ? 1.0 : turning_value(p, b, y);
+        // Outside the shell the re-approach function is 1: a maximum of the distance out
+        // there is no contact, and a root that is not acted on costs a restart of the
+        // step sequence (GSL: measured 9e-9 m of drift from one such root). It jumps to
+        // the rate (< 0) only where the particle re-enters the shell, which is the
+        // boundary's own event at the same time.
+        g[p.shell_root(b)] = p.shell_masked[b] || !(g[b] < 0.0) ? 1.0 : turning_value(p, b, y);
     }
     g[2 * nb] = g[2 * nb + 1] = 1.0;
     if (p.active.n > 0) {
@@ -208,8 +218,10 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
     return true;
 }
 
+int root_function_count(int boundary_count) { return 3 * boundary_count + 2; }
+
 std::vector<int> root_directions(int boundary_count) {
-    std::vector<int> dir(2 * boundary_count + 2, -1);
+    std::vector<int> dir(root_function_count(boundary_count), -1);
     for (int b = 0; b < boundary_count; ++b) dir[boundary_count + b] = +1;
     return dir;
 }

@@ -8,14 +8,23 @@
 // gap = (origin - anchor) + displacement, the first term computed once per segment.
 //
 // Root functions, in this order (B = number of boundaries, see geometry.h):
-//   [0, B)      boundary b: its distance (ground, obstacle) or the distance to the edge
-//               (wraps); an event when it crosses zero downwards (direction -1);
+//   [0, B)      boundary b: its distance (ground; obstacle: from its contact shell
+//               r + R + tol, see contact_shell) or the distance to the edge (wraps); an
+//               event when it crosses zero downwards (direction -1);
 //   [B, 2B)     turning point of boundary b: its rate of change, a root at a minimum of
 //               the distance (direction +1). A grazing pass that enters and leaves a
 //               boundary within one step gives no sign change of b, but its minimum is
 //               always found: at that root the driver checks b < 0 (see driver.cpp);
 //   [2B, 2B+2)  lift-off from active contact j: the reaction N_j / m crossing zero
-//               downwards (direction -1).
+//               downwards (direction -1);
+//   [2B+2, 3B+2) re-approach inside the shell of obstacle b (overlap tolerance > 0): the
+//               rate of |p - c| crossing zero downwards (direction -1), a maximum of the
+//               distance. A particle inside the shell (0 < |p - c| - r - R < tol, after a
+//               contact put it on the surface) that turns towards the obstacle is in
+//               contact again at once: the book's test s <= tol with v.n < 0 holds. It can
+//               only be inside the shell at a segment start (entering it is an event), so
+//               the function is enabled only for obstacles the segment starts inside of,
+//               and it is 1 once the particle is outside that shell.
 // A disabled root function (an active contact's own boundary, an unused lift-off slot)
 // returns the constant 1, which never changes sign.
 #pragma once
@@ -50,6 +59,7 @@ struct ParticleProblem {
     ActiveSet active;
     std::vector<char> masked;          // boundary disabled (an active contact)
     std::vector<char> turning_masked;  // its turning-point function disabled
+    std::vector<char> shell_masked;    // its re-approach function disabled
 
     // Our own count of right-hand side calls, and the first non-finite evaluation.
     long rhs_calls = 0;
@@ -59,7 +69,8 @@ struct ParticleProblem {
     std::string fail_what;
 
     int boundary_count() const { return static_cast<int>(boundaries->size()); }
-    int root_count() const { return 2 * boundary_count() + 2; }
+    int root_count() const { return 3 * boundary_count() + 2; }
+    int shell_root(int b) const { return 2 * boundary_count() + 2 + b; }
 };
 
 ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries);
@@ -78,7 +89,8 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g);
 double boundary_value(const ParticleProblem& p, int b, const double* y);
 double turning_value(const ParticleProblem& p, int b, const double* y);
 
-// Directions for the solvers' root finding, in the order above.
+// Number of root functions and their directions for the solvers, in the order above.
+int root_function_count(int boundary_count);
 std::vector<int> root_directions(int boundary_count);
 
 }  // namespace eulerlab

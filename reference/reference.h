@@ -11,8 +11,12 @@
 //    then slides on the surface (or rests in a corner) until the net force lifts it off.
 //    Without it the Zeno sequence of ever smaller bounces never ends. The threshold and
 //    the error it causes are documented at ReferenceOptions::rest_speed.
-//  - contact is exact (|p - c| = r + R): the book code's overlap tolerance is a property
-//    of its discrete test, not of the model, and is not used here.
+//  - the scene's contact law, in continuous time: with an obstacle's overlap tolerance
+//    tol > 0 (the book code's 1 m) contact is the event |p - c| = r + R + tol while
+//    approaching (or turning towards the obstacle inside that shell), and the particle is
+//    then moved along the normal in to touching, |p - c| = r + R, where the impulse acts,
+//    as the book code's `p -= n s` does (contact_resolution.h). tol = 0: contact on the
+//    surface itself.
 #pragma once
 
 #include <cstddef>

@@ -353,12 +353,13 @@ std::vector<std::string> findings_of(const StudySummary& s, const std::vector<Pr
                 std::to_string(st.particles) + " of the first 100 book-code particles sit bit-for-bit still in float "
                 "for a second or more (longest " + g3(st.longest) + " s) while moving and while the reference moves "
                 "them: a step below half an ulp moves nothing (double: " + std::to_string(st.control) + ").");
-    f.push_back("The book code's collision tolerance (contact at s <= 1 m) is a model difference, not a step error: "
-                "on book-code no discrete setting in double gets below " +
-                g3(fig("best_error_discrete_double_book_code")) + " m at any dt, while swept collisions (exact "
-                "contact) reach " + g3(fig("best_error_swept_double_book_code")) +
-                " m, and on book-text (tolerance 0) discrete settings reach " +
-                g3(fig("best_error_discrete_double_book_text")) + " m.");
+    f.push_back("The book code's collision tolerance (contact at s <= 1 m, then moved in to touching) is part of "
+                "its contact law, and the reference solves it: on book-code discrete settings in double reach " +
+                g3(fig("best_error_discrete_double_book_code")) + " m, while swept collisions, which sweep to the "
+                "surface r + R and ignore the tolerance, get no closer than " +
+                g3(fig("best_error_swept_double_book_code")) +
+                " m at any dt (a model difference, not a step error); on book-text (tolerance 0) discrete settings "
+                "reach " + g3(fig("best_error_discrete_double_book_text")) + " m.");
     return f;
 }
 
@@ -397,9 +398,10 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          g3(std::nextafter(512.0f, 1024.0f) - 512.0f) + " m at x = 512 m, and a step that would move a particle by "
          "less than half of it moves nothing: " + std::to_string(st.particles) +
          " of the first 100 book-code particles freeze for a second or more, the best float error there is " +
-         g3(fig("best_error_float_book_code")) + " m); and, for book-code, its 1 m collision tolerance, which makes "
-         "the discrete test a different model (best discrete error in double " +
-         g3(fig("best_error_discrete_double_book_code")) + " m at any dt). ";
+         g3(fig("best_error_float_book_code")) + " m); and, for book-code, its 1 m collision tolerance, which the swept "
+         "test does not model (best swept error in double " +
+         g3(fig("best_error_swept_double_book_code")) + " m at any dt, discrete " +
+         g3(fig("best_error_discrete_double_book_code")) + " m). ";
     e += "Accuracy costs time: the reference costs " + g3(fig("reference_cost_book_code") * 1e6) + " us per "
          "particle-second on book-code and " + g3(fig("reference_cost_book_text") * 1e6) + " us on book-text; " +
          cost_sentence(s, code) + (s.find("recommended_cost_over_reference_book_text_1m") ? "; " : "") +

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
 #include "reference/compare.h"
 #include "reference/reference.h"
+#include "sim/run.h"
 #include "test_reference_scenes.h"
 
 namespace eulerlab {
@@ -96,6 +98,112 @@ TEST_P(Events, ObstacleMassInImpulse) {
     EXPECT_LT(worst_t, 5e-13);  // measured 4.4e-16 s (adams), 4.9e-14 s (gsl)
     EXPECT_LT(worst_v, 1e-14);  // measured 4.4e-16 m/s
     EXPECT_LT(worst_x, 2e-13);  // measured 1.4e-14 m
+}
+
+// The book code's contact law with an overlap tolerance: a particle falling straight
+// onto the top of an obstacle (tol = 1 m, no drag) makes contact when its centre is
+// r + R + tol above the obstacle's, at t1 = sqrt(2 (h0 - r - R - tol) / g); it is moved
+// down by tol to touching and leaves at q = (1 + e)/(1 + m/M) - 1 times its approach
+// speed. A rebound u that climbs above the shell (u² > 2 g tol) meets it again after
+// (u + sqrt(u² - 2 g tol)) / g at speed sqrt(u² - 2 g tol); the first rebound that does
+// not (u² < 2 g tol) turns at height u²/(2g) inside the shell, which is a contact again
+// (s <= tol, v.n < 0), at v.n = 0: it is moved in to touching and stays on top.
+TEST_P(Events, OverlapToleranceShellIsTheContact) {
+    const double R = 20.0, r = 0.1, tol = 1.0, e = 0.6, M = 100.0, m = 1.0, g = 9.8;
+    const double cx = 500.0, cy = 300.0, y0 = 400.0;
+    Scene sc = bare_scene();
+    sc.particle.push_back(particle_at(cx, y0));
+    ObstacleDef ob = obstacle_at(cx, cy, R, M, e);
+    ob.overlap_tolerance = tol;
+    sc.obstacle.push_back(ob);
+    sc.gravity = GravityDef{};
+    const Plan<double> plan = compile_plan<double>(sc);
+    const double t_end = 30.0;
+    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(t_end, 0.01), options_for(GetParam()));
+
+    // The closed form: impact times, approach and rebound speeds.
+    const double q = (1.0 + e) / (1.0 + m / M) - 1.0;
+    std::vector<double> t_hit, v_in;
+    double t = std::sqrt(2.0 * (y0 - (cy + R + r + tol)) / g), v = g * t;
+    while (true) {
+        t_hit.push_back(t);
+        v_in.push_back(v);
+        const double u = q * v;
+        if (u * u <= 2.0 * g * tol) break;
+        const double v_next = std::sqrt(u * u - 2.0 * g * tol);
+        t += (u + v_next) / g;
+        v = v_next;
+    }
+    const double u_last = q * v_in.back(), t_settle = t_hit.back() + u_last / g;
+    ASSERT_EQ(res.trajectory.events.size(), t_hit.size());
+    double worst_t = 0.0, worst_v = 0.0;
+    for (std::size_t j = 0; j < t_hit.size(); ++j) {
+        const ImpactEvent& ev = res.trajectory.events[j];
+        EXPECT_EQ(ev.kind, EventKind::obstacle);
+        worst_t = std::max(worst_t, std::fabs(ev.t - t_hit[j]));
+        worst_v = std::max({worst_v, std::fabs(ev.vn_in + v_in[j]), std::fabs(ev.vn_out - q * v_in[j])});
+    }
+    // Between the impacts the centre flies from the surface: y = cy + R + r + u s - g s²/2,
+    // s the time since the impact (the jump by tol is in it); after the last turn it rests
+    // on top.
+    double worst_y = 0.0;
+    for (std::size_t k = 0; k < res.trajectory.t.size(); ++k) {
+        const double tk = res.trajectory.t[k], yk = res.trajectory.samples[k].y[0];
+        double expected = 0.0;
+        if (tk < t_hit[0]) {
+            expected = y0 - 0.5 * g * tk * tk;
+        } else if (tk >= t_settle) {
+            expected = cy + R + r;
+        } else {
+            std::size_t j = 0;
+            while (j + 1 < t_hit.size() && tk >= t_hit[j + 1]) ++j;
+            const double sj = tk - t_hit[j], u = q * v_in[j];
+            expected = cy + R + r + u * sj - 0.5 * g * sj * sj;
+        }
+        // Samples within 1e-9 s of a jump may fall on either side of it.
+        bool near_jump = std::fabs(tk - t_settle) < 1e-9;
+        for (double th : t_hit) near_jump |= std::fabs(tk - th) < 1e-9;
+        if (!near_jump) worst_y = std::max(worst_y, std::fabs(yk - expected));
+    }
+    const State<double>& end = res.trajectory.samples.back();
+    std::printf("[measured] overlap shell %s: %zu impacts, time %.3e s, speed %.3e m/s, height %.3e m, "
+                "end (%.15g, %.15g) v (%.3e, %.3e)\n",
+                to_string(GetParam()), t_hit.size(), worst_t, worst_v, worst_y, end.x[0], end.y[0], end.vx[0],
+                end.vy[0]);
+    EXPECT_EQ(t_hit.size(), 4u);  // rebounds 22.97, 13.17, 7.25 m/s leave the shell; 3.35 m/s does not
+    // Limits: measured x 10, rounded up.
+    EXPECT_LT(worst_t, 5e-12);  // measured 3.3e-13 s (adams), 1.8e-13 s (gsl)
+    EXPECT_LT(worst_v, 1e-11);  // measured 6.0e-13, 4.7e-13 m/s
+    EXPECT_LT(worst_y, 3e-11);  // measured 2.4e-12, 2.3e-12 m
+    EXPECT_NEAR(end.y[0], cy + R + r, 1e-12);
+    EXPECT_NEAR(end.x[0], cx, 1e-12);
+    EXPECT_EQ(end.vy[0], 0.0);
+}
+
+// The book-code preset (overlap tolerance 1 m): the book's step meets the obstacles on
+// the shell r + R + 1 m; a reference that made contact on the surface instead would be
+// late by ~1 m / |v| at every obstacle impact. First impacts of 200 particles (the book's
+// scheme, dt 0.1 s, double) against the reference with the scene's law and against one
+// with the tolerance removed: measured mean |dt| 0.0373 s against 0.0783 s (with all
+// 1000 particles, float: 0.053 s against 0.110 s).
+TEST(ReferenceContactLaw, BookCodeFirstImpactsMatchTheShell) {
+    const Scene sc = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml",
+                                     {"run.scalar=\"double\"", "particles.count=200"});
+    const Plan<double> plan = compile_plan<double>(sc);
+    Trajectory sim;
+    const RunOutcome run = run_simulation<double>(plan, RunOptions{1, true}, collect_into<double>(sim));
+    sim.events = run.events;
+    Plan<double> surface = plan;
+    std::fill(surface.obstacles.tolerance.begin(), surface.obstacles.tolerance.end(), 0.0);
+    const ReferenceOptions o = options_for(ReferenceSolver::cvode_adams);
+    const EventMatch shell = match_events(sim, integrate_reference(plan, sim.t, o).trajectory, 200);
+    const EventMatch bare = match_events(sim, integrate_reference(surface, sim.t, o).trajectory, 200);
+    std::printf("[measured] book-code first impacts: mean |dt| %.4g s with the shell, %.4g s on the surface; "
+                "target mismatches %zu, %zu\n",
+                shell.first_impact_time_error_mean, bare.first_impact_time_error_mean, shell.first_target_mismatches,
+                bare.first_target_mismatches);
+    EXPECT_EQ(shell.particles_matched, 200u);
+    EXPECT_LT(shell.first_impact_time_error_mean, 0.6 * bare.first_impact_time_error_mean);
 }
 
 // x wraps at constant velocity; y wraps in free fall (wrap_y, no ground).
