@@ -11,7 +11,8 @@ namespace eulerlab {
 namespace {
 
 // Forces of all present effects at velocities (vx, vy) into scratch (fx, fy); for a
-// particle that the one-step impact force acts on, that force replaces them.
+// particle that the one-step impact force acts on, that force replaces them (the book,
+// contact_loads "drop") or is added to them ("keep": ix, iy are 0 where nothing hit).
 template <class T>
 void select_impacts(std::size_t n, const unsigned char* __restrict hit, const T* __restrict ix,
                     const T* __restrict iy, T* __restrict fx, T* __restrict fy) {
@@ -22,12 +23,28 @@ void select_impacts(std::size_t n, const unsigned char* __restrict hit, const T*
 }
 
 template <class T>
+void add_impacts(std::size_t n, const T* __restrict ix, const T* __restrict iy, T* __restrict fx,
+                 T* __restrict fy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        fx[i] += ix[i];
+        fy[i] += iy[i];
+    }
+}
+
+template <class T>
+bool keeps_loads(const World<T>& w) {
+    return w.plan->run.contact_loads == ContactLoads::keep;
+}
+
+template <class T>
 void eval_forces(World<T>& w, const ForcePipeline<T>& pipe, const T* vx, const T* vy,
                  bool impacts_as_forces) {
     StepScratch<T>& sc = w.scratch;
     const std::size_t n = w.state.size();
     pipe.run({w.plan, vx, vy, sc.fx.data(), sc.fy.data(), n});
-    if (impacts_as_forces) select_impacts(n, sc.hit.data(), sc.ix.data(), sc.iy.data(), sc.fx.data(), sc.fy.data());
+    if (!impacts_as_forces) return;
+    if (keeps_loads(w)) add_impacts(n, sc.ix.data(), sc.iy.data(), sc.fx.data(), sc.fy.data());
+    else select_impacts(n, sc.hit.data(), sc.ix.data(), sc.iy.data(), sc.fx.data(), sc.fy.data());
 }
 
 // Loop kernels take their arrays as __restrict parameters: GCC honours restrict on
@@ -167,6 +184,7 @@ void update_implicit_drag(World<T>& w, T h, bool imp) {
     eval_forces(w, w.explicit_forces, s.vx.data(), s.vy.data(), imp);
     const bool relative = p.wind && p.wind->model == WindModel::relative;
     const bool aero = p.has_aero_drag();
+    const bool drop = imp && !keeps_loads(w);  // the drag is dropped with the other loads
     T half_rho = T(0), cd = T(0), wx = T(0), wy = T(0);
     if (relative) {
         half_rho = p.wind->half_rho; cd = p.wind->cd;
@@ -177,7 +195,7 @@ void update_implicit_drag(World<T>& w, T h, bool imp) {
     for (std::size_t i = 0; i < n; ++i) {
         T vx = s.vx[i] + (sc.fx[i] / m[i]) * h;
         T vy = s.vy[i] + (sc.fy[i] / m[i]) * h;
-        if (aero && !(imp && sc.hit[i])) {
+        if (aero && !(drop && sc.hit[i])) {
             const T qx = vx - wx, qy = vy - wy;
             const T q = std::sqrt(qx * qx + qy * qy);
             const T c = h * drag_constant(half_rho, area[i], cd) / m[i];

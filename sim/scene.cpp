@@ -53,4 +53,12 @@ std::optional<ResponseMode> parse_response(const std::string& s) { return value_
 std::optional<ScalarKind> parse_scalar(const std::string& s) { return value_of(s, scalar_names); }
 std::optional<WindModel> parse_wind_model(const std::string& s) { return value_of(s, wind_names); }
 
+namespace {
+constexpr std::array<std::pair<ContactLoads, const char*>, 2> contact_loads_names{{
+    {ContactLoads::drop, "drop"}, {ContactLoads::keep, "keep"}}};
+}  // namespace
+
+const char* to_string(ContactLoads k) { return name_of(k, contact_loads_names); }
+std::optional<ContactLoads> parse_contact_loads(const std::string& s) { return value_of(s, contact_loads_names); }
+
 }  // namespace eulerlab

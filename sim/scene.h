@@ -32,6 +32,11 @@ enum class ResponseMode { force, impulse };
 enum class ScalarKind { f32, f64 };
 enum class WindModel { book, relative };
 
+// What the other loads do on a step whose contact acts as the one-step force J/dt
+// (response "force"): the book drops them (only the impact force acts), "keep" adds the
+// impact force to them. A study switch for the error budget; the book's step is "drop".
+enum class ContactLoads { drop, keep };
+
 struct WorldDef {
     double width = 1024.0;   // m
     double height = 768.0;   // m
@@ -49,6 +54,7 @@ struct RunDef {
     std::uint64_t seed = 1;                   // the generator behind every random placement
     double adaptive_tolerance = 1e-3;         // m/s: step-doubling velocity error per step (adaptive)
     double substep_safety = 0.5;              // substep: h <= safety * m/(k|v|) (1 = linear limit/2)
+    ContactLoads contact_loads = ContactLoads::drop;  // loads on a one-step-force contact step
 };
 
 struct ParticleGroupDef {
@@ -161,5 +167,7 @@ std::optional<CollisionMode> parse_collisions(const std::string& s);
 std::optional<ResponseMode> parse_response(const std::string& s);
 std::optional<ScalarKind> parse_scalar(const std::string& s);
 std::optional<WindModel> parse_wind_model(const std::string& s);
+const char* to_string(ContactLoads k);
+std::optional<ContactLoads> parse_contact_loads(const std::string& s);
 
 }  // namespace eulerlab

@@ -55,7 +55,8 @@ using KeyList = std::span<const std::string_view>;
 constexpr std::string_view world_keys[] = {"width", "height", "wrap_x", "wrap_y"};
 constexpr std::string_view run_keys[] = {"integrator", "dt",   "t_end",
                                          "scalar",     "collisions", "response",
-                                         "seed",       "adaptive_tolerance", "substep_safety"};
+                                         "seed",       "adaptive_tolerance", "substep_safety",
+                                         "contact_loads"};
 constexpr std::string_view particles_keys[] = {"count",     "mass",          "radius",  "spawn_min",
                                                "spawn_max", "integer_spawn", "velocity"};
 constexpr std::string_view particle_keys[] = {"position", "velocity", "mass", "radius"};
@@ -366,6 +367,7 @@ void read_run(const Section& s, RunDef& r) {
     read_seed(s, "seed", r.seed);
     read_number(s, "adaptive_tolerance", r.adaptive_tolerance, positive);
     read_number(s, "substep_safety", r.substep_safety, safety_factor);
+    read_enum(s, "contact_loads", r.contact_loads, parse_contact_loads);
 }
 
 void read_particles(const Section& s, ParticleGroupDef& g) {

@@ -2,6 +2,8 @@
 // its own recurrence (exact up to rounding).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "reference/closed_forms.h"
 #include "tests/sim_fixtures.h"
 
@@ -23,6 +25,30 @@ Plan<double> gravity_plan(IntegratorKind k) {
 
 // Relative agreement to a few hundred ulps over 100 steps of additions.
 void expect_close(double got, double want) { EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::fabs(want))); }
+
+// A contact step of the book's one-step impact force: the ground hit at v = (2, -1) m/s
+// (e = 0.6, J = 1.6 N s, force J/h = 16 N). "drop" (the book): only the impact force
+// acts; "keep": gravity and drag act beside it.
+TEST(Integrators, ContactLoadsDropOrKeepTheOtherLoads) {
+    const double step = 0.1, e = 0.6, vx = 2.0, vy = -1.0;
+    const double k = 0.5 * 1.23 * (M_PI * 0.1 * 0.1) * 0.6, speed = std::hypot(vx, vy);
+    for (ContactLoads loads : {ContactLoads::drop, ContactLoads::keep}) {
+        Scene s = one_particle({10.0, 100.05}, {vx, vy}, step, step);
+        s.gravity = GravityDef{{0.0, g}};
+        s.drag = DragDef{};
+        s.ground = GroundDef{100.0, e};
+        s.run.integrator = IntegratorKind::book;
+        s.run.contact_loads = loads;
+        const World<double> w = advance(compile_plan<double>(s), 1);
+        const double impact = -vy * (1.0 + e) / step;
+        const bool keep = loads == ContactLoads::keep;
+        const double fx = keep ? -k * speed * vx : 0.0;
+        const double fy = impact + (keep ? g - k * speed * vy : 0.0);
+        expect_close(w.state.vx[0], vx + fx * step);
+        expect_close(w.state.vy[0], vy + fy * step);
+        expect_close(w.state.y[0], 100.1 + w.state.vy[0] * step);  // snapped to G + r, then moved
+    }
+}
 
 // Semi-implicit Euler: v_k = v0 + k g h and x_n = x0 + h Σ_{k=1..n} v_k
 //   = x0 + n h v0 + g h² n(n+1)/2: the position runs ahead of the parabola by g h t/2.

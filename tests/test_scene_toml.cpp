@@ -188,6 +188,7 @@ response = "impulse"
 seed = 42
 adaptive_tolerance = 1e-6
 substep_safety = 0.25
+contact_loads = "keep"
 
 [particles]
 count = 3
@@ -258,6 +259,7 @@ TEST(SceneToml, EveryKeyOfTheFormatIsRead) {
     EXPECT_EQ(s.run.seed, 42u);
     EXPECT_EQ(s.run.adaptive_tolerance, 1e-6);
     EXPECT_EQ(s.run.substep_safety, 0.25);
+    EXPECT_EQ(s.run.contact_loads, ContactLoads::keep);
 
     ASSERT_TRUE(s.particles);
     EXPECT_EQ(s.particles->count, 3);
@@ -315,6 +317,14 @@ TEST(SceneToml, EveryKeyOfTheFormatIsRead) {
     EXPECT_EQ(s.obstacle[0].mass, 5.0);
     EXPECT_EQ(s.obstacle[0].restitution, 0.0);
     EXPECT_EQ(s.obstacle[0].overlap_tolerance, 0.125);
+}
+
+TEST(SceneToml, ContactLoadsDefaultToTheBooksDropAndRejectOtherValues) {
+    EXPECT_EQ(parse_scene("[run]\n", "t.toml").run.contact_loads, ContactLoads::drop);
+    const std::string e = error_of("[run]\ncontact_loads = \"add\"\n");
+    EXPECT_NE(e.find("bad.toml:2:17: run.contact_loads: unknown value \"add\" (expected one of: drop, keep)"),
+              std::string::npos)
+        << e;
 }
 
 TEST(SceneToml, AbsentTablesStayAbsent) {
