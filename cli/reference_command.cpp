@@ -12,6 +12,7 @@
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "sim/run.h"
+#include "studies/budget.h"
 #include "studies/comparison.h"
 
 namespace eulerlab::cli {
@@ -34,6 +35,8 @@ struct CompareArgs {
     SolverArgs solver;
     std::string output, events, reference_events, summary, plot;
     int plot_particles = 4;
+    bool budget = false;
+    std::string budget_csv;
 };
 
 void add_solver_options(CLI::App& cmd, SolverArgs& a) {
@@ -137,6 +140,8 @@ void run_compare(const CompareArgs& a) {
     if (!a.events.empty()) ev = std::make_unique<OutputFile>(a.events);
     if (!a.reference_events.empty()) rev = std::make_unique<OutputFile>(a.reference_events);
     if (!a.summary.empty()) sum = std::make_unique<OutputFile>(a.summary);
+    std::unique_ptr<OutputFile> bcsv;
+    if (!a.budget_csv.empty()) bcsv = std::make_unique<OutputFile>(a.budget_csv);
 
     Comparison c;
     try {
@@ -216,6 +221,13 @@ void run_compare(const CompareArgs& a) {
                 so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
                 j["reference"]["rhs_evals_per_particle_second"].get<double>());
 
+    if (a.budget || bcsv) {
+        // Every row against the reference computed above: one integration for the table.
+        const ErrorBudget b = error_budget(scene, every, ref.trajectory, &sim);
+        print_budget(stdout, b);
+        j["budget"] = budget_json(b);
+        if (bcsv) write_budget_csv(bcsv->get(), b);
+    }
     if (out) write_comparison_csv(out->get(), c, scene.world);
     if (ev) write_events(ev->get(), sim.events, scene.run.scalar);
     if (rev) write_events(rev->get(), ref.trajectory.events, ScalarKind::f64);
@@ -225,6 +237,7 @@ void run_compare(const CompareArgs& a) {
     if (ev) ev->commit();
     if (rev) rev->commit();
     if (sum) sum->commit();
+    if (bcsv) bcsv->commit();
 }
 
 }  // namespace
@@ -252,6 +265,10 @@ void register_reference_commands(CLI::App& app, int& exit_code) {
     cmp->add_option("--summary", ca->summary, "JSON summary: errors, event matching, costs, settings");
     cmp->add_option("--plot", ca->plot, "draw PREFIX.png/.svg (trajectories and error against time)");
     cmp->add_option("--plot-particles", ca->plot_particles, "particles drawn by --plot (default 4)");
+    cmp->add_flag("--budget", ca->budget,
+                  "error budget: switch one choice at a time against the same reference, print the table "
+                  "(and add it to --summary as \"budget\")");
+    cmp->add_option("--budget-csv", ca->budget_csv, "write the error budget table as CSV (implies --budget)");
     cmp->callback([ca, &exit_code] {
         run_compare(*ca);
         exit_code = exit_ok;

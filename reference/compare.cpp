@@ -28,6 +28,11 @@ void check_comparable(const Trajectory& a, const Trajectory& b) {
 
 }  // namespace
 
+double position_difference(const State<double>& a, const State<double>& b, std::size_t i, const WorldDef& world) {
+    return std::hypot(axis_difference(a.x[i], b.x[i], world.wrap_x, world.width),
+                      axis_difference(a.y[i], b.y[i], world.wrap_y, world.height));
+}
+
 TrajectoryError compare_trajectories(const Trajectory& a, const Trajectory& b, const WorldDef& world) {
     check_comparable(a, b);
     TrajectoryError out;
@@ -36,9 +41,7 @@ TrajectoryError compare_trajectories(const Trajectory& a, const Trajectory& b, c
         const State<double>& sa = a.samples[k];
         const State<double>& sb = b.samples[k];
         for (std::size_t i = 0; i < sa.size(); ++i) {
-            const double dx = axis_difference(sa.x[i], sb.x[i], world.wrap_x, world.width);
-            const double dy = axis_difference(sa.y[i], sb.y[i], world.wrap_y, world.height);
-            const double dp = std::hypot(dx, dy);
+            const double dp = position_difference(sa, sb, i, world);
             const double dv = std::hypot(sa.vx[i] - sb.vx[i], sa.vy[i] - sb.vy[i]);
             out.max_position_error = std::max(out.max_position_error, dp);
             out.max_velocity_error = std::max(out.max_velocity_error, dv);

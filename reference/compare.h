@@ -26,6 +26,10 @@ struct TrajectoryError {
 // before it in the other is close, not a world apart).
 TrajectoryError compare_trajectories(const Trajectory& a, const Trajectory& b, const WorldDef& world);
 
+// The wrap-aware distance between particle i of two states (m), as compare_trajectories
+// measures it.
+double position_difference(const State<double>& a, const State<double>& b, std::size_t i, const WorldDef& world);
+
 struct EventMatch {
     std::size_t impacts_a = 0, impacts_b = 0;  // ground and obstacle events
     std::size_t wraps_a = 0, wraps_b = 0;

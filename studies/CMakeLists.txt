@@ -2,6 +2,7 @@ add_library(eulerlab_studies STATIC
   gnuplot.cpp
   frames.cpp
   comparison.cpp
+  budget.cpp
   report.cpp
   study.cpp
   progress.cpp

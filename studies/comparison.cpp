@@ -32,10 +32,13 @@ RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
 
 }  // namespace
 
+RunOutcome simulate_scene(const Scene& scene, long long every, Trajectory& out) {
+    return scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, out) : simulate<double>(scene, every, out);
+}
+
 Comparison compare_scene(const Scene& scene, long long every, const ReferenceOptions& opt) {
     Comparison c;
-    c.sim_run = scene.run.scalar == ScalarKind::f32 ? simulate<float>(scene, every, c.sim)
-                                                    : simulate<double>(scene, every, c.sim);
+    c.sim_run = simulate_scene(scene, every, c.sim);
     if (c.sim_run.instability) return c;
     const Plan<double> plan = compile_plan<double>(scene);
     c.particles = plan.particle_count();
@@ -54,14 +57,10 @@ void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& wor
         const State<double>& a = sim.samples[k];
         const State<double>& b = ref.samples[k];
         for (std::size_t i = 0; i < std::min(a.size(), max_particles); ++i) {
-            double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i];
-            // The shorter way round a wrapping axis, as compare_trajectories measures it.
-            if (world.wrap_x) dx -= world.width * std::round(dx / world.width);
-            if (world.wrap_y) dy -= world.height * std::round(dy / world.height);
             const double dv = std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]);
             std::fprintf(f, "%s,%zu,%s,%s,%s,%s,%s,%s\n", format_number(sim.t[k]).c_str(), i,
                          format_number(a.x[i]).c_str(), format_number(a.y[i]).c_str(), format_number(b.x[i]).c_str(),
-                         format_number(b.y[i]).c_str(), format_number(std::hypot(dx, dy)).c_str(),
+                         format_number(b.y[i]).c_str(), format_number(position_difference(a, b, i, world)).c_str(),
                          format_number(dv).c_str());
         }
     }

@@ -24,6 +24,10 @@ struct Comparison {
     std::size_t particles = 0;
 };
 
+// Runs the simulator in the scene's arithmetic, sampled every `every` steps, into `out`
+// (in double, with its events).
+RunOutcome simulate_scene(const Scene& scene, long long every, Trajectory& out);
+
 // Runs the simulator (the scene's scalar) sampled every `every` steps, then the
 // reference at those times and its error estimate. Stops after the simulator when it
 // went unstable (sim_run.instability set, the rest empty). Throws ReferenceFailure.

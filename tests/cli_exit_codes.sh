@@ -52,6 +52,13 @@ for key in max_position_error rms_position_error final_position_error max_veloci
            integrator dt scalar collisions response rtol solver; do
     grep -q "\"$key\":" "$work/cmp.json" && ok || { fail "compare summary lacks $key"; }
 done
+# compare --budget: the table on stdout, six rows in the summary and in the CSV.
+expect 0 "compare --budget" -- "$exe" compare "$scenes/drop-ground.toml" --t-end 3 --budget \
+    --summary "$work/bud.json" --budget-csv "$work/bud.csv"
+grep -q "^  fine_dt " "$work/out" && ok || { fail "compare --budget prints no fine_dt row"; }
+[ "$(jq '.budget | length' "$work/bud.json")" = 6 ] && ok || { fail "budget rows in the summary"; }
+[ "$(jq -r '.budget[0].name' "$work/bud.json")" = baseline ] && ok || { fail "budget starts with the baseline"; }
+[ "$(wc -l <"$work/bud.csv")" = 7 ] && ok || { fail "budget CSV rows $(wc -l <"$work/bud.csv")"; }
 expect 2 "unknown solver" -- "$exe" compare "$scenes/drop-ground.toml" --solver nope --summary "$work/x.json"
 expect_no_file "$work/x.json" "unknown solver"
 expect 2 "negative rtol" -- "$exe" reference "$scenes/drop-ground.toml" --rtol -1 -o "$work/y.csv"

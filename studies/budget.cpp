@@ -1,0 +1,202 @@
+#include "studies/budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "reference/compare.h"
+#include "sim/csv.h"
+#include "sim/run.h"
+#include "studies/comparison.h"
+
+namespace eulerlab {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kFineFactor = 100;  // the fine-dt row: dt / 100 (the book's 0.1 s -> 1 ms)
+
+// The q-quantile of v by linear interpolation between order statistics (v non-empty).
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double removed(double row, double base) { return base > 0.0 ? 1.0 - row / base : kNaN; }
+
+struct Variant {
+    const char* name;
+    std::string change;
+    Scene scene;
+    long long every;
+};
+
+std::vector<Variant> variants(const Scene& scene, long long every) {
+    std::vector<Variant> v;
+    auto with = [&](const char* name, std::string change, auto edit, long long ev) {
+        Scene s = scene;
+        edit(s.run);
+        v.push_back({name, std::move(change), std::move(s), ev});
+    };
+    const long long same = every;
+    with("impulse", "impact as one-step force -> impulse", [](RunDef& r) { r.response = ResponseMode::impulse; }, same);
+    with("keep_loads", "loads on contact steps dropped -> kept",
+         [](RunDef& r) { r.contact_loads = ContactLoads::keep; }, same);
+    with("double", std::string(to_string(scene.run.scalar)) + " arithmetic -> double",
+         [](RunDef& r) { r.scalar = ScalarKind::f64; }, same);
+    with("swept", "discrete contacts -> exact-time (swept, impulse)", [](RunDef& r) {
+        r.collisions = CollisionMode::swept;
+        r.response = ResponseMode::impulse;
+    }, same);
+    const double fine = scene.run.dt / kFineFactor;
+    with("fine_dt", "dt " + format_number(scene.run.dt) + " -> " + format_number(fine) + " s",
+         [fine](RunDef& r) { r.dt = fine; }, every * kFineFactor);
+    return v;
+}
+
+BudgetRow measure(const char* name, const std::string& change, const Trajectory& run, const Trajectory& reference,
+                  const WorldDef& world, double threshold) {
+    BudgetRow row;
+    row.name = name;
+    row.change = change;
+    const ParticleErrors pe = particle_errors(run, reference, world, threshold);
+    if (pe.max_error.empty()) return row;
+    row.max_error = *std::max_element(pe.max_error.begin(), pe.max_error.end());
+    row.median_error = quantile(pe.max_error, 0.5);
+    row.p90_error = quantile(pe.max_error, 0.9);
+    row.horizon_median = quantile(pe.first_exceed, 0.5);
+    for (double m : pe.max_error) row.never_exceeded += m <= threshold;
+    return row;
+}
+
+BudgetRow unstable_row(const char* name, const std::string& change, const Instability& in) {
+    BudgetRow row;
+    row.name = name;
+    row.change = change;
+    row.unstable = true;
+    row.instability = "particle " + std::to_string(in.id) + " at t = " + format_number(in.t) + " s: " + in.cause;
+    row.max_error = row.median_error = row.p90_error = row.horizon_median = kNaN;
+    row.removed_median = row.removed_p90 = row.removed_max = kNaN;
+    return row;
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+ParticleErrors particle_errors(const Trajectory& run, const Trajectory& reference, const WorldDef& world,
+                               double threshold) {
+    compare_trajectories(run, reference, world);  // throws unless the samples correspond
+    ParticleErrors pe;
+    if (run.t.empty()) return pe;
+    const std::size_t n = run.samples[0].size();
+    pe.max_error.assign(n, 0.0);
+    pe.first_exceed.assign(n, run.t.back());
+    std::vector<char> exceeded(n, 0);
+    for (std::size_t k = 0; k < run.t.size(); ++k) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const double d = position_difference(run.samples[k], reference.samples[k], i, world);
+            pe.max_error[i] = std::max(pe.max_error[i], d);
+            if (!exceeded[i] && d > threshold) {
+                exceeded[i] = 1;
+                pe.first_exceed[i] = run.t[k];
+            }
+        }
+    }
+    return pe;
+}
+
+ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& reference, const Trajectory* baseline,
+                         double threshold) {
+    ErrorBudget b;
+    b.threshold = threshold;
+    b.t_end = scene.run.t_end;
+    b.particles = reference.samples.empty() ? 0 : reference.samples[0].size();
+    Trajectory own;
+    if (!baseline) {
+        const RunOutcome r = simulate_scene(scene, every, own);
+        if (r.instability) throw std::runtime_error("budget: the scene itself went unstable");
+        baseline = &own;
+    }
+    b.rows.push_back(measure("baseline", "the scene as given", *baseline, reference, scene.world, threshold));
+    const BudgetRow base = b.rows.front();  // a copy: push_back below reallocates
+    for (const Variant& v : variants(scene, every)) {
+        Trajectory tr;
+        const RunOutcome r = simulate_scene(v.scene, v.every, tr);
+        if (r.instability) {
+            b.rows.push_back(unstable_row(v.name, v.change, *r.instability));
+            continue;
+        }
+        BudgetRow row = measure(v.name, v.change, tr, reference, scene.world, threshold);
+        row.removed_median = removed(row.median_error, base.median_error);
+        row.removed_p90 = removed(row.p90_error, base.p90_error);
+        row.removed_max = removed(row.max_error, base.max_error);
+        b.rows.push_back(row);
+    }
+    return b;
+}
+
+void print_budget(std::FILE* f, const ErrorBudget& b) {
+    std::fprintf(f,
+                 "error budget over %zu particles, %g s: each row switches one choice of the scene, against the same "
+                 "reference\n  (errors: each particle's largest position error, m; horizon: median time to exceed "
+                 "%g m, s; removed: share of the baseline's error)\n",
+                 b.particles, b.t_end, b.threshold);
+    std::fprintf(f, "  %-11s %-50s %10s %10s %10s %9s %9s %9s\n", "row", "change", "max", "median", "p90", "horizon",
+                 "removed", "(max)");
+    for (const BudgetRow& r : b.rows) {
+        if (r.unstable) {
+            std::fprintf(f, "  %-11s %-50s unstable: %s\n", r.name.c_str(), r.change.c_str(), r.instability.c_str());
+            continue;
+        }
+        char horizon[32];
+        const bool censored = 2 * r.never_exceeded > b.particles;  // the median never exceeds it
+        std::snprintf(horizon, sizeof horizon, censored ? ">%.4g" : "%.4g", censored ? b.t_end : r.horizon_median);
+        char share[32] = "", share_max[32] = "";
+        if (r.name != "baseline") {
+            // +0.0: a share that rounds to zero prints as 0%, not -0%.
+            std::snprintf(share, sizeof share, "%.0f%%", std::round(100.0 * r.removed_median) + 0.0);
+            std::snprintf(share_max, sizeof share_max, "%.0f%%", std::round(100.0 * r.removed_max) + 0.0);
+        }
+        std::fprintf(f, "  %-11s %-50s %10.4g %10.4g %10.4g %9s %9s %9s\n", r.name.c_str(), r.change.c_str(),
+                     r.max_error, r.median_error, r.p90_error, horizon, share, share_max);
+    }
+}
+
+void write_budget_csv(std::FILE* f, const ErrorBudget& b) {
+    std::fputs("name,change,max_error,median_error,p90_error,horizon_median,never_exceeded,removed_median,"
+               "removed_p90,removed_max\n",
+               f);
+    auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
+    for (const BudgetRow& r : b.rows) {
+        std::fprintf(f, "%s,\"%s\",%s,%s,%s,%s,%zu,%s,%s,%s\n", r.name.c_str(), r.change.c_str(),
+                     num(r.max_error).c_str(), num(r.median_error).c_str(), num(r.p90_error).c_str(),
+                     num(r.horizon_median).c_str(), r.never_exceeded, num(r.removed_median).c_str(),
+                     num(r.removed_p90).c_str(), num(r.removed_max).c_str());
+    }
+}
+
+nlohmann::json budget_json(const ErrorBudget& b) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const BudgetRow& r : b.rows) {
+        nlohmann::json j{{"name", r.name},
+                         {"change", r.change},
+                         {"max_error", number_or_null(r.max_error)},
+                         {"median_error", number_or_null(r.median_error)},
+                         {"p90_error", number_or_null(r.p90_error)},
+                         {"horizon_median", number_or_null(r.horizon_median)},
+                         {"never_exceeded", r.never_exceeded},
+                         {"removed_median", number_or_null(r.removed_median)},
+                         {"removed_p90", number_or_null(r.removed_p90)},
+                         {"removed_max", number_or_null(r.removed_max)}};
+        if (r.unstable) j["instability"] = r.instability;
+        rows.push_back(j);
+    }
+    return rows;
+}
+
+}  // namespace eulerlab
