@@ -56,6 +56,26 @@ TEST(ReferenceCrossCheck, CvodeAgreesWithGslOnTheBookScene) {
     EXPECT_LE(std::max(m.impacts_a, m.impacts_b) - std::min(m.impacts_a, m.impacts_b), 5u);
 }
 
+// The book-code preset, whose obstacles have the 1 m overlap tolerance: contact on the
+// shell, the move in to touching and the re-approach inside the shell are the same in
+// both solvers. 40 particles, 30 s, rtol 1e-13: measured max 4.9e-9 m, impacts 334 / 329
+// (the difference is bounces at the rest threshold, as above; 2x margin on it).
+TEST(ReferenceCrossCheck, CvodeAgreesWithGslOnTheBookCodeShell) {
+    const Plan<double> plan = compile_plan<double>(load_scene_file(
+        std::string(EULERLAB_SCENES_DIR) + "/book-code.toml", {"run.scalar=\"double\"", "particles.count=40"}));
+    const std::vector<double> t = uniform_sample_times(30.0, 0.1);
+    const ReferenceResult cv = integrate_reference(plan, t, options_for(ReferenceSolver::cvode_adams, 1e-13, 1e-12));
+    const ReferenceResult gs = integrate_reference(plan, t, options_for(ReferenceSolver::gsl_rk8pd, 1e-13, 1e-12));
+    const TrajectoryError e = compare_trajectories(cv.trajectory, gs.trajectory, plan.world);
+    const EventMatch m = match_events(cv.trajectory, gs.trajectory, plan.particle_count());
+    std::printf("[measured] cvode vs gsl, book-code, rtol 1e-13: max %.3e m; impacts %zu / %zu; first impact "
+                "time max %.3e s\n",
+                e.max_position_error, m.impacts_a, m.impacts_b, m.first_impact_time_error_max);
+    EXPECT_LT(e.max_position_error, 5e-8);  // measured 4.9e-9 m
+    EXPECT_EQ(m.first_target_mismatches, 0u);
+    EXPECT_LE(std::max(m.impacts_a, m.impacts_b) - std::min(m.impacts_a, m.impacts_b), 10u);  // measured 5
+}
+
 TEST(ReferenceCrossCheck, OtherSolversAgreeWithCvodeAdams) {
     const Plan<double> plan = compile_plan<double>(book_text_scene(10));
     const std::vector<double> t = uniform_sample_times(30.0, 0.1);
