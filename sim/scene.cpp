@@ -57,4 +57,12 @@ std::optional<ScalarKind> parse_scalar(const std::string& s) { return value_of(s
 std::optional<WindModel> parse_wind_model(const std::string& s) { return value_of(s, wind_names); }
 std::optional<GeneratorKind> parse_generator(const std::string& s) { return value_of(s, generator_names); }
 
+namespace {
+constexpr std::array<std::pair<ContactLoads, const char*>, 2> contact_loads_names{{
+    {ContactLoads::drop, "drop"}, {ContactLoads::keep, "keep"}}};
+}  // namespace
+
+const char* to_string(ContactLoads k) { return name_of(k, contact_loads_names); }
+std::optional<ContactLoads> parse_contact_loads(const std::string& s) { return value_of(s, contact_loads_names); }
+
 }  // namespace eulerlab

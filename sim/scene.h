@@ -39,6 +39,11 @@ inline bool stored_as_float(ScalarKind k) { return k != ScalarKind::f64; }
 enum class GeneratorKind { suite, libc };
 enum class WindModel { book, relative };
 
+// What the other loads do on a step whose contact acts as the one-step force J/dt
+// (response "force"): the book drops them (only the impact force acts), "keep" adds the
+// impact force to them. A study switch for the error budget; the book's step is "drop".
+enum class ContactLoads { drop, keep };
+
 struct WorldDef {
     double width = 1024.0;   // m
     double height = 768.0;   // m
@@ -56,6 +61,7 @@ struct RunDef {
     std::uint64_t seed = 1;                   // the generator behind every random placement
     double adaptive_tolerance = 1e-3;         // m/s: step-doubling velocity error per step (adaptive)
     double substep_safety = 0.5;              // substep: h <= safety * m/(k|v|) (1 = linear limit/2)
+    ContactLoads contact_loads = ContactLoads::drop;  // loads on a one-step-force contact step
 };
 
 struct ParticleGroupDef {
@@ -172,5 +178,7 @@ std::optional<ResponseMode> parse_response(const std::string& s);
 std::optional<ScalarKind> parse_scalar(const std::string& s);
 std::optional<WindModel> parse_wind_model(const std::string& s);
 std::optional<GeneratorKind> parse_generator(const std::string& s);
+const char* to_string(ContactLoads k);
+std::optional<ContactLoads> parse_contact_loads(const std::string& s);
 
 }  // namespace eulerlab
