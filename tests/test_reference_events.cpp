@@ -303,23 +303,33 @@ TEST_P(Events, ComesToRestInACorner) {
     }
 }
 
-// The book-text scene: at every sample, no particle is inside an obstacle or below the
-// ground (they all spawn well outside).
-TEST_P(Events, BookSceneNeverSinks) {
-    const Plan<double> plan = compile_plan<double>(testing::book_text_scene(40));
-    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(30.0, 0.1), options_for(GetParam()));
-    double worst = kInf;
-    for (const State<double>& s : res.trajectory.samples) {
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            worst = std::min(worst, s.y[i] - (plan.ground->y + 0.1));
-            for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
-                worst = std::min(worst, std::hypot(s.x[i] - plan.obstacles.cx[k], s.y[i] - plan.obstacles.cy[k]) -
-                                            (plan.obstacles.radius[k] + 0.1));
+// Both presets: at every sample, no particle is inside an obstacle or below the ground
+// (they all spawn well outside; on book-code every obstacle contact starts on the 1 m
+// shell and moves the particle in to touching, never past it). What remains is the drift
+// of a particle sliding on an obstacle (the reaction holds it on the circle only to the
+// solver's tolerance): on book-code (e = 0.2, many slides) measured -1.7e-10 m (adams)
+// and -2.0e-9 m (gsl; -2.8e-9 m before the shell was modelled), on book-text -3.2e-11 m
+// and 0.
+TEST_P(Events, BookScenesNeverSink) {
+    const Scene code = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml",
+                                       {"run.scalar=\"double\"", "particles.count=40"});
+    const std::pair<Scene, double> cases[] = {{testing::book_text_scene(40), -1e-9}, {code, -1e-8}};
+    for (const auto& [sc, bound] : cases) {
+        const Plan<double> plan = compile_plan<double>(sc);
+        const ReferenceResult res = integrate_reference(plan, uniform_sample_times(30.0, 0.1), options_for(GetParam()));
+        double worst = kInf;
+        for (const State<double>& s : res.trajectory.samples) {
+            for (std::size_t i = 0; i < s.size(); ++i) {
+                worst = std::min(worst, s.y[i] - (plan.ground->y + 0.1));
+                for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
+                    worst = std::min(worst, std::hypot(s.x[i] - plan.obstacles.cx[k], s.y[i] - plan.obstacles.cy[k]) -
+                                                (plan.obstacles.radius[k] + 0.1));
+            }
         }
+        std::printf("[measured] %s %s: smallest gap at a sample %.3e m, %zu events\n", sc.source.c_str(),
+                    to_string(GetParam()), worst, res.trajectory.events.size());
+        EXPECT_GT(worst, bound) << sc.source;
     }
-    std::printf("[measured] book scene %s: smallest gap at a sample %.3e m, %zu events\n", to_string(GetParam()), worst,
-                res.trajectory.events.size());
-    EXPECT_GT(worst, -1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Events, ::testing::Values(ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd),
