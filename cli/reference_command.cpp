@@ -223,7 +223,7 @@ void run_compare(const CompareArgs& a) {
 
     if (a.budget || bcsv) {
         // Every row against the reference computed above: one integration for the table.
-        const ErrorBudget b = error_budget(scene, every, ref.trajectory, &sim);
+        const ErrorBudget b = error_budget(scene, every, ref.trajectory, &sim, {1.0, ref_err});
         print_budget(stdout, b);
         j["budget"] = budget_json(b);
         if (bcsv) write_budget_csv(bcsv->get(), b);

@@ -86,6 +86,9 @@ BudgetRow unstable_row(const char* name, const std::string& change, const Instab
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// An error the reference resolves (at least 10x its own error estimate), else NaN.
+double resolved(double err, const ErrorBudget& b) { return err >= 10.0 * b.reference_error ? err : kNaN; }
+
 }  // namespace
 
 ParticleErrors particle_errors(const Trajectory& run, const Trajectory& reference, const WorldDef& world,
@@ -111,9 +114,11 @@ ParticleErrors particle_errors(const Trajectory& run, const Trajectory& referenc
 }
 
 ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& reference, const Trajectory* baseline,
-                         double threshold) {
+                         const BudgetOptions& opt) {
+    const double threshold = opt.threshold;
     ErrorBudget b;
     b.threshold = threshold;
+    b.reference_error = opt.reference_error;
     b.t_end = scene.run.t_end;
     b.particles = reference.samples.empty() ? 0 : reference.samples[0].size();
     Trajectory own;
@@ -143,9 +148,9 @@ ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& 
 void print_budget(std::FILE* f, const ErrorBudget& b) {
     std::fprintf(f,
                  "error budget over %zu particles, %g s: each row switches one choice of the scene, against the same "
-                 "reference\n  (errors: each particle's largest position error, m; horizon: median time to exceed "
-                 "%g m, s; removed: share of the baseline's error)\n",
-                 b.particles, b.t_end, b.threshold);
+                 "reference\n  (errors: each particle's largest position error, m, resolved above 10x the reference's "
+                 "estimate %.3g m; horizon: median time to exceed %g m, s; removed: share of the baseline's error)\n",
+                 b.particles, b.t_end, b.reference_error, b.threshold);
     std::fprintf(f, "  %-11s %-50s %10s %10s %10s %9s %9s %9s\n", "row", "change", "max", "median", "p90", "horizon",
                  "removed", "(max)");
     for (const BudgetRow& r : b.rows) {
@@ -162,8 +167,15 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
             std::snprintf(share, sizeof share, "%.0f%%", std::round(100.0 * r.removed_median) + 0.0);
             std::snprintf(share_max, sizeof share_max, "%.0f%%", std::round(100.0 * r.removed_max) + 0.0);
         }
-        std::fprintf(f, "  %-11s %-50s %10.4g %10.4g %10.4g %9s %9s %9s\n", r.name.c_str(), r.change.c_str(),
-                     r.max_error, r.median_error, r.p90_error, horizon, share, share_max);
+        auto err = [&](double v) {
+            char s[32];
+            if (std::isfinite(resolved(v, b))) std::snprintf(s, sizeof s, "%.4g", v);
+            else std::snprintf(s, sizeof s, "unresolved");
+            return std::string(s);
+        };
+        std::fprintf(f, "  %-11s %-50s %10s %10s %10s %9s %9s %9s\n", r.name.c_str(), r.change.c_str(),
+                     err(r.max_error).c_str(), err(r.median_error).c_str(), err(r.p90_error).c_str(), horizon, share,
+                     share_max);
     }
 }
 
@@ -174,7 +186,8 @@ void write_budget_csv(std::FILE* f, const ErrorBudget& b) {
     auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
     for (const BudgetRow& r : b.rows) {
         std::fprintf(f, "%s,\"%s\",%s,%s,%s,%s,%zu,%s,%s,%s\n", r.name.c_str(), r.change.c_str(),
-                     num(r.max_error).c_str(), num(r.median_error).c_str(), num(r.p90_error).c_str(),
+                     num(resolved(r.max_error, b)).c_str(), num(resolved(r.median_error, b)).c_str(),
+                     num(resolved(r.p90_error, b)).c_str(),
                      num(r.horizon_median).c_str(), r.never_exceeded, num(r.removed_median).c_str(),
                      num(r.removed_p90).c_str(), num(r.removed_max).c_str());
     }
@@ -185,9 +198,9 @@ nlohmann::json budget_json(const ErrorBudget& b) {
     for (const BudgetRow& r : b.rows) {
         nlohmann::json j{{"name", r.name},
                          {"change", r.change},
-                         {"max_error", number_or_null(r.max_error)},
-                         {"median_error", number_or_null(r.median_error)},
-                         {"p90_error", number_or_null(r.p90_error)},
+                         {"max_error", number_or_null(resolved(r.max_error, b))},
+                         {"median_error", number_or_null(resolved(r.median_error, b))},
+                         {"p90_error", number_or_null(resolved(r.p90_error, b))},
                          {"horizon_median", number_or_null(r.horizon_median)},
                          {"never_exceeded", r.never_exceeded},
                          {"removed_median", number_or_null(r.removed_median)},

@@ -38,9 +38,18 @@ struct BudgetRow {
     double removed_median = 0.0, removed_p90 = 0.0, removed_max = 0.0;
 };
 
+struct BudgetOptions {
+    double threshold = 1.0;        // m: the horizon is the first time an error exceeds it
+    // m: the reference's own error estimate. An error below 10x it is not resolved by the
+    // reference: printed as "unresolved", null in the JSON, empty in the CSV (as compare's
+    // own figures).
+    double reference_error = 0.0;
+};
+
 struct ErrorBudget {
     std::vector<BudgetRow> rows;  // the baseline first
     double threshold = 1.0;       // m, of the horizon
+    double reference_error = 0.0; // m, see BudgetOptions
     double t_end = 0.0;           // s
     std::size_t particles = 0;
 };
@@ -58,7 +67,7 @@ ParticleErrors particle_errors(const Trajectory& run, const Trajectory& referenc
 // run at those samples (compare already has it); otherwise it is run here. The fine-dt
 // row runs at dt/100 sampled every 100·every steps: the same sample times.
 ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& reference,
-                         const Trajectory* baseline = nullptr, double threshold = 1.0);
+                         const Trajectory* baseline = nullptr, const BudgetOptions& opt = {});
 
 void print_budget(std::FILE* f, const ErrorBudget& b);
 // name,change,max_error,median_error,p90_error,horizon_median,never_exceeded,removed_median,removed_p90,removed_max

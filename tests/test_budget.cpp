@@ -41,6 +41,22 @@ TEST(Budget, ParticleErrorsAreWrapAwareAndGiveTheFirstExceedance) {
     EXPECT_EQ(pe.first_exceed[1], 2.0);  // never: counted as t_end
 }
 
+// An error below 10x the reference's own error estimate is not a number in the JSON.
+TEST(Budget, ErrorsTheReferenceCannotResolveAreNull) {
+    ErrorBudget b;
+    b.reference_error = 0.05;
+    BudgetRow r;
+    r.name = "baseline";
+    r.max_error = 2.0;
+    r.median_error = 0.5;  // exactly 10x: resolved
+    r.p90_error = 0.4999;
+    b.rows.push_back(r);
+    const nlohmann::json j = budget_json(b);
+    EXPECT_EQ(j[0]["max_error"], 2.0);
+    EXPECT_EQ(j[0]["median_error"], 0.5);
+    EXPECT_TRUE(j[0]["p90_error"].is_null());
+}
+
 // Book-code, 20 particles, 30 s, against one CVODE trajectory. Until a particle's first
 // contact only the free fall differs between the rows: semi-implicit Euler runs ahead of
 // the fall by about (dt/2)|v|, which passes 1 m at about 2 s (|v| ~ 19 m/s) at dt = 0.1 s.

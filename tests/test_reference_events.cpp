@@ -2,10 +2,11 @@
 // wrap, resting on an obstacle and in a corner; nothing ever sinks into a surface.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "reference/compare.h"
 #include "reference/reference.h"
