@@ -181,6 +181,33 @@ TEST_P(Events, OverlapToleranceShellIsTheContact) {
     EXPECT_EQ(end.vy[0], 0.0);
 }
 
+// Spawned inside the shell (0.5 m above the surface, tol = 1 m, no forces): approaching,
+// the particle is in contact at t = 0, moved down to touching and sent back up at once;
+// moving away, nothing happens, and it leaves the shell unhindered.
+TEST_P(Events, SpawnedInsideTheShell) {
+    const double R = 20.0, r = 0.1, tol = 1.0, e = 0.6, M = 100.0, m = 1.0;
+    const double q = (1.0 + e) / (1.0 + m / M) - 1.0;
+    for (double vy : {-1.0, 1.0}) {
+        Scene sc = bare_scene();
+        sc.particle.push_back(particle_at(500.0, 300.0 + R + r + 0.5, 0.0, vy));
+        ObstacleDef ob = obstacle_at(500.0, 300.0, R, M, e);
+        ob.overlap_tolerance = tol;
+        sc.obstacle.push_back(ob);
+        const Plan<double> plan = compile_plan<double>(sc);
+        const ReferenceResult res = integrate_reference(plan, {0.0, 2.0}, options_for(GetParam()));
+        const double y_end = res.trajectory.samples.back().y[0];
+        if (vy < 0.0) {
+            ASSERT_EQ(res.trajectory.events.size(), 1u);
+            EXPECT_EQ(res.trajectory.events[0].t, 0.0);
+            EXPECT_NEAR(res.trajectory.events[0].vn_out, q, 1e-14);
+            EXPECT_NEAR(y_end, 300.0 + R + r + 2.0 * q, 1e-12);  // from the surface, not from the spawn point
+        } else {
+            EXPECT_TRUE(res.trajectory.events.empty());
+            EXPECT_NEAR(y_end, 300.0 + R + r + 0.5 + 2.0, 1e-12);
+        }
+    }
+}
+
 // The book-code preset (overlap tolerance 1 m): the book's step meets the obstacles on
 // the shell r + R + 1 m; a reference that made contact on the surface instead would be
 // late by ~1 m / |v| at every obstacle impact. First impacts of 200 particles (the book's
