@@ -33,7 +33,14 @@ struct Variant {
     std::string change;
     Scene scene;
     long long every;
+    std::string note = {};
 };
+
+bool has_overlap_tolerance(const Scene& s) {
+    bool any = s.obstacles && s.obstacles->count > 0 && s.obstacles->overlap_tolerance > 0.0;
+    for (const ObstacleDef& o : s.obstacle) any |= o.overlap_tolerance > 0.0;
+    return any;
+}
 
 std::vector<Variant> variants(const Scene& scene, long long every) {
     std::vector<Variant> v;
@@ -52,6 +59,9 @@ std::vector<Variant> variants(const Scene& scene, long long every) {
         r.collisions = CollisionMode::swept;
         r.response = ResponseMode::impulse;
     }, same);
+    if (has_overlap_tolerance(scene))
+        v.back().note = "the swept test makes contact on the surface r + R and ignores the obstacles' overlap "
+                        "tolerance, which the reference solves: this row includes that difference of contact law";
     const double fine = scene.run.dt / kFineFactor;
     with("fine_dt", "dt " + format_number(scene.run.dt) + " -> " + format_number(fine) + " s",
          [fine](RunDef& r) { r.dt = fine; }, every * kFineFactor);
@@ -137,6 +147,7 @@ ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& 
             continue;
         }
         BudgetRow row = measure(v.name, v.change, tr, reference, scene.world, threshold);
+        row.note = v.note;
         row.removed_median = removed(row.median_error, base.median_error);
         row.removed_p90 = removed(row.p90_error, base.p90_error);
         row.removed_max = removed(row.max_error, base.max_error);
@@ -177,6 +188,8 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
                      err(r.max_error).c_str(), err(r.median_error).c_str(), err(r.p90_error).c_str(), horizon, share,
                      share_max);
     }
+    for (const BudgetRow& r : b.rows)
+        if (!r.note.empty()) std::fprintf(f, "  note (%s): %s\n", r.name.c_str(), r.note.c_str());
 }
 
 void write_budget_csv(std::FILE* f, const ErrorBudget& b) {
@@ -207,6 +220,7 @@ nlohmann::json budget_json(const ErrorBudget& b) {
                          {"removed_p90", number_or_null(r.removed_p90)},
                          {"removed_max", number_or_null(r.removed_max)}};
         if (r.unstable) j["instability"] = r.instability;
+        if (!r.note.empty()) j["note"] = r.note;
         rows.push_back(j);
     }
     return rows;

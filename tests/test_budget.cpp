@@ -77,6 +77,8 @@ TEST(Budget, BookCodeTableAgainstOneReference) {
     }
     const BudgetRow& base = b.rows[0];
     EXPECT_EQ(base.removed_median, 0.0);
+    // The code preset's 1 m overlap tolerance is a contact law the swept test lacks.
+    for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(b.rows[k].note.empty(), k != 4) << names[k];
 
     // Each row is its own run measured against the same reference: the fine-dt row, which
     // samples every 100 of its steps, gives compare_trajectories' maximum on its own run.
