@@ -2,10 +2,11 @@
 // wrap, resting on an obstacle and in a corner; nothing ever sinks into a surface.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "reference/compare.h"
 #include "reference/reference.h"
@@ -180,6 +181,33 @@ TEST_P(Events, OverlapToleranceShellIsTheContact) {
     EXPECT_EQ(end.vy[0], 0.0);
 }
 
+// Spawned inside the shell (0.5 m above the surface, tol = 1 m, no forces): approaching,
+// the particle is in contact at t = 0, moved down to touching and sent back up at once;
+// moving away, nothing happens, and it leaves the shell unhindered.
+TEST_P(Events, SpawnedInsideTheShell) {
+    const double R = 20.0, r = 0.1, tol = 1.0, e = 0.6, M = 100.0, m = 1.0;
+    const double q = (1.0 + e) / (1.0 + m / M) - 1.0;
+    for (double vy : {-1.0, 1.0}) {
+        Scene sc = bare_scene();
+        sc.particle.push_back(particle_at(500.0, 300.0 + R + r + 0.5, 0.0, vy));
+        ObstacleDef ob = obstacle_at(500.0, 300.0, R, M, e);
+        ob.overlap_tolerance = tol;
+        sc.obstacle.push_back(ob);
+        const Plan<double> plan = compile_plan<double>(sc);
+        const ReferenceResult res = integrate_reference(plan, {0.0, 2.0}, options_for(GetParam()));
+        const double y_end = res.trajectory.samples.back().y[0];
+        if (vy < 0.0) {
+            ASSERT_EQ(res.trajectory.events.size(), 1u);
+            EXPECT_EQ(res.trajectory.events[0].t, 0.0);
+            EXPECT_NEAR(res.trajectory.events[0].vn_out, q, 1e-14);
+            EXPECT_NEAR(y_end, 300.0 + R + r + 2.0 * q, 1e-12);  // from the surface, not from the spawn point
+        } else {
+            EXPECT_TRUE(res.trajectory.events.empty());
+            EXPECT_NEAR(y_end, 300.0 + R + r + 0.5 + 2.0, 1e-12);
+        }
+    }
+}
+
 // The book-code preset (overlap tolerance 1 m): the book's step meets the obstacles on
 // the shell r + R + 1 m; a reference that made contact on the surface instead would be
 // late by ~1 m / |v| at every obstacle impact. First impacts of 200 particles (the book's
@@ -303,23 +331,33 @@ TEST_P(Events, ComesToRestInACorner) {
     }
 }
 
-// The book-text scene: at every sample, no particle is inside an obstacle or below the
-// ground (they all spawn well outside).
-TEST_P(Events, BookSceneNeverSinks) {
-    const Plan<double> plan = compile_plan<double>(testing::book_text_scene(40));
-    const ReferenceResult res = integrate_reference(plan, uniform_sample_times(30.0, 0.1), options_for(GetParam()));
-    double worst = kInf;
-    for (const State<double>& s : res.trajectory.samples) {
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            worst = std::min(worst, s.y[i] - (plan.ground->y + 0.1));
-            for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
-                worst = std::min(worst, std::hypot(s.x[i] - plan.obstacles.cx[k], s.y[i] - plan.obstacles.cy[k]) -
-                                            (plan.obstacles.radius[k] + 0.1));
+// Both presets: at every sample, no particle is inside an obstacle or below the ground
+// (they all spawn well outside; on book-code every obstacle contact starts on the 1 m
+// shell and moves the particle in to touching, never past it). What remains is the drift
+// of a particle sliding on an obstacle (the reaction holds it on the circle only to the
+// solver's tolerance): on book-code (e = 0.2, many slides) measured -1.7e-10 m (adams)
+// and -2.0e-9 m (gsl; -2.8e-9 m before the shell was modelled), on book-text -3.2e-11 m
+// and 0.
+TEST_P(Events, BookScenesNeverSink) {
+    const Scene code = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml",
+                                       {"run.scalar=\"double\"", "particles.count=40"});
+    const std::pair<Scene, double> cases[] = {{testing::book_text_scene(40), -1e-9}, {code, -1e-8}};
+    for (const auto& [sc, bound] : cases) {
+        const Plan<double> plan = compile_plan<double>(sc);
+        const ReferenceResult res = integrate_reference(plan, uniform_sample_times(30.0, 0.1), options_for(GetParam()));
+        double worst = kInf;
+        for (const State<double>& s : res.trajectory.samples) {
+            for (std::size_t i = 0; i < s.size(); ++i) {
+                worst = std::min(worst, s.y[i] - (plan.ground->y + 0.1));
+                for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
+                    worst = std::min(worst, std::hypot(s.x[i] - plan.obstacles.cx[k], s.y[i] - plan.obstacles.cy[k]) -
+                                                (plan.obstacles.radius[k] + 0.1));
+            }
         }
+        std::printf("[measured] %s %s: smallest gap at a sample %.3e m, %zu events\n", sc.source.c_str(),
+                    to_string(GetParam()), worst, res.trajectory.events.size());
+        EXPECT_GT(worst, bound) << sc.source;
     }
-    std::printf("[measured] book scene %s: smallest gap at a sample %.3e m, %zu events\n", to_string(GetParam()), worst,
-                res.trajectory.events.size());
-    EXPECT_GT(worst, -1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Events, ::testing::Values(ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd),
