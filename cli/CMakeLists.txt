@@ -6,6 +6,7 @@ add_executable(eulerlab
   report_command.cpp
   study_command.cpp
   tune_command.cpp
+  bench_command.cpp
 )
 target_include_directories(eulerlab PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(eulerlab PRIVATE eulerlab_studies eulerlab_reference eulerlab_sim eulerlab_flags CLI11::CLI11 nlohmann_json::nlohmann_json)

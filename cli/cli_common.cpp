@@ -21,6 +21,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
                        "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
         cmd.add_option("--collisions", o.collisions, "discrete or swept");
         cmd.add_option("--response", o.response, "force or impulse");
+        cmd.add_option("--threads", o.threads, "worker threads (run.threads; default the machine's cores)")
+            ->check(CLI::PositiveNumber);
     }
     cmd.add_option("--scalar", o.scalar, "float or double");
 }
@@ -34,6 +36,7 @@ Scene load_scene(const SceneOptions& o) {
     if (!o.integrator.empty()) overrides.push_back("run.integrator=\"" + o.integrator + "\"");
     if (!o.collisions.empty()) overrides.push_back("run.collisions=\"" + o.collisions + "\"");
     if (!o.response.empty()) overrides.push_back("run.response=\"" + o.response + "\"");
+    if (o.threads != 0) overrides.push_back("run.threads=" + std::to_string(o.threads));
     if (!o.scalar.empty()) overrides.push_back("run.scalar=\"" + o.scalar + "\"");
     Scene scene;
     try {

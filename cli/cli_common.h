@@ -29,6 +29,7 @@ struct SceneOptions {
     std::string integrator, collisions, response, scalar;
     double dt = 0.0, t_end = 0.0;     // 0: the scene's
     double sample_dt = 0.0;           // 0: every step
+    int threads = 0;                  // 0: the scene's run.threads
 };
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options);

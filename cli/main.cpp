@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/bench_command.h"
 #include "cli/cli_common.h"
 #include "cli/reference_command.h"
 #include "cli/report_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     register_report_command(app, exit_code);
     register_study_commands(app, exit_code);
     register_tune_command(app, exit_code);
+    register_bench_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

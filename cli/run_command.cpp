@@ -48,6 +48,7 @@ void run_scene(const Scene& scene, const RunArgs& a) {
         j["response"] = to_string(plan.response);
         j["particles"] = plan.particle_count();
         j["obstacles"] = plan.obstacles.size();
+        j["threads"] = r.threads;
         j["steps"] = r.steps;
         j["substeps"] = r.substeps;
         j["events"] = r.events.size();

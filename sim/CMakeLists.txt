@@ -10,9 +10,12 @@ add_library(eulerlab_sim STATIC
   step.cpp
   stability.cpp
   run.cpp
+  worker_pool.cpp
+  blocked_world.cpp
   csv.cpp
   book_port.cpp
 )
 target_include_directories(eulerlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eulerlab_sim PRIVATE eulerlab_flags)
 target_link_libraries(eulerlab_sim PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(eulerlab_sim PUBLIC Threads::Threads)

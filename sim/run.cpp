@@ -1,10 +1,10 @@
 #include "sim/run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
-#include "sim/step.h"
-#include "sim/world.h"
+#include "sim/blocked_world.h"
 
 namespace eulerlab {
 
@@ -35,32 +35,29 @@ double step_time(long long k, double dt) {
 template <class T>
 RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const SampleSink<T>& sink) {
     RunOutcome out;
-    World<T> w = make_world(plan, opt.record_events);
+    const int threads = resolve_threads(plan.run.threads, plan.particle_count(), plan.run.integrator);
+    BlockedWorld<T> bw = make_blocked_world(plan, opt.record_events, threads);
     const long long n = step_count(plan.run.t_end, plan.run.dt).value_or(0);
     const long long every = std::max<long long>(1, opt.steps_per_sample);
-    sink(0.0, w.state);
+    State<T> sample = plan.initial;
+    sink(0.0, sample);
     // The clock is read once per sample block, not per step: a process-CPU clock read
-    // costs about a microsecond, which would swamp the step of a small scene.
+    // costs about a microsecond, which would swamp the step of a small scene. It counts
+    // the CPU time of every thread of the process.
     double cpu = 0.0;
-    double block_start = cpu_now();
-    for (long long k = 1; k <= n; ++k) {
-        step(w);
-        std::optional<Instability> bad = find_instability(w);
-        if (bad) {
-            out.instability = std::move(bad);
-            break;
-        }
-        if (k % every == 0 || k == n) {
-            cpu += cpu_now() - block_start;
-            sink(w.t, w.state);
-            block_start = cpu_now();
-        }
+    while (bw.steps < n && !out.instability) {
+        const long long chunk = std::min(every - bw.steps % every, n - bw.steps);
+        const double block_start = cpu_now();
+        out.instability = advance(bw, chunk, true, out.events);
+        cpu += cpu_now() - block_start;
+        if (out.instability) break;
+        gather_state(bw, sample);
+        sink(step_time(bw.steps, plan.run.dt), sample);
     }
-    if (out.instability) cpu += cpu_now() - block_start;
-    out.steps = w.steps;
-    out.substeps = w.substeps;
+    out.steps = bw.steps;
+    out.substeps = substeps(bw);
     out.cpu_seconds = cpu;
-    out.events = std::move(w.events);
+    out.threads = bw.size();
     return out;
 }
 

@@ -1,5 +1,7 @@
 // The run loop: step a world from t = 0 to t_end, hand each sample to a sink, stop at
-// the first numerically unstable state.
+// the first numerically unstable state. The particles are stepped in plan.run.threads
+// blocks (sim/blocked_world.h); samples, events and the instability found do not depend
+// on the number.
 #pragma once
 
 #include <functional>
@@ -21,7 +23,8 @@ struct RunOptions {
 struct RunOutcome {
     long long steps = 0;              // outer steps of dt
     long long substeps = 0;           // inner steps (substep, adaptive)
-    double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks
+    double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks (all threads)
+    std::size_t threads = 1;          // blocks the particles were stepped in (sim/blocked_world.h)
     std::optional<Instability> instability;
     EventLog events;
 };

@@ -56,6 +56,7 @@ struct RunDef {
     std::uint64_t seed = 1;                   // the generator behind every random placement
     double adaptive_tolerance = 1e-3;         // m/s: step-doubling velocity error per step (adaptive)
     double substep_safety = 0.5;              // substep: h <= safety * m/(k|v|) (1 = linear limit/2)
+    int threads = 0;                          // worker threads; 0: the machine's cores (sim/blocked_world.h)
 };
 
 struct ParticleGroupDef {

@@ -55,7 +55,8 @@ using KeyList = std::span<const std::string_view>;
 constexpr std::string_view world_keys[] = {"width", "height", "wrap_x", "wrap_y"};
 constexpr std::string_view run_keys[] = {"integrator", "dt",   "t_end",
                                          "scalar",     "collisions", "response",
-                                         "seed",       "adaptive_tolerance", "substep_safety"};
+                                         "seed",       "adaptive_tolerance", "substep_safety",
+                                         "threads"};
 constexpr std::string_view particles_keys[] = {"count",     "mass",          "radius",  "spawn_min",
                                                "spawn_max", "integer_spawn", "velocity", "generator"};
 constexpr std::string_view particle_keys[] = {"position", "velocity", "mass", "radius"};
@@ -387,6 +388,9 @@ void read_run(const Section& s, RunDef& r) {
     read_seed(s, "seed", r.seed);
     read_number(s, "adaptive_tolerance", r.adaptive_tolerance, positive);
     read_number(s, "substep_safety", r.substep_safety, safety_factor);
+    // More threads than this is a typo, not a machine.
+    if (const toml::node* n = s.table->get("threads"))
+        r.threads = static_cast<int>(integer_value(s, *n, full_name(s, "threads"), 1, 4096));
 }
 
 void read_particles(const Section& s, ParticleGroupDef& g) {

@@ -11,28 +11,6 @@ namespace eulerlab {
 
 namespace {
 
-template <class T>
-void wrap_positions(World<T>& w, double t) {
-    const WorldDef& wd = w.plan->world;
-    State<T>& s = w.state;
-    const std::size_t n = s.size();
-    // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.
-    auto wrap_axis = [&](std::vector<T>& pos, const std::vector<T>& vel, T extent) {
-        for (std::size_t i = 0; i < n; ++i) {
-            if (pos[i] > extent) {
-                pos[i] = T(0);
-                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
-            }
-            if (pos[i] < T(0)) {
-                pos[i] = extent;
-                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
-            }
-        }
-    };
-    if (wd.wrap_x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
-    if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
-}
-
 // h_wide: the step in double where the scene gives it exactly (the outer step: run.dt),
 // else the float step widened; the listing's impact force divides by it.
 template <class T>
@@ -112,6 +90,28 @@ void adaptive_step(World<T>& w, T dt) {
 }  // namespace
 
 template <class T>
+void wrap_positions(World<T>& w, double t) {
+    const WorldDef& wd = w.plan->world;
+    State<T>& s = w.state;
+    const std::size_t n = s.size();
+    // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.
+    auto wrap_axis = [&](std::vector<T>& pos, const std::vector<T>& vel, T extent) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (pos[i] > extent) {
+                pos[i] = T(0);
+                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
+            }
+            if (pos[i] < T(0)) {
+                pos[i] = extent;
+                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
+            }
+        }
+    };
+    if (wd.wrap_x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
+    if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
+}
+
+template <class T>
 void step(World<T>& w) {
     const T dt = static_cast<T>(w.plan->run.dt);
     switch (w.plan->run.integrator) {
@@ -125,5 +125,7 @@ void step(World<T>& w) {
 
 template void step(World<float>&);
 template void step(World<double>&);
+template void wrap_positions(World<float>&, double);
+template void wrap_positions(World<double>&, double);
 
 }  // namespace eulerlab

@@ -18,7 +18,14 @@ namespace eulerlab {
 template <class T>
 void step(World<T>& w);
 
+// Stage 5 on its own (for the stage benchmarks): positions that left the window re-enter
+// at the opposite edge, with a wrap event at time t when events are recorded.
+template <class T>
+void wrap_positions(World<T>& w, double t);
+
 extern template void step(World<float>&);
 extern template void step(World<double>&);
+extern template void wrap_positions(World<float>&, double);
+extern template void wrap_positions(World<double>&, double);
 
 }  // namespace eulerlab

@@ -13,6 +13,7 @@ add_library(eulerlab_studies STATIC
   restitution.cpp
   tune.cpp
   tuning.cpp
+  bench.cpp
 )
 target_include_directories(eulerlab_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eulerlab_studies PRIVATE

@@ -7,6 +7,7 @@ add_executable(eulerlab_tests
   test_contacts.cpp
   test_book_port.cpp
   test_run.cpp
+  test_threads.cpp
   test_forces.cpp
   test_hard_cases.cpp
   test_scene_toml.cpp
@@ -26,6 +27,8 @@ target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerl
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
+add_test(NAME cli.bench
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 

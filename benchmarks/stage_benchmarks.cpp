@@ -1,0 +1,103 @@
+// Google Benchmark micro-benchmarks of the stages of one step (sim/step.h) on the code
+// preset in its own arithmetic, mid-fall (200 steps in, when the units are among the
+// obstacles and on the ground). Not a test: run by hand, e.g.
+//   build/benchmarks/eulerlab_stage_benchmarks --benchmark_format=json > stages.json
+// Each stage runs over N particles per iteration; items_per_second is particles/s.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+
+#include "sim/contacts.h"
+#include "sim/integrators.h"
+#include "sim/plan.h"
+#include "sim/scene_toml.h"
+#include "sim/step.h"
+#include "sim/world.h"
+
+namespace {
+
+using namespace eulerlab;
+
+constexpr long long kWarmSteps = 200;
+
+// The plan outlives the world that points to it: one per particle count, kept.
+const Plan<float>& code_preset(long long particles) {
+    static std::map<long long, Plan<float>> plans;
+    auto it = plans.find(particles);
+    if (it == plans.end()) {
+        const Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml",
+                                        {"particles.count=" + std::to_string(particles)});
+        it = plans.emplace(particles, compile_plan<float>(s)).first;
+    }
+    return it->second;
+}
+
+World<float> mid_fall(long long particles) {
+    World<float> w = make_world(code_preset(particles), false);
+    for (long long k = 0; k < kWarmSteps; ++k) step(w);
+    return w;
+}
+
+void finish(benchmark::State& st, long long particles) {
+    st.SetItemsProcessed(st.iterations() * particles);
+}
+
+void BM_Forces(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0));
+    const std::size_t n = w.state.size();
+    for (auto _ : st) {
+        w.forces.run({w.plan, w.state.vx.data(), w.state.vy.data(), w.scratch.fx.data(), w.scratch.fy.data(), n});
+        benchmark::DoNotOptimize(w.scratch.fx.data());
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
+void BM_DiscreteContacts(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0));
+    const float h = static_cast<float>(w.plan->run.dt);
+    for (auto _ : st) {
+        discrete_contacts(w, w.t, h, w.plan->run.dt, true);
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
+void BM_Integrate(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0));
+    const float h = static_cast<float>(w.plan->run.dt);
+    for (auto _ : st) {
+        update_free_flight(w, IntegratorKind::book, h, true);
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
+void BM_Wrap(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0));
+    for (auto _ : st) {
+        wrap_positions(w, w.t);
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
+void BM_WholeStep(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0));
+    for (auto _ : st) {
+        step(w);
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
+BENCHMARK(BM_Forces)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_DiscreteContacts)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_Integrate)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_Wrap)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_WholeStep)->Arg(1000)->Arg(10000);
+
+}  // namespace
+
+BENCHMARK_MAIN();

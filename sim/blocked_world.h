@@ -1,0 +1,78 @@
+// A world split into contiguous blocks of particles, each stepped by its own thread.
+//
+// Particles do not interact within a step (obstacles are static, forces depend on the
+// particle's own velocity), so a block stepped alone through the whole fixed sequence of
+// stages gives the bits the block would get inside the whole world: each block is an
+// ordinary World over a plan holding only its particles. What a run reads across blocks
+// is merged in an order that does not depend on the split: the state by particle id, the
+// events of each step by (time, id) with a particle's own events in the order its step
+// made them, the first unstable state by (step, id).
+//
+// Substep and adaptive share one step size over all particles (the worst particle sets
+// it), so splitting them would change their numbers: they always run as one block.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/stability.h"
+#include "sim/worker_pool.h"
+#include "sim/world.h"
+
+namespace eulerlab {
+
+// Threads a run uses. requested > 0: that many (at most one per particle); 0: the
+// machine's cores, but at most one per auto_block_particles particles, because a block
+// smaller than that costs more in hand-over than it saves. 1 for substep and adaptive.
+inline constexpr std::size_t auto_block_particles = 1000;
+int resolve_threads(int requested, std::size_t particles, IntegratorKind integrator);
+
+template <class T>
+struct BlockedWorld {
+    std::vector<std::size_t> first;                 // blocks + 1 bounds: block b is [first[b], first[b+1])
+    std::vector<std::unique_ptr<Plan<T>>> plans;     // one per block (empty for a single block)
+    std::vector<World<T>> worlds;
+    std::vector<std::vector<std::size_t>> marks;    // per block: its event count after each step of a chunk
+    std::vector<long long> bad_step;                // per block: step of its first unstable state, or -1
+    std::vector<std::optional<Instability>> bad;
+    std::unique_ptr<WorkerPool> pool;
+    long long steps = 0;                            // steps every block has completed
+    std::size_t size() const { return worlds.size(); }
+};
+
+// The plan of particles [begin, end) of plan: their properties and initial state, every
+// effect and obstacle of the whole plan.
+template <class T>
+Plan<T> sub_plan(const Plan<T>& plan, std::size_t begin, std::size_t end);
+
+template <class T>
+BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int threads);
+
+// Advances every block by k steps. With check, a block stops at its first unstable
+// state; the earliest (step, id) of those is returned and the world's steps end there.
+// Events of the steps are appended to log (when recorded) in the split-free order.
+template <class T>
+std::optional<Instability> advance(BlockedWorld<T>& bw, long long k, bool check, EventLog& log);
+
+// The whole state, by particle id.
+template <class T>
+void gather_state(const BlockedWorld<T>& bw, State<T>& out);
+
+// Inner steps (substep, adaptive) summed over the blocks.
+template <class T>
+long long substeps(const BlockedWorld<T>& bw);
+
+extern template Plan<float> sub_plan(const Plan<float>&, std::size_t, std::size_t);
+extern template Plan<double> sub_plan(const Plan<double>&, std::size_t, std::size_t);
+extern template BlockedWorld<float> make_blocked_world(const Plan<float>&, bool, int);
+extern template BlockedWorld<double> make_blocked_world(const Plan<double>&, bool, int);
+extern template std::optional<Instability> advance(BlockedWorld<float>&, long long, bool, EventLog&);
+extern template std::optional<Instability> advance(BlockedWorld<double>&, long long, bool, EventLog&);
+extern template void gather_state(const BlockedWorld<float>&, State<float>&);
+extern template void gather_state(const BlockedWorld<double>&, State<double>&);
+extern template long long substeps(const BlockedWorld<float>&);
+extern template long long substeps(const BlockedWorld<double>&);
+
+}  // namespace eulerlab

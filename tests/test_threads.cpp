@@ -1,0 +1,133 @@
+// Threads (sim/blocked_world.h): a run split over 1, 2 or 3 blocks of particles gives the
+// same bits in every sample, the same events in the same order and the same unstable
+// particle. A hash of everything a run hands out stands for "the same output".
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+
+#include "sim/run.h"
+#include "sim/scene_toml.h"
+#include "tests/sim_fixtures.h"
+
+namespace eulerlab {
+namespace {
+
+struct Fnv1a {
+    std::uint64_t h = 14695981039346656037ull;
+    void bytes(const void* p, std::size_t n) {
+        const auto* c = static_cast<const unsigned char*>(p);
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+    }
+    template <class V>
+    void value(const V& v) { bytes(&v, sizeof v); }
+    template <class T>
+    void array(const std::vector<T>& v) { bytes(v.data(), v.size() * sizeof(T)); }
+};
+
+struct RunDigest {
+    std::uint64_t samples = 0, events = 0;
+    std::size_t sample_count = 0, event_count = 0, threads = 0;
+    long long steps = 0;
+};
+
+template <class T>
+RunDigest digest_run(Scene s, int threads) {
+    s.run.threads = threads;
+    const Plan<T> plan = compile_plan<T>(s);
+    Fnv1a hs;
+    RunDigest d;
+    const RunOutcome r = run_simulation<T>(plan, RunOptions{1, true}, [&](double t, const State<T>& st) {
+        hs.value(t);
+        hs.array(st.x); hs.array(st.y); hs.array(st.vx); hs.array(st.vy);
+        ++d.sample_count;
+    });
+    EXPECT_FALSE(r.instability.has_value());
+    Fnv1a he;
+    for (const ImpactEvent& e : r.events) {
+        he.value(e.t); he.value(e.id); he.value(e.kind); he.value(e.target); he.value(e.vn_in); he.value(e.vn_out);
+    }
+    d.samples = hs.h;
+    d.events = he.h;
+    d.event_count = r.events.size();
+    d.threads = r.threads;
+    d.steps = r.steps;
+    return d;
+}
+
+Scene preset(const char* name, int particles, double t_end) {
+    Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + name);
+    s.particles->count = particles;
+    s.run.t_end = t_end;
+    return s;
+}
+
+template <class T>
+void expect_same_for_1_2_3_threads(const Scene& s, bool expect_events) {
+    const RunDigest one = digest_run<T>(s, 1);
+    EXPECT_EQ(one.threads, 1u);
+    EXPECT_EQ(one.steps, 100);
+    EXPECT_EQ(one.sample_count, 101u);
+    if (expect_events) {
+        EXPECT_GT(one.event_count, 0u);
+    }
+    for (int threads : {2, 3}) {
+        const RunDigest d = digest_run<T>(s, threads);
+        EXPECT_EQ(d.threads, std::size_t(threads));  // the split did happen
+        EXPECT_EQ(d.samples, one.samples) << threads << " threads";
+        EXPECT_EQ(d.event_count, one.event_count) << threads << " threads";
+        EXPECT_EQ(d.events, one.events) << threads << " threads";
+    }
+}
+
+TEST(Threads, BookCodeIsBitIdenticalFor1_2_3Threads) {
+    // 100 steps of the code preset: the units fall without reaching an obstacle yet.
+    expect_same_for_1_2_3_threads<float>(preset("book-code.toml", 200, 10.0), false);
+}
+
+TEST(Threads, BookCodeWithContactsIsBitIdenticalFor1_2_3Threads) {
+    // Spawned just above the obstacles, so that ground, obstacle and wrap events happen.
+    Scene s = preset("book-code.toml", 200, 10.0);
+    s.particles->spawn_min = {312.0, 318.0};
+    s.particles->spawn_max = {712.0, 368.0};
+    s.particles->velocity = {-60.0, 0.0};
+    expect_same_for_1_2_3_threads<float>(s, true);
+}
+
+TEST(Threads, Rk4SweptIsBitIdenticalFor1_2_3Threads) {
+    Scene s = preset("book-text.toml", 200, 10.0);
+    s.run.integrator = IntegratorKind::rk4;
+    s.run.collisions = CollisionMode::swept;
+    s.run.response = ResponseMode::impulse;
+    s.run.scalar = ScalarKind::f64;
+    expect_same_for_1_2_3_threads<double>(s, true);
+}
+
+TEST(Threads, TheSameUnstableParticleIsReportedForAnySplit) {
+    // 30 particles in the book's wind; particles 17 and 25 are smoke (1 g, r = 5 cm),
+    // which blows up with explicit drag at dt = 0.1 s. The lowest id must be reported,
+    // at the same step, wherever the split falls.
+    Scene s = test::one_particle({100, 500}, {0, 0}, 0.1, 20.0);
+    for (int i = 1; i < 30; ++i) add_particle(s, {100.0 + i, 500.0}, {0.0, 0.0});
+    for (std::size_t i : {17u, 25u}) {
+        s.particle[i].mass = 0.001;
+        s.particle[i].radius = 0.05;
+    }
+    s.gravity = GravityDef{};
+    s.drag = DragDef{};
+    s.wind = WindDef{};
+    std::optional<Instability> first;
+    for (int threads : {1, 2, 3, 7}) {
+        s.run.threads = threads;
+        const Plan<float> plan = compile_plan<float>(s);
+        const RunOutcome r = run_simulation<float>(plan, RunOptions{}, [](double, const State<float>&) {});
+        ASSERT_TRUE(r.instability.has_value()) << threads;
+        if (!first) first = r.instability;
+        EXPECT_EQ(r.instability->id, 17u) << threads;
+        EXPECT_EQ(r.instability->t, first->t) << threads;
+        EXPECT_EQ(r.instability->vx, first->vx) << threads;
+    }
+}
+
+}  // namespace
+}  // namespace eulerlab
