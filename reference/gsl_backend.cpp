@@ -7,7 +7,12 @@
 //    a surface, is found when it first becomes negative);
 //  - the event time is located by Brent's method on g(y(t)), where y(t) is obtained by
 //    re-integrating from the step start (ta, ya) with one rk8pd step of size t - ta, to
-//    1e-13 s: the earliest root over all functions is reported, past the crossing.
+//    1e-13 s: the earliest root over all functions is reported, past the crossing;
+//  - a turning point (root functions [B, 2B)) whose boundary is out of reach over the
+//    step is not located at all (see turning_out_of_reach): the driver only checks a
+//    boundary at its minimum, and this one cannot be negative there;
+//  - after a root the integration goes on from the root with the evolve object reset
+//    (its cached derivative belongs to the end of the abandoned step).
 // The same re-integration is the dense output for samples between steps (none: steps end
 // exactly on each output time) and for the driver's missed-crossing checks.
 #include <gsl/gsl_errno.h>
@@ -41,7 +46,8 @@ void gsl_errors_as_codes() {
 class GslBackend final : public Backend {
 public:
     explicit GslBackend(const BackendConfig& c)
-        : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0) {
+        : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0),
+          boundary_count_((c.root_count - 2) / 2) {
         gsl_errors_as_codes();
         step_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
         probe_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
@@ -95,12 +101,19 @@ public:
             h_ = (t == tout && tout - ta_ < h_before) ? std::max(h, h_before) : h;
             roots_at(y, t, gb_.data());
             double t_root = 0.0;
-            if (locate_earliest(t, t_root)) {
+            if (locate_earliest(t, y, t_root)) {
                 Advance out;
                 out.t = t_root;
                 out.root = true;
                 probe(t_root, y_);
                 t_ = t_root;
+                // The evolve object keeps the derivative at the end of its last step as
+                // the first stage of the next one. The integration goes on from the root
+                // instead, inside that step: with the stale derivative the next step's
+                // error estimate is wrong by h·|f(tb) - f(t_root)|, and the control
+                // halved the step some twenty times before it passed (then regrew it
+                // by 5x a step). Forgetting it costs one evaluation.
+                check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
                 std::copy(y_, y_ + 4, out.y.begin());
                 roots_at(y_, t_, ga_.data());
                 out.flags = flags_;
@@ -168,12 +181,27 @@ private:
         return a != b;
     }
 
+    // A turning point (a minimum of boundary b's distance) matters to the driver only if
+    // the distance could be negative there. Over the step the distance changes by at most
+    // the path length, bounded by the step times twice the larger end speed plus the
+    // speed change (the speed varies smoothly within a step; the factor 2 is the margin):
+    // a boundary farther than that at both ends cannot be reached, and its minimum is
+    // neither located nor reported.
+    bool turning_out_of_reach(int i, double tb, const double* yb) const {
+        const int b = i - boundary_count_;
+        if (b < 0 || b >= boundary_count_) return false;
+        const double va = std::hypot(ya_[2], ya_[3]), vb = std::hypot(yb[2], yb[3]);
+        const double path = (tb - ta_) * (2.0 * std::max(va, vb) + std::hypot(yb[2] - ya_[2], yb[3] - ya_[3]));
+        return std::min(ga_[b], gb_[b]) > path;
+    }
+
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
     // function whose root lies within the tolerance of it is flagged with it.
-    bool locate_earliest(double tb, double& t_root) {
-        std::vector<std::pair<int, double>> found;
+    bool locate_earliest(double tb, const double* yb, double& t_root) {
+        found_.clear();
+        std::vector<std::pair<int, double>>& found = found_;
         for (int i = 0; i < c_.root_count; ++i) {
-            if (!crosses(i)) continue;
+            if (!crosses(i) || turning_out_of_reach(i, tb, yb)) continue;
             Bracket b{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
             b = brent_bracket([&](double t) { return zero_as_positive(root_value(i, t)); }, b, kEventTimeTolerance);
             found.emplace_back(i, b.hi);
@@ -199,6 +227,8 @@ private:
     double y_[4] = {0, 0, 0, 0}, ya_[4] = {0, 0, 0, 0};
     std::vector<double> ga_, gb_, gr_;
     std::vector<int> flags_;
+    std::vector<std::pair<int, double>> found_;  // crossings of the step (kept: no allocation per step)
+    int boundary_count_ = 0;
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 
