@@ -76,6 +76,7 @@ public:
         check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
         check(gsl_odeiv2_step_reset(step_), "gsl_odeiv2_step_reset");
         t_ = ta_ = t0;
+        fa_valid_ = false;
         std::copy(y0, y0 + 4, y_);
         std::copy(y0, y0 + 4, ya_);
         roots_at(y_, t_, ga_.data());
@@ -86,6 +87,7 @@ public:
         for (long n = 0; n < c_.max_steps; ++n) {
             // One accepted step from the current point (t_, y_).
             ta_ = t_;
+            fa_valid_ = false;
             std::copy(y_, y_ + 4, ya_);
             double t = t_;
             double y[4];
@@ -153,6 +155,16 @@ private:
         if (!particle_roots(*p_, t, y, g)) fail_segment(*p_, t, "non-finite root function");
     }
 
+    // f(ta, ya), the first stage of every probe from the step start: evaluated once per
+    // step (rk8pd takes it as dydt_in and gives the same numbers as evaluating it itself).
+    const double* start_derivative() {
+        if (!fa_valid_) {
+            if (!particle_rhs(*p_, ta_, ya_, fa_)) fail_segment(*p_, ta_, "non-finite right-hand side");
+            fa_valid_ = true;
+        }
+        return fa_;
+    }
+
     // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya).
     void probe(double t, double* y) {
         std::copy(ya_, ya_ + 4, y);
@@ -160,7 +172,7 @@ private:
         if (h == 0.0) return;
         double yerr[4];
         check(gsl_odeiv2_step_reset(probe_), "gsl_odeiv2_step_reset");
-        const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, nullptr, nullptr, &sys_);
+        const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, start_derivative(), nullptr, &sys_);
         if (status != GSL_SUCCESS) fail_segment(*p_, t, std::string("gsl_odeiv2_step_apply failed: ") + gsl_strerror(status));
     }
 
@@ -195,6 +207,46 @@ private:
         return std::min(ga_[b], gb_[b]) > path;
     }
 
+    // The position at t on the cubic Hermite through (ta, xa, va) and (tb, xb, vb) (the
+    // velocity entries are left linear: a boundary function reads the position only). Its
+    // error, h^4 |d4x/dt4| / 384, is ~1e-7 m for a 0.1 s step of these scenes: too coarse
+    // for the event, close enough to say where to look for it.
+    void hermite_position(double t, double tb, const double* yb, double* y) const {
+        const double h = tb - ta_, s = (t - ta_) / h, r = 1.0 - s;
+        const double h00 = (1.0 + 2.0 * s) * r * r, h10 = s * r * r, h01 = s * s * (3.0 - 2.0 * s), h11 = -s * s * r;
+        for (int c = 0; c < 2; ++c) {
+            y[c] = h00 * ya_[c] + h10 * h * ya_[c + 2] + h01 * yb[c] + h11 * h * yb[c + 2];
+            y[c + 2] = r * ya_[c + 2] + s * yb[c + 2];
+        }
+    }
+
+    // The crossing of root function i in the step, to kEventTimeTolerance on the exact
+    // (probe) solution. A boundary's crossing is first found on the Hermite position at no
+    // cost in evaluations; a bracket of 1e-7 step around it (widened 30x until the exact
+    // values straddle zero) leaves Brent two or three probes instead of eight or more from
+    // the whole step. Other functions, and a bracket that will not close, take the step.
+    double locate(int i, double tb, const double* yb) {
+        const Bracket whole{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
+        const auto exact = [&](double t) { return zero_as_positive(root_value(i, t)); };
+        if (i < boundary_count_) {
+            double yh[4];
+            const auto cheap = [&](double t) {
+                hermite_position(t, tb, yb, yh);
+                return zero_as_positive(boundary_value(*p_, i, yh));
+            };
+            const double guess = brent_bracket(cheap, whole, kEventTimeTolerance).hi;
+            double width = 1e-7 * (tb - ta_);
+            for (int k = 0; k < 4; ++k, width *= 30.0) {
+                const double lo = std::max(ta_, guess - width), hi = std::min(tb, guess + width);
+                const double f_lo = lo == ta_ ? whole.f_lo : exact(lo);
+                if (!(f_lo > 0.0)) continue;  // the crossing is before lo
+                const double f_hi = hi == tb ? whole.f_hi : exact(hi);
+                if (f_hi < 0.0) return brent_bracket(exact, {lo, hi, f_lo, f_hi}, kEventTimeTolerance).hi;
+            }
+        }
+        return brent_bracket(exact, whole, kEventTimeTolerance).hi;
+    }
+
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
     // function whose root lies within the tolerance of it is flagged with it.
     bool locate_earliest(double tb, const double* yb, double& t_root) {
@@ -202,9 +254,7 @@ private:
         std::vector<std::pair<int, double>>& found = found_;
         for (int i = 0; i < c_.root_count; ++i) {
             if (!crosses(i) || turning_out_of_reach(i, tb, yb)) continue;
-            Bracket b{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
-            b = brent_bracket([&](double t) { return zero_as_positive(root_value(i, t)); }, b, kEventTimeTolerance);
-            found.emplace_back(i, b.hi);
+            found.emplace_back(i, locate(i, tb, yb));
         }
         if (found.empty()) return false;
         t_root = tb;
@@ -229,6 +279,8 @@ private:
     std::vector<int> flags_;
     std::vector<std::pair<int, double>> found_;  // crossings of the step (kept: no allocation per step)
     int boundary_count_ = 0;
+    double fa_[4] = {0, 0, 0, 0};  // f(ta, ya), when fa_valid_
+    bool fa_valid_ = false;
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 
