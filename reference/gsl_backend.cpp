@@ -76,7 +76,7 @@ public:
         check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
         check(gsl_odeiv2_step_reset(step_), "gsl_odeiv2_step_reset");
         t_ = ta_ = t0;
-        fa_valid_ = false;
+        forget_step_start();
         std::copy(y0, y0 + 4, y_);
         std::copy(y0, y0 + 4, ya_);
         roots_at(y_, t_, ga_.data());
@@ -87,7 +87,7 @@ public:
         for (long n = 0; n < c_.max_steps; ++n) {
             // One accepted step from the current point (t_, y_).
             ta_ = t_;
-            fa_valid_ = false;
+            forget_step_start();
             std::copy(y_, y_ + 4, ya_);
             double t = t_;
             double y[4];
@@ -165,15 +165,29 @@ private:
         return fa_;
     }
 
-    // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya).
+    // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya). The probes of
+    // the current step are kept: the root returned is a time Brent has already probed.
     void probe(double t, double* y) {
         std::copy(ya_, ya_ + 4, y);
         const double h = t - ta_;
         if (h == 0.0) return;
+        for (const Probe& q : probes_) {
+            if (q.t == t) {
+                std::copy(q.y.begin(), q.y.end(), y);
+                return;
+            }
+        }
         double yerr[4];
         check(gsl_odeiv2_step_reset(probe_), "gsl_odeiv2_step_reset");
         const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, start_derivative(), nullptr, &sys_);
         if (status != GSL_SUCCESS) fail_segment(*p_, t, std::string("gsl_odeiv2_step_apply failed: ") + gsl_strerror(status));
+        probes_.push_back({t, {y[0], y[1], y[2], y[3]}});
+    }
+
+    // A new step start: its derivative and probes are not known yet.
+    void forget_step_start() {
+        fa_valid_ = false;
+        probes_.clear();
     }
 
     double root_value(int i, double t) {
@@ -281,6 +295,11 @@ private:
     int boundary_count_ = 0;
     double fa_[4] = {0, 0, 0, 0};  // f(ta, ya), when fa_valid_
     bool fa_valid_ = false;
+    struct Probe {
+        double t;
+        std::array<double, 4> y;
+    };
+    std::vector<Probe> probes_;    // this step's probes (kept: no allocation per step)
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 
