@@ -29,6 +29,8 @@ gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.bench
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+add_test(NAME cli.threads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME cli.exit_codes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 

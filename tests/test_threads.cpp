@@ -86,11 +86,13 @@ TEST(Threads, BookCodeIsBitIdenticalFor1_2_3Threads) {
 }
 
 TEST(Threads, BookCodeWithContactsIsBitIdenticalFor1_2_3Threads) {
-    // Spawned just above the obstacles, so that ground, obstacle and wrap events happen.
+    // Spawned across the window among the obstacles, moving left and down: ground,
+    // obstacle and wrap events of particles in different blocks fall in the same steps
+    // (the order of a single block's stages, ground then obstacles, is not id order).
     Scene s = preset("book-code.toml", 200, 10.0);
-    s.particles->spawn_min = {312.0, 318.0};
-    s.particles->spawn_max = {712.0, 368.0};
-    s.particles->velocity = {-60.0, 0.0};
+    s.particles->spawn_min = {0.0, 105.0};
+    s.particles->spawn_max = {1024.0, 300.0};
+    s.particles->velocity = {-40.0, -5.0};
     expect_same_for_1_2_3_threads<float>(s, true);
 }
 
