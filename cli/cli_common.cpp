@@ -21,10 +21,10 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
                        "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
         cmd.add_option("--collisions", o.collisions, "discrete or swept");
         cmd.add_option("--response", o.response, "force or impulse");
-        cmd.add_option("--threads", o.threads, "worker threads (run.threads; default the machine's cores)")
-            ->check(CLI::PositiveNumber);
     }
     cmd.add_option("--scalar", o.scalar, "float or double");
+    cmd.add_option("--threads", o.threads, "worker threads (run.threads; default the machine's cores)")
+        ->check(CLI::PositiveNumber);
 }
 
 Scene load_scene(const SceneOptions& o) {

@@ -12,6 +12,7 @@
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "sim/run.h"
+#include "sim/worker_pool.h"
 #include "studies/comparison.h"
 
 namespace eulerlab::cli {
@@ -42,8 +43,11 @@ void add_solver_options(CLI::App& cmd, SolverArgs& a) {
     cmd.add_option("--solver", a.solver, "cvode (Adams), cvode_bdf, arkode, gsl (rk8pd)");
 }
 
-ReferenceOptions reference_options(const SolverArgs& a) {
+// The reference integrates particles independently on run.threads threads (the machine's
+// cores when the scene leaves it open); its results do not depend on the number.
+ReferenceOptions reference_options(const SolverArgs& a, const Scene& scene) {
     ReferenceOptions o;
+    o.threads = scene.run.threads > 0 ? scene.run.threads : machine_threads();
     const std::optional<ReferenceSolver> s = parse_reference_solver(a.solver);
     if (!s) throw CommandError(exit_usage, "--solver " + a.solver + ": expected cvode, cvode_bdf, arkode or gsl");
     if (!(a.rtol > 0.0) || !std::isfinite(a.rtol)) throw CommandError(exit_usage, "--rtol must be > 0");
@@ -95,7 +99,7 @@ nlohmann::json stats_json(const ReferenceStats& s, std::size_t particles, double
 void run_reference(const ReferenceArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
-    const ReferenceOptions opt = reference_options(a.solver);
+    const ReferenceOptions opt = reference_options(a.solver, scene);
     const Plan<double> plan = compile_plan<double>(scene);
     std::unique_ptr<OutputFile> out, ev, sum;
     if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);
@@ -130,7 +134,7 @@ nlohmann::json resolved_or_null(double err, double ref_err, std::vector<std::str
 void run_compare(const CompareArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
-    const ReferenceOptions opt = reference_options(a.solver);
+    const ReferenceOptions opt = reference_options(a.solver, scene);
     if (a.plot_particles < 1) throw CommandError(exit_usage, "--plot-particles must be >= 1");
     std::unique_ptr<OutputFile> out, ev, rev, sum;
     if (!a.output.empty()) out = std::make_unique<OutputFile>(a.output);

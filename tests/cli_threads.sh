@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# --threads (CONTRACT.md): run and compare write the same files for 1 and 3 threads
-# (trajectory, events, errors), and a bad thread count is a usage error.
+# --threads (CONTRACT.md): run, reference and compare write the same files for 1 and 3
+# threads (trajectory, events, errors), and a bad thread count is a usage error.
 # Usage: cli_threads.sh EULERLAB SCENES_DIR
 set -u
 exe=$1
@@ -16,6 +16,8 @@ for t in 1 3; do
         --threads "$t" -o "$work/run$t.csv" --events "$work/ev$t.csv" --summary "$work/sum$t.json"
     expect 0 "compare on $t threads" -- "$exe" compare "$scenes/book-text.toml" --set particles.count=9 --t-end 3 \
         --threads "$t" -o "$work/cmp$t.csv" --events "$work/cev$t.csv"
+    expect 0 "reference on $t threads" -- "$exe" reference "$scenes/book-text.toml" --set particles.count=7 \
+        --t-end 3 --threads "$t" -o "$work/ref$t.csv" --events "$work/rev$t.csv"
 done
 cmp -s "$work/run1.csv" "$work/run3.csv" && ok || fail "run: trajectories differ between 1 and 3 threads"
 cmp -s "$work/ev1.csv" "$work/ev3.csv" && ok || fail "run: events differ between 1 and 3 threads"
@@ -23,6 +25,8 @@ cmp -s "$work/ev1.csv" "$work/ev3.csv" && ok || fail "run: events differ between
 [ "$(jq -r .threads "$work/sum3.json")" = 3 ] && ok || fail "run summary does not say 3 threads"
 cmp -s "$work/cmp1.csv" "$work/cmp3.csv" && ok || fail "compare: errors differ between 1 and 3 threads"
 cmp -s "$work/cev1.csv" "$work/cev3.csv" && ok || fail "compare: events differ between 1 and 3 threads"
+cmp -s "$work/ref1.csv" "$work/ref3.csv" && ok || fail "reference: trajectories differ between 1 and 3 threads"
+cmp -s "$work/rev1.csv" "$work/rev3.csv" && ok || fail "reference: events differ between 1 and 3 threads"
 
 expect 2 "zero threads" -- "$exe" run "$scenes/book-text.toml" --threads 0 -o "$work/zero.csv"
 expect_no_file "$work/zero.csv" "refused run"
