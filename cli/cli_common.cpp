@@ -37,8 +37,10 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
         text("--collisions", o.collisions, "discrete, swept or split");
         text("--response", o.response, "force or impulse");
     }
-    text("--scalar", o.scalar, "float or double");
+    text("--scalar", o.scalar, "listing, float or double");
     cmd.add_flag("--force", o.force, "run even when the memory or disk estimate exceeds what the machine has");
+    cmd.add_option("--threads", o.threads, "worker threads (run.threads; default the machine's cores)")
+        ->check(CLI::PositiveNumber);
 }
 
 Scene load_scene(const SceneOptions& o) {
@@ -65,6 +67,7 @@ Scene load_scene(const SceneOptions& o) {
     if (o.collisions) add("--collisions", "run.collisions", quoted(*o.collisions), "'" + *o.collisions + "'");
     if (o.response) add("--response", "run.response", quoted(*o.response), "'" + *o.response + "'");
     if (o.scalar) add("--scalar", "run.scalar", quoted(*o.scalar), "'" + *o.scalar + "'");
+    if (o.threads) add("--threads", "run.threads", std::to_string(*o.threads), std::to_string(*o.threads));
     try {
         return load_scene_file(o.scene_path, overrides, labels);
     } catch (const SceneError& e) {

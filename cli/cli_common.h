@@ -31,6 +31,7 @@ struct SceneOptions {
     std::optional<std::string> integrator, collisions, response, scalar;
     std::optional<double> dt, t_end;
     std::optional<double> sample_dt;  // unset: every step
+    std::optional<int> threads;       // unset: the scene's run.threads
     bool force = false;               // --force: run past the memory and disk estimates
 };
 

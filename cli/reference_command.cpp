@@ -16,6 +16,7 @@
 #include "sim/plan.h"
 #include "sim/run.h"
 #include "studies/budget.h"
+#include "sim/worker_pool.h"
 #include "studies/comparison.h"
 
 namespace eulerlab::cli {
@@ -51,8 +52,11 @@ void add_solver_options(CLI::App& cmd, SolverArgs& a) {
     cmd.add_option("--solver", a.solver, "cvode (Adams), cvode_bdf, arkode, gsl (rk8pd)");
 }
 
-ReferenceOptions reference_options(const SolverArgs& a) {
+// The reference integrates particles independently on run.threads threads (the machine's
+// cores when the scene leaves it open); its results do not depend on the number.
+ReferenceOptions reference_options(const SolverArgs& a, const Scene& scene) {
     ReferenceOptions o;
+    o.threads = scene.run.threads > 0 ? scene.run.threads : machine_threads();
     const std::optional<ReferenceSolver> s = parse_reference_solver(a.solver);
     if (!s) throw CommandError(exit_usage, "--solver " + a.solver + ": expected cvode, cvode_bdf, arkode or gsl");
     // Tighter than these the solvers meet only rounding (double's eps is 2.2e-16); looser,
@@ -137,7 +141,7 @@ nlohmann::json stats_json(const ReferenceStats& s, std::size_t particles, double
 void run_reference(const ReferenceArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
-    const ReferenceOptions opt = reference_options(a.solver);
+    const ReferenceOptions opt = reference_options(a.solver, scene);
     OutputSet outputs;
     std::FILE* out = outputs.add("-o", a.output);
     std::FILE* ev = outputs.add("--events", a.events);
@@ -175,7 +179,7 @@ nlohmann::json resolved_or_null(double err, double ref_err, std::vector<std::str
 void run_compare(const CompareArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
-    const ReferenceOptions opt = reference_options(a.solver);
+    const ReferenceOptions opt = reference_options(a.solver, scene);
     if (a.plot_particles < 1) throw CommandError(exit_usage, "--plot-particles must be >= 1");
     OutputSet outputs;
     std::FILE* out = outputs.add("-o", a.output);

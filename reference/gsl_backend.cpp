@@ -7,7 +7,12 @@
 //    a surface, is found when it first becomes negative);
 //  - the event time is located by Brent's method on g(y(t)), where y(t) is obtained by
 //    re-integrating from the step start (ta, ya) with one rk8pd step of size t - ta, to
-//    1e-13 s: the earliest root over all functions is reported, past the crossing.
+//    1e-13 s: the earliest root over all functions is reported, past the crossing;
+//  - a turning point (root functions [B, 2B)) whose boundary is out of reach over the
+//    step is not located at all (see turning_out_of_reach): the driver only checks a
+//    boundary at its minimum, and this one cannot be negative there;
+//  - after a root the integration goes on from the root with the evolve object reset
+//    (its cached derivative belongs to the end of the abandoned step).
 // The same re-integration is the dense output for samples between steps (none: steps end
 // exactly on each output time) and for the driver's missed-crossing checks.
 #include <gsl/gsl_errno.h>
@@ -41,7 +46,10 @@ void gsl_errors_as_codes() {
 class GslBackend final : public Backend {
 public:
     explicit GslBackend(const BackendConfig& c)
-        : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0) {
+        : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0),
+          // Root functions: per boundary its crossing, its turning point and its shell
+          // re-approach (reference/particle_problem.h), then two contact forces.
+          boundary_count_((c.root_count - 2) / 3) {
         gsl_errors_as_codes();
         step_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
         probe_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
@@ -70,6 +78,7 @@ public:
         check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
         check(gsl_odeiv2_step_reset(step_), "gsl_odeiv2_step_reset");
         t_ = ta_ = t0;
+        forget_step_start();
         std::copy(y0, y0 + 4, y_);
         std::copy(y0, y0 + 4, ya_);
         roots_at(y_, t_, ga_.data());
@@ -80,6 +89,7 @@ public:
         for (long n = 0; n < c_.max_steps; ++n) {
             // One accepted step from the current point (t_, y_).
             ta_ = t_;
+            forget_step_start();
             std::copy(y_, y_ + 4, ya_);
             double t = t_;
             double y[4];
@@ -95,12 +105,19 @@ public:
             h_ = (t == tout && tout - ta_ < h_before) ? std::max(h, h_before) : h;
             roots_at(y, t, gb_.data());
             double t_root = 0.0;
-            if (locate_earliest(t, t_root)) {
+            if (locate_earliest(t, y, t_root)) {
                 Advance out;
                 out.t = t_root;
                 out.root = true;
                 probe(t_root, y_);
                 t_ = t_root;
+                // The evolve object keeps the derivative at the end of its last step as
+                // the first stage of the next one. The integration goes on from the root
+                // instead, inside that step: with the stale derivative the next step's
+                // error estimate is wrong by h·|f(tb) - f(t_root)|, and the control
+                // halved the step some twenty times before it passed (then regrew it
+                // by 5x a step). Forgetting it costs one evaluation.
+                check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
                 std::copy(y_, y_ + 4, out.y.begin());
                 roots_at(y_, t_, ga_.data());
                 out.flags = flags_;
@@ -140,15 +157,39 @@ private:
         if (!particle_roots(*p_, t, y, g)) fail_segment(*p_, t, "non-finite root function");
     }
 
-    // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya).
+    // f(ta, ya), the first stage of every probe from the step start: evaluated once per
+    // step (rk8pd takes it as dydt_in and gives the same numbers as evaluating it itself).
+    const double* start_derivative() {
+        if (!fa_valid_) {
+            if (!particle_rhs(*p_, ta_, ya_, fa_)) fail_segment(*p_, ta_, "non-finite right-hand side");
+            fa_valid_ = true;
+        }
+        return fa_;
+    }
+
+    // Dense output: y(t) for t in [ta, t_] by one rk8pd step from (ta, ya). The probes of
+    // the current step are kept: the root returned is a time Brent has already probed.
     void probe(double t, double* y) {
         std::copy(ya_, ya_ + 4, y);
         const double h = t - ta_;
         if (h == 0.0) return;
+        for (const Probe& q : probes_) {
+            if (q.t == t) {
+                std::copy(q.y.begin(), q.y.end(), y);
+                return;
+            }
+        }
         double yerr[4];
         check(gsl_odeiv2_step_reset(probe_), "gsl_odeiv2_step_reset");
-        const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, nullptr, nullptr, &sys_);
+        const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, start_derivative(), nullptr, &sys_);
         if (status != GSL_SUCCESS) fail_segment(*p_, t, std::string("gsl_odeiv2_step_apply failed: ") + gsl_strerror(status));
+        probes_.push_back({t, {y[0], y[1], y[2], y[3]}});
+    }
+
+    // A new step start: its derivative and probes are not known yet.
+    void forget_step_start() {
+        fa_valid_ = false;
+        probes_.clear();
     }
 
     double root_value(int i, double t) {
@@ -168,15 +209,68 @@ private:
         return a != b;
     }
 
+    // A turning point (a minimum of boundary b's distance) matters to the driver only if
+    // the distance could be negative there. Over the step the distance changes by at most
+    // the path length, bounded by the step times twice the larger end speed plus the
+    // speed change (the speed varies smoothly within a step; the factor 2 is the margin):
+    // a boundary farther than that at both ends cannot be reached, and its minimum is
+    // neither located nor reported.
+    bool turning_out_of_reach(int i, double tb, const double* yb) const {
+        const int b = i - boundary_count_;
+        if (b < 0 || b >= boundary_count_) return false;
+        const double va = std::hypot(ya_[2], ya_[3]), vb = std::hypot(yb[2], yb[3]);
+        const double path = (tb - ta_) * (2.0 * std::max(va, vb) + std::hypot(yb[2] - ya_[2], yb[3] - ya_[3]));
+        return std::min(ga_[b], gb_[b]) > path;
+    }
+
+    // The position at t on the cubic Hermite through (ta, xa, va) and (tb, xb, vb) (the
+    // velocity entries are left linear: a boundary function reads the position only). Its
+    // error, h^4 |d4x/dt4| / 384, is ~1e-7 m for a 0.1 s step of these scenes: too coarse
+    // for the event, close enough to say where to look for it.
+    void hermite_position(double t, double tb, const double* yb, double* y) const {
+        const double h = tb - ta_, s = (t - ta_) / h, r = 1.0 - s;
+        const double h00 = (1.0 + 2.0 * s) * r * r, h10 = s * r * r, h01 = s * s * (3.0 - 2.0 * s), h11 = -s * s * r;
+        for (int c = 0; c < 2; ++c) {
+            y[c] = h00 * ya_[c] + h10 * h * ya_[c + 2] + h01 * yb[c] + h11 * h * yb[c + 2];
+            y[c + 2] = r * ya_[c + 2] + s * yb[c + 2];
+        }
+    }
+
+    // The crossing of root function i in the step, to kEventTimeTolerance on the exact
+    // (probe) solution. A boundary's crossing is first found on the Hermite position at no
+    // cost in evaluations; a bracket of 1e-7 step around it (widened 30x until the exact
+    // values straddle zero) leaves Brent two or three probes instead of eight or more from
+    // the whole step. Other functions, and a bracket that will not close, take the step.
+    double locate(int i, double tb, const double* yb) {
+        const Bracket whole{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
+        const auto exact = [&](double t) { return zero_as_positive(root_value(i, t)); };
+        if (i < boundary_count_) {
+            double yh[4];
+            const auto cheap = [&](double t) {
+                hermite_position(t, tb, yb, yh);
+                return zero_as_positive(boundary_value(*p_, i, yh));
+            };
+            const double guess = brent_bracket(cheap, whole, kEventTimeTolerance).hi;
+            double width = 1e-7 * (tb - ta_);
+            for (int k = 0; k < 4; ++k, width *= 30.0) {
+                const double lo = std::max(ta_, guess - width), hi = std::min(tb, guess + width);
+                const double f_lo = lo == ta_ ? whole.f_lo : exact(lo);
+                if (!(f_lo > 0.0)) continue;  // the crossing is before lo
+                const double f_hi = hi == tb ? whole.f_hi : exact(hi);
+                if (f_hi < 0.0) return brent_bracket(exact, {lo, hi, f_lo, f_hi}, kEventTimeTolerance).hi;
+            }
+        }
+        return brent_bracket(exact, whole, kEventTimeTolerance).hi;
+    }
+
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
     // function whose root lies within the tolerance of it is flagged with it.
-    bool locate_earliest(double tb, double& t_root) {
-        std::vector<std::pair<int, double>> found;
+    bool locate_earliest(double tb, const double* yb, double& t_root) {
+        found_.clear();
+        std::vector<std::pair<int, double>>& found = found_;
         for (int i = 0; i < c_.root_count; ++i) {
-            if (!crosses(i)) continue;
-            Bracket b{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
-            b = brent_bracket([&](double t) { return zero_as_positive(root_value(i, t)); }, b, kEventTimeTolerance);
-            found.emplace_back(i, b.hi);
+            if (!crosses(i) || turning_out_of_reach(i, tb, yb)) continue;
+            found.emplace_back(i, locate(i, tb, yb));
         }
         if (found.empty()) return false;
         t_root = tb;
@@ -199,6 +293,15 @@ private:
     double y_[4] = {0, 0, 0, 0}, ya_[4] = {0, 0, 0, 0};
     std::vector<double> ga_, gb_, gr_;
     std::vector<int> flags_;
+    std::vector<std::pair<int, double>> found_;  // crossings of the step (kept: no allocation per step)
+    int boundary_count_ = 0;
+    double fa_[4] = {0, 0, 0, 0};  // f(ta, ya), when fa_valid_
+    bool fa_valid_ = false;
+    struct Probe {
+        double t;
+        std::array<double, 4> y;
+    };
+    std::vector<Probe> probes_;    // this step's probes (kept: no allocation per step)
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 

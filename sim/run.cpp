@@ -1,5 +1,6 @@
 #include "sim/run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -7,8 +8,7 @@
 
 #include "sim/scene_limits.h"
 
-#include "sim/step.h"
-#include "sim/world.h"
+#include "sim/blocked_world.h"
 
 namespace eulerlab {
 
@@ -18,19 +18,6 @@ double cpu_now() {
     timespec ts{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// The adaptive integrator gave up (step.h, adaptive_trials_per_step).
-template <class T>
-Instability stalled_run(const World<T>& w) {
-    const std::size_t i = *w.stalled;
-    char b[320];
-    std::snprintf(b, sizeof b,
-                  "the adaptive integrator used more than %lld trial steps per step of dt on average: "
-                  "run.adaptive_tolerance = %g m/s is not met above its smallest step dt*1e-6",
-                  adaptive_trials_per_step, w.plan->run.adaptive_tolerance);
-    return Instability{i, w.t, double(w.state.x[i]), double(w.state.y[i]), double(w.state.vx[i]),
-                       double(w.state.vy[i]), b};
 }
 
 }  // namespace
@@ -53,34 +40,31 @@ double step_time(long long k, double dt) {
 template <class T>
 RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const SampleSink<T>& sink) {
     RunOutcome out;
-    World<T> w = make_world(plan, opt.record_events);
     const std::optional<long long> steps = step_count(plan.run.t_end, plan.run.dt);
     if (!steps) throw std::invalid_argument("run_simulation: t_end is not a whole number of steps of dt (or beyond max_steps)");
     const long long n = *steps;
+    const int threads = resolve_threads(plan.run.threads, plan.particle_count(), plan.run.integrator);
+    BlockedWorld<T> bw = make_blocked_world(plan, opt.record_events, threads);
     const long long every = std::max<long long>(1, opt.steps_per_sample);
-    sink(0.0, w.state);
+    State<T> sample = plan.initial;
+    sink(0.0, sample);
     // The clock is read once per sample block, not per step: a process-CPU clock read
-    // costs about a microsecond, which would swamp the step of a small scene.
+    // costs about a microsecond, which would swamp the step of a small scene. It counts
+    // the CPU time of every thread of the process.
     double cpu = 0.0;
-    double block_start = cpu_now();
-    for (long long k = 1; k <= n; ++k) {
-        step(w);
-        std::optional<Instability> bad = w.stalled ? stalled_run(w) : find_instability(w);
-        if (bad) {
-            out.instability = std::move(bad);
-            break;
-        }
-        if (k % every == 0 || k == n) {
-            cpu += cpu_now() - block_start;
-            sink(w.t, w.state);
-            block_start = cpu_now();
-        }
+    while (bw.steps < n && !out.instability) {
+        const long long chunk = std::min(every - bw.steps % every, n - bw.steps);
+        const double block_start = cpu_now();
+        out.instability = advance(bw, chunk, true, out.events);
+        cpu += cpu_now() - block_start;
+        if (out.instability) break;
+        gather_state(bw, sample);
+        sink(step_time(bw.steps, plan.run.dt), sample);
     }
-    if (out.instability) cpu += cpu_now() - block_start;
-    out.steps = w.steps;
-    out.substeps = w.substeps;
+    out.steps = bw.steps;
+    out.substeps = substeps(bw);
     out.cpu_seconds = cpu;
-    out.events = std::move(w.events);
+    out.threads = bw.size();
     return out;
 }
 

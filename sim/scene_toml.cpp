@@ -60,7 +60,7 @@ constexpr std::string_view world_keys[] = {"width", "height", "wrap_x", "wrap_y"
 constexpr std::string_view run_keys[] = {"integrator", "dt",   "t_end",
                                          "scalar",     "collisions", "response",
                                          "seed",       "adaptive_tolerance", "substep_safety",
-                                         "contact_loads"};
+                                         "contact_loads", "threads"};
 constexpr std::string_view particles_keys[] = {"count",     "mass",          "radius",  "spawn_min",
                                                "spawn_max", "integer_spawn", "velocity", "generator"};
 constexpr std::string_view particle_keys[] = {"position", "velocity", "mass", "radius"};
@@ -370,6 +370,9 @@ void read_run(const Section& s, RunDef& r) {
     read_seed(s, "seed", r.seed);
     read_number(s, "adaptive_tolerance", r.adaptive_tolerance, positive);
     read_number(s, "substep_safety", r.substep_safety, safety_factor);
+    // More threads than this is a typo, not a machine.
+    if (const toml::node* n = s.table->get("threads"))
+        r.threads = static_cast<int>(integer_value(s, *n, full_name(s, "threads"), 1, 4096));
     read_enum(s, "contact_loads", r.contact_loads, parse_contact_loads);
     const double steps = r.t_end / r.dt;
     if (!(steps <= max_steps + 0.5))

@@ -4,11 +4,30 @@
 #include <cstdio>
 
 #include "sim/drag_scale.h"
+#include "sim/step.h"
 
 namespace eulerlab {
 
+// The adaptive integrator gave up (step.h, adaptive_trials_per_step).
+namespace {
+
+template <class T>
+Instability stalled_run(const World<T>& w) {
+    const std::size_t i = *w.stalled;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "the adaptive integrator used more than %lld trial steps per step of dt on average: "
+                  "run.adaptive_tolerance = %g m/s is not met above its smallest step dt*1e-6",
+                  adaptive_trials_per_step, w.plan->run.adaptive_tolerance);
+    return Instability{i, w.t, double(w.state.x[i]), double(w.state.y[i]), double(w.state.vx[i]),
+                       double(w.state.vy[i]), b};
+}
+
+}  // namespace
+
 template <class T>
 std::optional<Instability> find_instability(const World<T>& w) {
+    if (w.stalled) return stalled_run(w);
     const State<T>& s = w.state;
     const std::size_t n = s.size();
     // One branch-free pass (vectorises): |v| <= bound and |x| <= bound are false for NaN.
