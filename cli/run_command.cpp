@@ -35,7 +35,8 @@ void run_scene(const Scene& scene, const RunArgs& a) {
     if (out) write_trajectory_header(out);
     RunOptions opt;
     opt.steps_per_sample = every;
-    opt.record_events = true;  // counted in the closing line too
+    opt.record_events = true;  // counted in the closing line
+    opt.keep_events = ev != nullptr || sum != nullptr;
     const RunOutcome r = run_simulation<T>(plan, opt, [out](double t, const State<T>& s) {
         if (out) write_trajectory_rows(out, t, s);
     });
@@ -62,7 +63,7 @@ void run_scene(const Scene& scene, const RunArgs& a) {
     }
     outputs.commit();
     // One line on stderr, so that a run without outputs is not silent.
-    std::fprintf(stderr, "run: %lld steps, %zu events, %.3g s CPU; %s\n", r.steps, r.events.size(), r.cpu_seconds,
+    std::fprintf(stderr, "run: %lld steps, %lld events, %.3g s CPU; %s\n", r.steps, r.event_count, r.cpu_seconds,
                  outputs.empty() ? "no output asked for (-o, --events, --summary)"
                                  : ("wrote " + outputs.describe()).c_str());
 }

@@ -65,6 +65,10 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     double block_start = cpu_now();
     for (long long k = 1; k <= n; ++k) {
         step(w);
+        if (!opt.keep_events) {
+            out.event_count += static_cast<long long>(w.events.size());
+            w.events.clear();
+        }
         std::optional<Instability> bad = w.stalled ? stalled_run(w) : find_instability(w);
         if (bad) {
             out.instability = std::move(bad);
@@ -80,6 +84,7 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     out.steps = w.steps;
     out.substeps = w.substeps;
     out.cpu_seconds = cpu;
+    out.event_count += static_cast<long long>(w.events.size());
     out.events = std::move(w.events);
     return out;
 }

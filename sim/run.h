@@ -16,6 +16,7 @@ namespace eulerlab {
 struct RunOptions {
     long long steps_per_sample = 1;   // >= 1; the last sample is at t_end whatever this is
     bool record_events = false;
+    bool keep_events = true;          // false: events are counted, not kept (bounded memory)
 };
 
 struct RunOutcome {
@@ -23,7 +24,8 @@ struct RunOutcome {
     long long substeps = 0;           // inner steps (substep, adaptive)
     double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks
     std::optional<Instability> instability;
-    EventLog events;
+    EventLog events;                  // when recorded and kept
+    long long event_count = 0;        // events recorded, kept or not
 };
 
 template <class T>

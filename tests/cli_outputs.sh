@@ -71,8 +71,10 @@ done
 no_temps "signals"
 
 # run says what it did, also when nothing is written.
-expect 0 "run without outputs" -- "$exe" run "$scene" --t-end 1
-grep -Eq '^run: 10 steps, [0-9]+ events, [0-9.e+-]+ s CPU; no output asked for' "$work/err" && ok ||
+# (drop-ground: the first impact at t = 2.02 s, so one event by t = 3 s, counted also
+# when no events file is asked for)
+expect 0 "run without outputs" -- "$exe" run "$scene" --t-end 3
+grep -Eq '^run: 30 steps, 1 events, [0-9.e+-]+ s CPU; no output asked for' "$work/err" && ok ||
     { fail "no closing line"; sed 's/^/  stderr: /' "$work/err"; }
 expect 0 "run with outputs" -- "$exe" run "$scene" --t-end 3 -o "$work/a.csv" --events "$work/a-ev.csv"
 grep -Eq "^run: 30 steps, 1 events, .* s CPU; wrote $work/a.csv, $work/a-ev.csv\$" "$work/err" && ok ||
