@@ -41,15 +41,18 @@ std::string gigabytes(double bytes) {
 }  // namespace
 
 double memory_estimate(const Scene& scene, long long every, Command command) {
-    // The simulator's world: about 40 arrays of its scalar per particle (state, previous
-    // positions, stage scratch, properties, the plan's copy of the initial state), the
-    // layout in double (6 values) and the substep integrator's two doubles.
+    // Measured (max RSS of runs of 10^6 particles of book-code): 116 bytes per particle in
+    // float, 230 in double, that is about 24 values of the scalar (state, previous
+    // positions, stage scratch, properties, the plan's initial state) and the layout's 6
+    // doubles. The kept trajectories hold x, y, vx, vy in double per particle and sample:
+    // measured twice over for reference (its per-particle runs, then the assembled
+    // trajectory) and 4.2 times for compare; 2 and 5 are used.
     const double value = stores_float(scene.run.scalar) ? 4.0 : 8.0;
-    const double per_particle = 40.0 * value + 8.0 * 8.0;
-    const double sample = 4.0 * 8.0;  // x, y, vx, vy in double
-    const double trajectories = command == Command::run ? 0.0 : command == Command::reference ? 1.0 : 3.0;
+    const double per_particle = 24.0 * value + 6.0 * 8.0;
+    const double sample = 4.0 * 8.0;
+    const double copies = command == Command::run ? 0.0 : command == Command::reference ? 2.0 : 5.0;
     const double n = particle_count(scene);
-    return n * per_particle + n * sample_count(scene, every) * sample * trajectories;
+    return n * per_particle + n * sample_count(scene, every) * sample * copies;
 }
 
 double csv_bytes(const Scene& scene, long long every, double bytes_per_row) {
@@ -57,9 +60,10 @@ double csv_bytes(const Scene& scene, long long every, double bytes_per_row) {
 }
 
 double trajectory_row_bytes(ScalarKind written) {
-    // t and id (about 10 characters each), four values of up to 15 (float, -1.2345678e+38)
-    // or 24 (double) characters, six separators.
-    return 20.0 + 4.0 * (stores_float(written) ? 15.0 : 24.0) + 6.0;
+    // Measured on book-code over 30 s (shortest round-trip numbers): 50 bytes per row in
+    // float, 85 in double; about 10 % more is used. The longest possible rows are 86 and
+    // 122 bytes: the estimate is what such scenes write, not a bound.
+    return stores_float(written) ? 56.0 : 94.0;
 }
 
 void check_resources(double memory_bytes, const std::vector<DiskNeed>& disk, const OutputSet& outputs, bool force) {

@@ -17,17 +17,17 @@ enum class Command { run, reference, compare };
 
 // Bytes the command holds at its peak: per-particle state, properties and scratch of the
 // simulator; the trajectories kept in memory (reference and compare keep every sample of
-// every particle in double: compare three of them, the simulator's, the reference's and
-// the reference's error estimate).
+// every particle in double: compare the simulator's, the reference's and the reference's
+// error estimate). Figures measured, see resource_check.cpp.
 double memory_estimate(const Scene& scene, long long steps_per_sample, Command command);
 
 // Bytes of a CSV of one row per particle per sample, bytes_per_row each.
 double csv_bytes(const Scene& scene, long long steps_per_sample, double bytes_per_row);
 
-// Bytes per row of the trajectory CSV (t,id,x,y,vx,vy) written in that arithmetic, and of
-// compare's error CSV (eight numbers in double): the longest shortest-round-trip forms.
+// Typical bytes per row of the trajectory CSV (t,id,x,y,vx,vy) written in that
+// arithmetic, and of compare's error CSV (114 measured on drop-ground, 10 % more).
 double trajectory_row_bytes(ScalarKind written);
-inline constexpr double error_row_bytes = 8 * 24.0 + 10.0;
+inline constexpr double error_row_bytes = 125.0;
 
 struct DiskNeed {
     std::FILE* file;   // an output of the set (nullptr: not given)
