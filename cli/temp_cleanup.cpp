@@ -24,7 +24,7 @@ extern "C" void remove_temps_and_exit(int sig) {
 }  // namespace
 
 void install_temp_cleanup() {
-    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
         struct sigaction old {};
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
         struct sigaction sa {};
@@ -34,6 +34,7 @@ void install_temp_cleanup() {
         sigaddset(&sa.sa_mask, SIGINT);
         sigaddset(&sa.sa_mask, SIGTERM);
         sigaddset(&sa.sa_mask, SIGHUP);
+        sigaddset(&sa.sa_mask, SIGPIPE);
         ::sigaction(sig, &sa, nullptr);
     }
 }

@@ -1,5 +1,6 @@
-// Temporary output files removed when a fatal signal (SIGINT, SIGTERM, SIGHUP) ends the
-// command, which then exits with status 128 + the signal's number, as a shell reports it.
+// Temporary output files removed when a fatal signal (SIGINT, SIGTERM, SIGHUP, and
+// SIGPIPE: `-o - | head` with a file output beside it) ends the command, which then exits
+// with status 128 + the signal's number, as a shell reports it.
 //
 // The handler may only make async-signal-safe calls, so the paths live in a fixed table
 // of plain character arrays filled before the file is created, and the handler does

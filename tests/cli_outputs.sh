@@ -68,6 +68,9 @@ for sig in TERM HUP; do
     expect_no_file "$work/big.csv" "SIG$sig trajectory"
     expect_no_file "$work/big.json" "SIG$sig summary"
 done
+# stdout closed early (SIGPIPE): the file output beside it is not left half-written.
+"$exe" run "$scenes/book-code.toml" --t-end 30 -o - --events "$work/pipe-ev.csv" 2>/dev/null | head -1 >/dev/null
+expect_no_file "$work/pipe-ev.csv" "events beside a closed stdout"
 no_temps "signals"
 
 # run says what it did, also when nothing is written.
