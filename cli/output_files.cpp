@@ -60,14 +60,11 @@ void OutputSet::discard() {
     }
 }
 
-std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
-    if (path.empty()) return nullptr;
+OutputSet::Output OutputSet::resolve(const std::string& option, const std::string& path) const {
     Output o;
     o.option = option;
     o.path = path;
-    const auto refuse = [&](const std::string& why) {
-        throw CommandError(exit_usage, option + " " + path + ": " + why + "; nothing was written");
-    };
+    const auto refuse = [&](const std::string& why) { OutputSet::refuse(o, why); };
     struct stat st {};
     if (path == "-") {
         o.through = true;
@@ -98,6 +95,18 @@ std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
                                    : (!other.exists && other.key == o.key);
         if (same && !is_null) refuse("the same file as " + other.option + " " + other.path);
     }
+    if (o.exists && !o.through) o.mode = st.st_mode & 07777;
+    return o;
+}
+
+[[noreturn]] void OutputSet::refuse(const Output& o, const std::string& why) {
+    throw CommandError(exit_usage, o.option + " " + o.path + ": " + why + "; nothing was written");
+}
+
+std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
+    if (path.empty()) return nullptr;
+    Output o = resolve(option, path);
+    const auto refuse = [&](const std::string& why) { OutputSet::refuse(o, why); };
     if (path == "-") {
         o.f = stdout;
     } else if (o.through) {
@@ -116,7 +125,7 @@ std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
             refuse("cannot write " + o.tmp + ": " + why);
         }
         // Replacing a file keeps its permissions (the umask applies to a new one).
-        if (added.exists) ::fchmod(fd, st.st_mode & 07777);
+        if (added.exists) ::fchmod(fd, added.mode);
         added.f = ::fdopen(fd, "w");
         if (!added.f) {
             ::close(fd);
@@ -128,10 +137,24 @@ std::FILE* OutputSet::add(const std::string& option, const std::string& path) {
     return o.f;
 }
 
+void OutputSet::adopt(const std::string& option, const std::string& path, const std::string& written) {
+    Output o = resolve(option, path);
+    if (o.through) refuse(o, "must be a regular file");
+    o.tmp = written;
+    o.slot = register_temp(o.tmp.c_str());
+    if (o.slot < 0) refuse(o, "path too long or too many outputs");
+    outputs_.push_back(o);
+}
+
 void OutputSet::commit() {
     // Every file complete before the first rename: a write error leaves none of them.
     std::string failed;
     for (Output& o : outputs_) {
+        if (!o.f) {  // adopted: written by another program
+            struct stat st {};
+            if (::stat(o.tmp.c_str(), &st) != 0 && failed.empty()) failed = o.path;
+            continue;
+        }
         const bool write_error = std::ferror(o.f) != 0;
         const bool close_error = o.f == stdout ? std::fflush(stdout) != 0 : std::fclose(o.f) != 0;
         if (o.f != stdout) o.f = nullptr;

@@ -34,6 +34,11 @@ public:
     // is empty (the option was not given). Throws CommandError(exit_usage) when it cannot.
     std::FILE* add(const std::string& option, const std::string& path);
 
+    // An output that another program (gnuplot) writes: it is to write `written`, which is
+    // renamed over `path` at commit, or removed. Validated like add(); a file that is not
+    // regular is refused.
+    void adopt(const std::string& option, const std::string& path, const std::string& written);
+
     void commit();
 
     bool empty() const { return outputs_.empty(); }
@@ -54,7 +59,10 @@ private:
         dev_t dev = 0;
         ino_t ino = 0;
         std::string key;           // canonical directory + name of a file still to be created
+        mode_t mode = 0;           // permissions of the regular file replaced
     };
+    Output resolve(const std::string& option, const std::string& path) const;
+    [[noreturn]] static void refuse(const Output& o, const std::string& why);
     void discard();
     std::vector<Output> outputs_;
     bool committed_ = false;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -179,6 +180,11 @@ void run_compare(const CompareArgs& a) {
     std::FILE* ev = outputs.add("--events", a.events);
     std::FILE* rev = outputs.add("--reference-events", a.reference_events);
     std::FILE* sum = outputs.add("--summary", a.summary);
+    // gnuplot writes the plot's files: under temporary names, committed with the others.
+    const std::string plot_tmp = a.plot.empty() ? "" : a.plot + ".tmp." + std::to_string(::getpid());
+    if (!a.plot.empty())
+        for (const char* suffix : {"-compare.csv", ".png", ".svg"})
+            outputs.adopt("--plot", a.plot + suffix, plot_tmp + suffix);
     check_resources(memory_estimate(scene, every, Command::compare),
                     {{out, csv_bytes(scene, every, error_row_bytes), a.output}}, outputs, a.scene.force);
     const Comparison c = guard_reference(scene, [&] { return compare_scene(scene, every, opt); });
@@ -256,7 +262,7 @@ void run_compare(const CompareArgs& a) {
     if (out) write_comparison_csv(out, c, scene.world);
     if (ev) write_events(ev, sim.events, scene.run.scalar);
     if (rev) write_events(rev, ref.trajectory.events, ScalarKind::f64);
-    if (!a.plot.empty()) plot_comparison(a.plot, c, scene, to_string(opt.solver), a.plot_particles);
+    if (!a.plot.empty()) plot_comparison(plot_tmp, c, scene, to_string(opt.solver), a.plot_particles);
     if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum);
     outputs.commit();
 }

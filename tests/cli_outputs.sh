@@ -73,6 +73,11 @@ done
 expect_no_file "$work/pipe-ev.csv" "events beside a closed stdout"
 no_temps "signals"
 
+# compare's plot (written by gnuplot) is committed with the other outputs.
+expect 0 "compare with a plot" -- "$exe" compare "$scene" --t-end 3 --plot "$work/p" --summary "$work/p.json"
+[ -s "$work/p.png" ] && [ -s "$work/p.svg" ] && [ -s "$work/p-compare.csv" ] && ok || fail "plot files missing: $(ls "$work")"
+no_temps "plot"
+
 # run says what it did, also when nothing is written.
 # (drop-ground: the first impact at t = 2.02 s, so one event by t = 3 s, counted also
 # when no events file is asked for)
