@@ -34,7 +34,7 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
     number("--sample-dt", o.sample_dt, "output sampling interval in s (a multiple of dt, at most t_end)");
     if (simulator_options) {
         text("--integrator", o.integrator, "book, euler, symplectic, heun, rk4, adaptive, implicit, substep");
-        text("--collisions", o.collisions, "discrete or swept");
+        text("--collisions", o.collisions, "discrete, swept or split");
         text("--response", o.response, "force or impulse");
     }
     text("--scalar", o.scalar, "float or double");

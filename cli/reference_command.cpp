@@ -16,6 +16,7 @@
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "sim/run.h"
+#include "studies/budget.h"
 #include "studies/comparison.h"
 
 namespace eulerlab::cli {
@@ -41,6 +42,8 @@ struct CompareArgs {
     SolverArgs solver;
     std::string output, events, reference_events, summary, plot;
     int plot_particles = 4;
+    bool budget = false;
+    std::string budget_csv;
 };
 
 void add_solver_options(CLI::App& cmd, SolverArgs& a) {
@@ -107,7 +110,7 @@ auto guard_reference(const Scene& scene, F&& f) {
 void write_trajectory(std::FILE* f, const Trajectory& tr, ScalarKind scalar) {
     write_trajectory_header(f);
     for (std::size_t k = 0; k < tr.t.size(); ++k) {
-        if (stores_float(scalar)) {
+        if (stored_as_float(scalar)) {
             State<float> s;
             s.x.assign(tr.samples[k].x.begin(), tr.samples[k].x.end());
             s.y.assign(tr.samples[k].y.begin(), tr.samples[k].y.end());
@@ -180,6 +183,7 @@ void run_compare(const CompareArgs& a) {
     std::FILE* ev = outputs.add("--events", a.events);
     std::FILE* rev = outputs.add("--reference-events", a.reference_events);
     std::FILE* sum = outputs.add("--summary", a.summary);
+    std::FILE* bcsv = outputs.add("--budget-csv", a.budget_csv);
     // gnuplot writes the plot's files: under temporary names, committed with the others.
     const std::string plot_tmp = a.plot.empty() ? "" : a.plot + ".tmp." + std::to_string(::getpid());
     if (!a.plot.empty())
@@ -259,6 +263,13 @@ void run_compare(const CompareArgs& a) {
                 so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
                 j["reference"]["rhs_evals_per_particle_second"].get<double>());
 
+    if (a.budget || bcsv) {
+        // Every row against the reference computed above: one integration for the table.
+        const ErrorBudget b = error_budget(scene, every, ref.trajectory, &sim);
+        print_budget(stdout, b);
+        j["budget"] = budget_json(b);
+        if (bcsv) write_budget_csv(bcsv, b);
+    }
     if (out) write_comparison_csv(out, c, scene.world);
     if (ev) write_events(ev, sim.events, scene.run.scalar);
     if (rev) write_events(rev, ref.trajectory.events, ScalarKind::f64);
@@ -292,6 +303,10 @@ void register_reference_commands(CLI::App& app, int& exit_code) {
     cmp->add_option("--summary", ca->summary, "JSON summary: errors, event matching, costs, settings");
     cmp->add_option("--plot", ca->plot, "draw PREFIX.png/.svg (trajectories and error against time)");
     cmp->add_option("--plot-particles", ca->plot_particles, "particles drawn by --plot (default 4)");
+    cmp->add_flag("--budget", ca->budget,
+                  "error budget: switch one choice at a time against the same reference, print the table "
+                  "(and add it to --summary as \"budget\")");
+    cmp->add_option("--budget-csv", ca->budget_csv, "write the error budget table as CSV (implies --budget)");
     cmp->callback([ca, &exit_code] {
         run_compare(*ca);
         exit_code = exit_ok;

@@ -47,7 +47,7 @@ double memory_estimate(const Scene& scene, long long every, Command command) {
     // doubles. The kept trajectories hold x, y, vx, vy in double per particle and sample:
     // measured twice over for reference (its per-particle runs, then the assembled
     // trajectory) and 4.2 times for compare; 2 and 5 are used.
-    const double value = stores_float(scene.run.scalar) ? 4.0 : 8.0;
+    const double value = stored_as_float(scene.run.scalar) ? 4.0 : 8.0;
     const double per_particle = 24.0 * value + 6.0 * 8.0;
     const double sample = 4.0 * 8.0;
     const double copies = command == Command::run ? 0.0 : command == Command::reference ? 2.0 : 5.0;
@@ -63,7 +63,7 @@ double trajectory_row_bytes(ScalarKind written) {
     // Measured on book-code over 30 s (shortest round-trip numbers): 50 bytes per row in
     // float, 85 in double; about 10 % more is used. The longest possible rows are 86 and
     // 122 bytes: the estimate is what such scenes write, not a bound.
-    return stores_float(written) ? 56.0 : 94.0;
+    return stored_as_float(written) ? 56.0 : 94.0;
 }
 
 void check_resources(double memory_bytes, const std::vector<DiskNeed>& disk, const OutputSet& outputs, bool force) {

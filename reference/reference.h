@@ -11,8 +11,12 @@
 //    then slides on the surface (or rests in a corner) until the net force lifts it off.
 //    Without it the Zeno sequence of ever smaller bounces never ends. The threshold and
 //    the error it causes are documented at ReferenceOptions::rest_speed.
-//  - contact is exact (|p - c| = r + R): the book code's overlap tolerance is a property
-//    of its discrete test, not of the model, and is not used here.
+//  - the scene's contact law, in continuous time: with an obstacle's overlap tolerance
+//    tol > 0 (the book code's 1 m) contact is the event |p - c| = r + R + tol while
+//    approaching (or turning towards the obstacle inside that shell), and the particle is
+//    then moved along the normal in to touching, |p - c| = r + R, where the impulse acts,
+//    as the book code's `p -= n s` does (contact_resolution.h). tol = 0: contact on the
+//    surface itself.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "sim/plan.h"
+#include "sim/rest_rule.h"
 #include "sim/trajectory.h"
 
 namespace eulerlab {
@@ -60,7 +65,7 @@ struct ReferenceOptions {
     //    |v| changes by a relative (vn/vt)²/2 < 1e-8 at vt = 1 m/s). Measured (a ball
     //    dropped from 10 m, e = 0.6): at rest 3.39e-5 s before t1 (1+e)/(1-e), 24 impacts.
     // It is a model parameter, not a tolerance: the error-estimate run keeps it.
-    double rest_speed = 1e-4;
+    double rest_speed = kRestSpeed;
     long max_steps_per_sample = 1000000;  // solver steps between two outputs before failing
     long max_events = 1000000;            // events per particle before failing (never a hang)
     int threads = 1;                      // particles are independent; results do not depend on it

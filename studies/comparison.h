@@ -24,6 +24,10 @@ struct Comparison {
     std::size_t particles = 0;
 };
 
+// Runs the simulator in the scene's arithmetic, sampled every `every` steps, into `out`
+// (in double, with its events).
+RunOutcome simulate_scene(const Scene& scene, long long every, Trajectory& out);
+
 // Runs the simulator (the scene's scalar) sampled every `every` steps, then the
 // reference at those times and its error estimate. Stops after the simulator when it
 // went unstable (sim_run.instability set, the rest empty). Throws ReferenceFailure.
@@ -39,7 +43,8 @@ void write_comparison_csv(std::FILE* f, const Comparison& c, const WorldDef& wor
 
 // Height against time (simulator points over the reference line) and the error against
 // time for the first `particles` particles: reports/compare.gp into PREFIX.png/.svg,
-// from PREFIX-compare.csv (written here, with the rows of those particles only).
+// from PREFIX-compare.csv (written here: the rows of those particles only, one block per
+// particle, blank-line separated, so that gnuplot joins each particle's samples).
 // Returns the files written.
 std::vector<std::string> plot_comparison(const std::string& prefix, const Comparison& c, const Scene& scene,
                                          const std::string& solver_name, int particles);

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(eulerlab_tests
   test_rng.cpp
+  test_libc_rand.cpp
   test_integrators.cpp
   test_contacts.cpp
   test_book_port.cpp
@@ -10,6 +11,7 @@ add_executable(eulerlab_tests
   test_hard_cases.cpp
   test_scene_toml.cpp
   test_study_geometry.cpp
+  test_split.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
@@ -20,6 +22,7 @@ add_executable(eulerlab_reference_tests
   test_closed_forms.cpp
   test_reference_events.cpp
   test_reference.cpp
+  test_split_order.cpp
 )
 target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
@@ -37,9 +40,11 @@ add_test(NAME cli.outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 
 # Tuning (studies/tune.h): reading a sweep at a tolerance; `eulerlab tune`: a
-# recommendation within the tolerance, exit 2 for bad input.
-add_executable(eulerlab_tune_tests test_tune.cpp)
+# recommendation within the tolerance, exit 2 for bad input. The error budget
+# (studies/budget.h) on a small scene.
+add_executable(eulerlab_tune_tests test_tune.cpp test_budget.cpp)
 target_link_libraries(eulerlab_tune_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
+target_compile_definitions(eulerlab_tune_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.tune
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
@@ -61,3 +66,12 @@ set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies
 
 add_test(NAME cli.check_fails_out_of_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)
+
+# Figures draw what they claim: the comparison plot's series are connected lines.
+add_test(NAME report.plot_series
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_series.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes
+                 ${PROJECT_SOURCE_DIR}/reports)
+add_test(NAME report.hygiene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_hygiene.sh $<TARGET_FILE:eulerlab> ${EULERLAB_QUICK_RESULTS}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.hygiene PROPERTIES FIXTURES_REQUIRED quick_studies)
