@@ -73,11 +73,18 @@ Scene load_scene(const SceneOptions& o) {
 }
 
 CommandError unstable_run(const Scene& scene, const Instability& u) {
+    // The bounds are named only when the state broke them (a run can also stop with a
+    // finite state: the adaptive integrator's substep budget).
+    const bool out_of_bounds = !(std::fabs(u.x) <= unstable_position && std::fabs(u.y) <= unstable_position &&
+                                 std::hypot(u.vx, u.vy) <= unstable_speed);
+    char bounds[96] = "";
+    if (out_of_bounds)
+        std::snprintf(bounds, sizeof bounds, " (non-finite or beyond %g m, %g m/s)", unstable_position, unstable_speed);
     char b[1024];
     std::snprintf(b, sizeof b,
-                  "unstable: particle %zu at t = %.6g s: x = %.6g m, y = %.6g m, vx = %.6g m/s, vy = %.6g m/s "
-                  "(non-finite or beyond %g m, %g m/s); likely cause: %s; nothing was written",
-                  u.id, u.t, u.x, u.y, u.vx, u.vy, unstable_position, unstable_speed, u.cause.c_str());
+                  "unstable: particle %zu at t = %.6g s: x = %.6g m, y = %.6g m, vx = %.6g m/s, vy = %.6g m/s%s; "
+                  "likely cause: %s; nothing was written",
+                  u.id, u.t, u.x, u.y, u.vx, u.vy, bounds, u.cause.c_str());
     return CommandError(exit_unstable, scene.source + ": " + b);
 }
 

@@ -26,8 +26,8 @@ Instability stalled_run(const World<T>& w) {
     const std::size_t i = *w.stalled;
     char b[320];
     std::snprintf(b, sizeof b,
-                  "the adaptive integrator used more than %lld trial steps per step of dt on average: "
-                  "run.adaptive_tolerance = %g m/s is not met above its smallest step dt*1e-6",
+                  "the adaptive integrator used more than %lld trial steps per step of dt on average "
+                  "(run.adaptive_tolerance = %g m/s needs steps down to its smallest, dt*1e-6): loosen the tolerance",
                   adaptive_trials_per_step, w.plan->run.adaptive_tolerance);
     return Instability{i, w.t, double(w.state.x[i]), double(w.state.y[i]), double(w.state.vx[i]),
                        double(w.state.vy[i]), b};
