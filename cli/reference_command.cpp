@@ -189,7 +189,8 @@ void run_compare(const CompareArgs& a) {
     if (!a.plot.empty())
         for (const char* suffix : {"-compare.csv", ".png", ".svg"})
             outputs.adopt("--plot", a.plot + suffix, plot_tmp + suffix);
-    check_resources(memory_estimate(scene, every, Command::compare),
+    // The error budget simulates its variants one at a time: one trajectory more.
+    check_resources(memory_estimate(scene, every, Command::compare, a.budget || !a.budget_csv.empty() ? 1 : 0),
                     {{out, csv_bytes(scene, every, error_row_bytes), a.output}}, outputs, a.scene.force);
     const Comparison c = guard_reference(scene, [&] { return compare_scene(scene, every, opt); });
     if (c.sim_run.instability) throw unstable_run(scene, *c.sim_run.instability);

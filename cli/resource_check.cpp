@@ -40,7 +40,7 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
-double memory_estimate(const Scene& scene, long long every, Command command) {
+double memory_estimate(const Scene& scene, long long every, Command command, int extra_trajectories) {
     // Measured (max RSS of runs of 10^6 particles of book-code): 116 bytes per particle in
     // float, 230 in double, that is about 24 values of the scalar (state, previous
     // positions, stage scratch, properties, the plan's initial state) and the layout's 6
@@ -50,7 +50,8 @@ double memory_estimate(const Scene& scene, long long every, Command command) {
     const double value = stored_as_float(scene.run.scalar) ? 4.0 : 8.0;
     const double per_particle = 24.0 * value + 6.0 * 8.0;
     const double sample = 4.0 * 8.0;
-    const double copies = command == Command::run ? 0.0 : command == Command::reference ? 2.0 : 5.0;
+    const double copies =
+        (command == Command::run ? 0.0 : command == Command::reference ? 2.0 : 5.0) + double(extra_trajectories);
     const double n = particle_count(scene);
     return n * per_particle + n * sample_count(scene, every) * sample * copies;
 }

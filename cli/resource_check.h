@@ -19,7 +19,8 @@ enum class Command { run, reference, compare };
 // simulator; the trajectories kept in memory (reference and compare keep every sample of
 // every particle in double: compare the simulator's, the reference's and the reference's
 // error estimate). Figures measured, see resource_check.cpp.
-double memory_estimate(const Scene& scene, long long steps_per_sample, Command command);
+// extra_trajectories: further trajectories the command keeps (compare --budget: one).
+double memory_estimate(const Scene& scene, long long steps_per_sample, Command command, int extra_trajectories = 0);
 
 // Bytes of a CSV of one row per particle per sample, bytes_per_row each.
 double csv_bytes(const Scene& scene, long long steps_per_sample, double bytes_per_row);
