@@ -37,7 +37,7 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool simulator_options) {
         text("--collisions", o.collisions, "discrete, swept or split");
         text("--response", o.response, "force or impulse");
     }
-    text("--scalar", o.scalar, "float or double");
+    text("--scalar", o.scalar, "listing, float or double");
     cmd.add_flag("--force", o.force, "run even when the memory or disk estimate exceeds what the machine has");
 }
 
