@@ -57,6 +57,10 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
         const double block_start = cpu_now();
         out.instability = advance(bw, chunk, true, out.events);
         cpu += cpu_now() - block_start;
+        if (!opt.keep_events) {
+            out.event_count += static_cast<long long>(out.events.size());
+            out.events.clear();
+        }
         if (out.instability) break;
         gather_state(bw, sample);
         sink(step_time(bw.steps, plan.run.dt), sample);
@@ -65,6 +69,7 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     out.substeps = substeps(bw);
     out.cpu_seconds = cpu;
     out.threads = bw.size();
+    out.event_count += static_cast<long long>(out.events.size());
     return out;
 }
 

@@ -18,6 +18,7 @@ namespace eulerlab {
 struct RunOptions {
     long long steps_per_sample = 1;   // >= 1; the last sample is at t_end whatever this is
     bool record_events = false;
+    bool keep_events = true;          // false: events are counted, not kept (bounded memory)
 };
 
 struct RunOutcome {
@@ -26,7 +27,8 @@ struct RunOutcome {
     double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks (all threads)
     std::size_t threads = 1;          // blocks the particles were stepped in (sim/blocked_world.h)
     std::optional<Instability> instability;
-    EventLog events;
+    EventLog events;                  // when recorded and kept
+    long long event_count = 0;        // events recorded, kept or not
 };
 
 template <class T>

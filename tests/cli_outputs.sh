@@ -68,11 +68,21 @@ for sig in TERM HUP; do
     expect_no_file "$work/big.csv" "SIG$sig trajectory"
     expect_no_file "$work/big.json" "SIG$sig summary"
 done
+# stdout closed early (SIGPIPE): the file output beside it is not left half-written.
+"$exe" run "$scenes/book-code.toml" --t-end 30 -o - --events "$work/pipe-ev.csv" 2>/dev/null | head -1 >/dev/null
+expect_no_file "$work/pipe-ev.csv" "events beside a closed stdout"
 no_temps "signals"
 
+# compare's plot (written by gnuplot) is committed with the other outputs.
+expect 0 "compare with a plot" -- "$exe" compare "$scene" --t-end 3 --plot "$work/p" --summary "$work/p.json"
+[ -s "$work/p.png" ] && [ -s "$work/p.svg" ] && [ -s "$work/p-compare.csv" ] && ok || fail "plot files missing: $(ls "$work")"
+no_temps "plot"
+
 # run says what it did, also when nothing is written.
-expect 0 "run without outputs" -- "$exe" run "$scene" --t-end 1
-grep -Eq '^run: 10 steps, [0-9]+ events, [0-9.e+-]+ s CPU; no output asked for' "$work/err" && ok ||
+# (drop-ground: the first impact at t = 2.02 s, so one event by t = 3 s, counted also
+# when no events file is asked for)
+expect 0 "run without outputs" -- "$exe" run "$scene" --t-end 3
+grep -Eq '^run: 30 steps, 1 events, [0-9.e+-]+ s CPU; no output asked for' "$work/err" && ok ||
     { fail "no closing line"; sed 's/^/  stderr: /' "$work/err"; }
 expect 0 "run with outputs" -- "$exe" run "$scene" --t-end 3 -o "$work/a.csv" --events "$work/a-ev.csv"
 grep -Eq "^run: 30 steps, 1 events, .* s CPU; wrote $work/a.csv, $work/a-ev.csv\$" "$work/err" && ok ||
