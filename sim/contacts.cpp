@@ -217,7 +217,11 @@ void swept_contacts(World<T>& w, double t, T h) {
                 target = -1;
             }
             for (std::size_t k = 0; k < ob.size(); ++k) {
-                if (circle_toi(x0, y0, dx, dy, ob.cx[k], ob.cy[k], pr.radius[i] + ob.radius[k], tau) &&
+                // The scene's contact law: contact where the path reaches the shell
+                // R + r + tol (the listing's "s <= tol"), then the particle is moved in to
+                // touching below, as the discrete test and the reference do.
+                if (circle_toi(x0, y0, dx, dy, ob.cx[k], ob.cy[k], pr.radius[i] + ob.radius[k] + ob.tolerance[k],
+                               tau) &&
                     tau < best) {
                     best = tau;
                     target = static_cast<int>(k);
@@ -238,7 +242,7 @@ void swept_contacts(World<T>& w, double t, T h) {
                 const T reach = pr.radius[i] + ob.radius[k];
                 nx = d > T(0) ? ox / d : T(0);
                 ny = d > T(0) ? oy / d : T(1);
-                hx = ob.cx[k] + nx * reach;     // exactly on the surface, never inside
+                hx = ob.cx[k] + nx * reach;     // exactly on the surface (in from the shell), never inside
                 hy = ob.cy[k] + ny * reach;
                 e = ob.restitution[k];
                 inv_m_other = ob.inv_mass[k];

@@ -13,7 +13,9 @@
 // (exactly the path of semi-implicit Euler, whose position moves with the end-of-step
 // velocity). The earliest time of impact on that segment against the ground and every
 // obstacle is found, the impulse is applied there, and the rest of the step continues
-// from the contact with the new velocity, so no speed can tunnel.
+// from the contact with the new velocity, so no speed can tunnel. An obstacle with an
+// overlap tolerance is met where the path reaches its shell R + r + tol; the particle is
+// then moved in to touching along the normal, as the listing's p -= n·s does.
 #pragma once
 
 #include "sim/world.h"

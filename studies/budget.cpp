@@ -36,12 +36,6 @@ struct Variant {
     std::string note = {};
 };
 
-bool has_overlap_tolerance(const Scene& s) {
-    bool any = s.obstacles && s.obstacles->count > 0 && s.obstacles->overlap_tolerance > 0.0;
-    for (const ObstacleDef& o : s.obstacle) any |= o.overlap_tolerance > 0.0;
-    return any;
-}
-
 std::vector<Variant> variants(const Scene& scene, long long every) {
     std::vector<Variant> v;
     auto with = [&](const char* name, std::string change, auto edit, long long ev) {
@@ -59,9 +53,6 @@ std::vector<Variant> variants(const Scene& scene, long long every) {
         r.collisions = CollisionMode::swept;
         r.response = ResponseMode::impulse;
     }, same);
-    if (has_overlap_tolerance(scene))
-        v.back().note = "the swept test makes contact on the surface r + R and ignores the obstacles' overlap "
-                        "tolerance, which the reference solves: this row includes that difference of contact law";
     const double fine = scene.run.dt / kFineFactor;
     with("fine_dt", "dt " + format_number(scene.run.dt) + " -> " + format_number(fine) + " s",
          [fine](RunDef& r) { r.dt = fine; }, every * kFineFactor);
