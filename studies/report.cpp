@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "reference/reference.h"
 #include "sim/csv.h"
 #include "sim/scene_toml.h"
+#include "studies/budget.h"
 #include "studies/comparison.h"
 #include "studies/frames.h"
 #include "studies/gnuplot.h"
@@ -25,6 +27,7 @@ struct PresetComparison {
     std::string plot;            // relative to the report folder
     Comparison c;
     Scene scene;
+    ErrorBudget budget;
 };
 
 std::string html_escape(const std::string& s) {
@@ -69,6 +72,12 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     const std::string prefix = opt.out + "/figures/compare-" + preset;
     plot_comparison(prefix, p.c, p.scene, to_string(ro.solver), 4);
     p.plot = "figures/compare-" + preset + ".png";
+    BudgetOptions bo;
+    bo.reference_error = p.c.estimate.max_position_error;
+    p.budget = error_budget(p.scene, 1, p.c.reference.trajectory, &p.c.sim, bo);
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen((prefix + "-budget.csv").c_str(), "w"), &std::fclose);
+    if (!f) throw std::runtime_error(prefix + "-budget.csv: cannot write");
+    write_budget_csv(f.get(), p.budget);
     return p;
 }
 
@@ -120,12 +129,46 @@ void table(Page& p, const std::vector<std::string>& head, const std::vector<std:
     p.md << "\n";
 }
 
+std::string share(double removed) { return std::isnan(removed) ? "n/a" : fmt_value(100.0 * removed) + " %"; }
+
+// Where the error comes from: one of the book's choices switched per row, each row
+// against the same reference (studies/budget.h).
+void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
+    heading(p, 3, "Error budget: which of the book's choices the error comes from", "budget");
+    paragraph(p, "Each row switches one choice of the preset and runs it against the same reference trajectory. "
+                 "Obstacle scenes are chaotic, so besides the largest error the rows give the median and 90th "
+                 "percentile over particles of each particle's largest error, and the predictability horizon: the "
+                 "median over particles of the time its error first exceeds 1 m. 'Removed' is the share of the "
+                 "baseline's median (and largest) error that the switch takes away; negative means it made it worse. "
+                 "Redraw with `eulerlab compare scenes/PRESET.toml --budget`.");
+    for (const PresetComparison& pc : presets) {
+        std::vector<std::vector<std::string>> rows;
+        for (const BudgetRow& r : pc.budget.rows) {
+            if (r.unstable) {
+                rows.push_back({r.name, r.change, "unstable", "", "", "", "", ""});
+                continue;
+            }
+            rows.push_back({r.name, r.change, fmt_value(r.max_error), fmt_value(r.median_error), fmt_value(r.p90_error),
+                            fmt_value(r.horizon_median), r.name == "baseline" ? "" : share(r.removed_median),
+                            r.name == "baseline" ? "" : share(r.removed_max)});
+        }
+        paragraph(p, pc.preset + " (" + std::to_string(pc.budget.particles) + " particles, " +
+                         fmt_value(pc.budget.t_end) + " s; table: figures/compare-" + pc.preset + "-budget.csv):");
+        table(p,
+              {"row", "switch", "max error (m)", "median (m)", "90th percentile (m)", "horizon, median (s)",
+               "removed (median)", "removed (max)"},
+              rows);
+    }
+}
+
 void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
     heading(p, 2, "The book's simulator against the reference", "compare");
-    paragraph(p, "Each preset run with the book's own scheme (semi-implicit Euler, dt = 0.1 s, float, the one-step "
-                 "impact force) beside the reference solution of the same model (CVODE, rtol 1e-10, exact impact "
-                 "times). The reference's own error is estimated by the same run at a 100x tighter tolerance; an "
-                 "error of the book's run below 10x that estimate would not be reported as a number.");
+    paragraph(p, "Each preset run with the book's own scheme (semi-implicit Euler, dt = 0.1 s, the published "
+                 "program's float/double arithmetic, the one-step impact force) beside the reference solution of the "
+                 "same model and contact law (CVODE, rtol 1e-10, exact impact times, contact on the obstacles' "
+                 "overlap shell where the scene has one). The reference's own error is estimated by the same run at a "
+                 "100x tighter tolerance; an error of the book's run below 10x that estimate would not be reported as "
+                 "a number.");
     std::vector<std::vector<std::string>> rows;
     for (const PresetComparison& pc : presets) {
         const Comparison& c = pc.c;
@@ -144,6 +187,7 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
            "book CPU per particle (µs)", "reference CPU per particle (µs)"},
           rows);
     for (const PresetComparison& pc : presets) image(p, pc.plot, pc.preset + ": book against reference");
+    budget_section(p, presets);
 }
 
 void study_section(Page& p, const StudyInfo& info, const StudySummary& s) {
