@@ -6,11 +6,11 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
 # Debian 12 packages the project needs: compiler and build tools, libraries, gnuplot,
-# jq (the CLI tests read JSON with it).
+# jq (the CLI tests read JSON with it), chromium (the report page test renders index.html).
 PACKAGES := g++ make cmake pkg-config \
             libeigen3-dev libsundials-dev libgsl-dev libgtest-dev \
             libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
-            libbenchmark-dev gnuplot-nox jq
+            libbenchmark-dev gnuplot-nox jq chromium
 
 .PHONY: deps configure build test report quick-report clean
 

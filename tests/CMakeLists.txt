@@ -80,3 +80,9 @@ add_test(NAME report.hygiene
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_hygiene.sh $<TARGET_FILE:eulerlab> ${EULERLAB_QUICK_RESULTS}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.hygiene PROPERTIES FIXTURES_REQUIRED quick_studies)
+
+# The report as a reader meets it: rendered in headless Chromium, every image loaded and
+# no link dead (skipped when Chromium is absent).
+add_test(NAME report.page
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh $<TARGET_FILE:eulerlab> ${CMAKE_BINARY_DIR}/quick-report)
+set_tests_properties(report.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
