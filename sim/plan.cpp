@@ -28,17 +28,17 @@ double spawn_coordinate(Rng& rng, double lo, double hi, bool integer) {
 // which is spawn_max.y minus a draw in [0, span]; everything else is min plus a draw.
 struct LibcDraws {
     explicit LibcDraws(std::uint64_t seed) : rand(static_cast<std::uint32_t>(seed)) { rand.next(); }
+    // GetRandomNumber(lo, hi) on the scene's whole-number bounds (checked by the loader).
+    double number(double lo, double hi) {
+        return double(rand.listing_number(static_cast<std::int64_t>(lo), static_cast<std::int64_t>(hi)));
+    }
     Vec2d particle(const ParticleGroupDef& g) {
-        const auto lo = [](double v) { return static_cast<std::int64_t>(v); };
-        const double x = double(rand.listing_number(lo(g.spawn_min.x), lo(g.spawn_max.x)));
-        const double y = g.spawn_max.y - double(rand.listing_number(0, lo(g.spawn_max.y) - lo(g.spawn_min.y)));
-        return {x, y};
+        const double x = number(g.spawn_min.x, g.spawn_max.x);
+        return {x, g.spawn_max.y - number(0.0, g.spawn_max.y - g.spawn_min.y)};
     }
     Vec2d obstacle(const ObstacleGroupDef& g) {
-        const auto lo = [](double v) { return static_cast<std::int64_t>(v); };
-        const double x = double(rand.listing_number(lo(g.region_min.x), lo(g.region_max.x)));
-        const double y = double(rand.listing_number(lo(g.region_min.y), lo(g.region_max.y)));
-        return {x, y};
+        const double x = number(g.region_min.x, g.region_max.x);
+        return {x, number(g.region_min.y, g.region_max.y)};
     }
     LibcRand rand;
 };
