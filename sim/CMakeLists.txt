@@ -11,6 +11,7 @@ add_library(eulerlab_sim STATIC
   particle_step.cpp
   first_entry.cpp
   split_contacts.cpp
+  adaptive_step.cpp
   stability.cpp
   run.cpp
   csv.cpp

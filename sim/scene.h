@@ -47,7 +47,8 @@ struct RunDef {
     CollisionMode collisions = CollisionMode::discrete;
     std::optional<ResponseMode> response;     // unset: force for book, impulse otherwise
     std::uint64_t seed = 1;                   // the generator behind every random placement
-    double adaptive_tolerance = 1e-3;         // m/s: step-doubling velocity error per step (adaptive)
+    double adaptive_tolerance = 1e-3;         // m and m/s: step-doubling absolute tolerance (adaptive_atol)
+    double adaptive_rtol = 0.0;               // step-doubling relative tolerance (adaptive)
     double substep_safety = 0.5;              // substep: h <= safety * m/(k|v|) (1 = linear limit/2)
 };
 

@@ -55,7 +55,8 @@ using KeyList = std::span<const std::string_view>;
 constexpr std::string_view world_keys[] = {"width", "height", "wrap_x", "wrap_y"};
 constexpr std::string_view run_keys[] = {"integrator", "dt",   "t_end",
                                          "scalar",     "collisions", "response",
-                                         "seed",       "adaptive_tolerance", "substep_safety"};
+                                         "seed",       "adaptive_tolerance", "adaptive_atol", "adaptive_rtol",
+                                         "substep_safety"};
 constexpr std::string_view particles_keys[] = {"count",     "mass",          "radius",  "spawn_min",
                                                "spawn_max", "integer_spawn", "velocity"};
 constexpr std::string_view particle_keys[] = {"position", "velocity", "mass", "radius"};
@@ -365,6 +366,11 @@ void read_run(const Section& s, RunDef& r) {
     read_enum(s, "response", r.response, parse_response);
     read_seed(s, "seed", r.seed);
     read_number(s, "adaptive_tolerance", r.adaptive_tolerance, positive);
+    if (s.table->get("adaptive_tolerance") && s.table->get("adaptive_atol"))
+        fail_at(*s.ctx, s.table->get("adaptive_atol")->source(),
+                "run.adaptive_atol and run.adaptive_tolerance are one setting (the older name); give one");
+    read_number(s, "adaptive_atol", r.adaptive_tolerance, positive);
+    read_number(s, "adaptive_rtol", r.adaptive_rtol, non_negative);
     read_number(s, "substep_safety", r.substep_safety, safety_factor);
 }
 

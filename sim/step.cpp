@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/adaptive_step.h"
 #include "sim/contacts.h"
 #include "sim/integrators.h"
 #include "sim/run.h"
@@ -65,55 +66,12 @@ void substepped_step(World<T>& w, T dt) {
     w.substeps += n;
 }
 
-template <class T>
-double max_velocity_difference(const State<T>& a, const State<T>& b) {
-    double e = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        e = std::max(e, std::hypot(double(a.vx[i] - b.vx[i]), double(a.vy[i] - b.vy[i])));
-    return e;
-}
-
-// Step doubling around semi-implicit Euler (chapter 7): one step of h against two of
-// h/2; their velocity difference estimates the local error of a first-order method,
-// which scales with h², hence the rule h_new = h·sqrt(tol/err). The two-half-step
-// result is kept when accepted. The step is shared by all particles (the worst sets it)
-// and lands exactly on the outer step's end.
-template <class T>
-void adaptive_step(World<T>& w, T dt) {
-    const double tol = w.plan->run.adaptive_tolerance;
-    const double h_min = static_cast<double>(dt) * 1e-6;
-    double done = 0.0;
-    double h = std::min<double>(w.adaptive_h, dt);
-    State<T> start = w.state, single;
-    while (done < static_cast<double>(dt)) {
-        const double remaining = static_cast<double>(dt) - done;
-        if (h >= remaining * (1.0 - 1e-9)) h = remaining;
-        const double t0 = w.t + done;
-        const std::size_t ev0 = w.events.size();
-        start = w.state;
-        full_step(w, IntegratorKind::symplectic, t0, static_cast<T>(h));
-        single = w.state;
-        w.events.resize(ev0);
-        w.state = start;
-        const T hh = static_cast<T>(h / 2);
-        full_step(w, IntegratorKind::symplectic, t0, hh);
-        full_step(w, IntegratorKind::symplectic, t0 + h / 2, hh);
-        w.substeps += 3;
-        const double err = max_velocity_difference(single, w.state);
-        const double factor = err > 0.0 ? 0.9 * std::sqrt(tol / err) : 2.0;
-        if (err <= tol || h <= h_min) {
-            done += h;
-            if (h < remaining) w.adaptive_h = static_cast<T>(h * std::clamp(factor, 0.2, 2.0));
-            h = static_cast<double>(w.adaptive_h);
-        } else {
-            w.events.resize(ev0);
-            w.state = start;
-            h = std::max(h_min, h * std::clamp(factor, 0.2, 0.9));
-        }
-    }
-}
-
 }  // namespace
+
+template <class T>
+void step_stages(World<T>& w, IntegratorKind kind, double t, T h) {
+    full_step(w, kind, t, h);
+}
 
 template <class T>
 void step(World<T>& w) {
@@ -127,6 +85,8 @@ void step(World<T>& w) {
     w.t = step_time(w.steps, w.plan->run.dt);
 }
 
+template void step_stages(World<float>&, IntegratorKind, double, float);
+template void step_stages(World<double>&, IntegratorKind, double, double);
 template void step(World<float>&);
 template void step(World<double>&);
 

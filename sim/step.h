@@ -7,7 +7,9 @@
 //   4. sweep      the continuous contact test over the step (swept collisions);
 //   5. wrap       positions that left the window re-enter at the opposite edge;
 //   6. events     contacts of stage 1 reported with their normal velocity after the step.
-// substep and adaptive repeat stages 1-6 at a smaller step inside one outer step.
+// substep and adaptive repeat stages 1-6 at a smaller step inside one outer step
+// (adaptive: per particle, sim/adaptive_step.h). Split collisions (sim/split_contacts.h)
+// replace stages 1-4 by the per-particle cut step.
 #pragma once
 
 #include "sim/world.h"
@@ -18,6 +20,13 @@ namespace eulerlab {
 template <class T>
 void step(World<T>& w);
 
+// Stages 1-6 once, with step h from time t, by integrator `kind` (the building block of
+// the substep and adaptive integrators).
+template <class T>
+void step_stages(World<T>& w, IntegratorKind kind, double t, T h);
+
+extern template void step_stages(World<float>&, IntegratorKind, double, float);
+extern template void step_stages(World<double>&, IntegratorKind, double, double);
 extern template void step(World<float>&);
 extern template void step(World<double>&);
 

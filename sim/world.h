@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "sim/events.h"
@@ -35,6 +36,9 @@ struct StepScratch {
 };
 
 template <class T>
+struct AdaptiveParticles;  // sim/adaptive_step.h
+
+template <class T>
 struct World {
     const Plan<T>* plan = nullptr;
     State<T> state;
@@ -47,6 +51,7 @@ struct World {
     long long steps = 0;               // outer steps taken
     long long substeps = 0;            // inner steps (substep, adaptive), for the cost
     T adaptive_h = T(0);               // adaptive: step carried to the next outer step
+    std::shared_ptr<AdaptiveParticles<T>> adaptive_particles;  // adaptive: one world per particle
     std::vector<double> drag_rate;     // substep: k/m per particle (1/m), constant
     std::vector<double> drag_speed_floor;  // substep: v_eq per particle (m/s), constant
     bool record_events = false;

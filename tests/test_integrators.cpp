@@ -2,6 +2,8 @@
 // its own recurrence (exact up to rounding).
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "reference/closed_forms.h"
 #include "tests/sim_fixtures.h"
 
@@ -77,12 +79,51 @@ TEST(Integrators, ImplicitAndSubstepWithoutDragAreSymplectic) {
     }
 }
 
-// Gravity alone makes the velocity update exact, so step doubling sees zero error and
-// keeps the two half steps: semi-implicit Euler at h/2.
-TEST(Integrators, AdaptiveWithoutErrorIsTwoHalfSteps) {
+// Gravity alone makes the velocity update exact; the position's step-doubling difference
+// |g| h²/4 = 2.5e-4 m is within the default tolerance 1e-3 at h = 0.01 s, so every step is
+// accepted and the two half steps kept: semi-implicit Euler at h/2.
+TEST(Integrators, AdaptiveWithinToleranceIsTwoHalfSteps) {
     const Plan<double> p = gravity_plan(IntegratorKind::adaptive);
     const World<double> w = advance(p, n);
     expect_symplectic(w, 2 * n, h / 2);
+}
+
+// The error estimate sees the position: in free fall (velocity exact) a tighter atol must
+// shrink the step and the position error. Semi-implicit Euler's global position error is
+// first order in h and h ~ sqrt(atol), so 100x tighter should cut the error ~10x.
+TEST(Integrators, AdaptiveFreeFallErrorFollowsTheTolerance) {
+    auto run = [](double atol) {
+        Scene s = one_particle({0.0, 1000.0}, {0.0, 0.0}, 0.1, 10.0);
+        s.gravity = GravityDef{{0.0, g}};
+        s.run.integrator = IntegratorKind::adaptive;
+        s.run.adaptive_tolerance = atol;
+        const Plan<double> p = compile_plan<double>(s);
+        const World<double> w = advance(p, 100);
+        return std::pair{std::fabs(w.state.y[0] - (1000.0 + 0.5 * g * 100.0)), w.substeps};
+    };
+    const auto [loose, loose_steps] = run(1e-3);
+    const auto [tight, tight_steps] = run(1e-5);
+    EXPECT_GT(tight_steps, 5 * loose_steps);
+    EXPECT_LT(tight, loose / 5.0);
+    EXPECT_GT(tight, loose / 20.0);
+}
+
+// One step size per particle: a particle's path does not depend on the others. A falling
+// particle far above the ground gives the same bits alone and beside one that rests on
+// the ground (which needs small steps).
+TEST(Integrators, AdaptiveStepIsPerParticle) {
+    Scene alone = one_particle({0.0, 1000.0}, {1.0, 0.0}, 0.1, 5.0);
+    alone.gravity = GravityDef{{0.0, g}};
+    alone.ground = GroundDef{100.0, 0.6};
+    alone.run.integrator = IntegratorKind::adaptive;
+    Scene both = alone;
+    add_particle(both, {50.0, 100.1}, {0.0, 0.0});
+    const World<double> a = advance(compile_plan<double>(alone), 50);
+    const World<double> b = advance(compile_plan<double>(both), 50);
+    EXPECT_EQ(a.state.x[0], b.state.x[0]);
+    EXPECT_EQ(a.state.y[0], b.state.y[0]);
+    EXPECT_EQ(a.state.vy[0], b.state.vy[0]);
+    EXPECT_GT(b.substeps, a.substeps);  // the resting one took steps of its own
 }
 
 // The float path runs the same recurrence in float: compare with the double recurrence

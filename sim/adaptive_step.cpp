@@ -1,0 +1,136 @@
+#include "sim/adaptive_step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/step.h"
+
+namespace eulerlab {
+
+namespace {
+
+// Particle i's slice of the plan: the same effects and obstacles, one particle.
+template <class T>
+std::unique_ptr<Plan<T>> particle_plan(const Plan<T>& p, std::size_t i) {
+    auto one = std::make_unique<Plan<T>>(p);
+    auto slice = [i](std::vector<T>& v) { v = std::vector<T>{v[i]}; };
+    slice(one->props.mass);
+    slice(one->props.inv_mass);
+    slice(one->props.radius);
+    slice(one->props.area);
+    slice(one->initial.x);
+    slice(one->initial.y);
+    slice(one->initial.vx);
+    slice(one->initial.vy);
+    if (one->wind) slice(one->wind->force);
+    return one;
+}
+
+template <class T>
+AdaptiveParticles<T>& particles_of(World<T>& w) {
+    if (!w.adaptive_particles) {
+        auto a = std::make_shared<AdaptiveParticles<T>>();
+        const std::size_t n = w.state.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            a->plans.push_back(particle_plan(*w.plan, i));
+            // Events always recorded: they tell the error control that a contact happened.
+            a->worlds.push_back(make_world(*a->plans.back(), true));
+        }
+        w.adaptive_particles = a;
+    }
+    return *w.adaptive_particles;
+}
+
+template <class T>
+double scaled(T a, T b, double rtol, double atol) {
+    const double d = std::fabs(double(a) - double(b));
+    return d / (atol + rtol * std::max(std::fabs(double(a)), std::fabs(double(b))));
+}
+
+// max over x, y, vx, vy of |one step - two half steps| / (atol + rtol |value|).
+template <class T>
+double error_ratio(const State<T>& a, const State<T>& b, double rtol, double atol) {
+    return std::max({scaled(a.x[0], b.x[0], rtol, atol), scaled(a.y[0], b.y[0], rtol, atol),
+                     scaled(a.vx[0], b.vx[0], rtol, atol), scaled(a.vy[0], b.vy[0], rtol, atol)});
+}
+
+// The step doubling loop of one particle's world over [w.t, w.t + dt].
+template <class T>
+void adaptive_particle(World<T>& w, T dt) {
+    const RunDef& run = w.plan->run;
+    const double rtol = run.adaptive_rtol, atol = run.adaptive_tolerance;
+    const bool jumps_uncontrolled = run.collisions != CollisionMode::split;
+    const double h_min = static_cast<double>(dt) * 1e-6;
+    double done = 0.0;
+    double h = std::min<double>(w.adaptive_h, dt);
+    State<T> start = w.state, single;
+    while (done < static_cast<double>(dt)) {
+        const double remaining = static_cast<double>(dt) - done;
+        if (h >= remaining * (1.0 - 1e-9)) h = remaining;
+        const double t0 = w.t + done;
+        const std::size_t ev0 = w.events.size();
+        start = w.state;
+        step_stages(w, IntegratorKind::symplectic, t0, static_cast<T>(h));
+        single = w.state;
+        const bool jumped_single = w.events.size() != ev0;
+        w.events.resize(ev0);
+        w.state = start;
+        const T hh = static_cast<T>(h / 2);
+        step_stages(w, IntegratorKind::symplectic, t0, hh);
+        step_stages(w, IntegratorKind::symplectic, t0 + h / 2, hh);
+        w.substeps += 3;
+        const bool jumped = jumped_single || w.events.size() != ev0;
+        const double err = error_ratio(single, w.state, rtol, atol);
+        const double factor = err > 0.0 ? 0.9 / std::sqrt(err) : 2.0;
+        const bool uncontrolled = jumped && jumps_uncontrolled;
+        if (err <= 1.0 || h <= h_min || uncontrolled) {
+            done += h;
+            // Past a jump the error ratio says nothing about the next step: keep h.
+            const double next = uncontrolled && err > 1.0 ? 1.0 : std::clamp(factor, 0.2, 2.0);
+            if (h < remaining) w.adaptive_h = static_cast<T>(h * next);
+            h = static_cast<double>(w.adaptive_h);
+        } else {
+            w.events.resize(ev0);
+            w.state = start;
+            h = std::max(h_min, h * std::clamp(factor, 0.2, 0.9));
+        }
+    }
+}
+
+}  // namespace
+
+template <class T>
+void adaptive_step(World<T>& w, T dt) {
+    AdaptiveParticles<T>& a = particles_of(w);
+    State<T>& s = w.state;
+    const std::size_t ev0 = w.events.size();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        World<T>& one = a.worlds[i];
+        one.state.x[0] = s.x[i];
+        one.state.y[0] = s.y[i];
+        one.state.vx[0] = s.vx[i];
+        one.state.vy[0] = s.vy[i];
+        one.t = w.t;
+        one.events.clear();
+        one.substeps = 0;
+        adaptive_particle(one, dt);
+        s.x[i] = one.state.x[0];
+        s.y[i] = one.state.y[0];
+        s.vx[i] = one.state.vx[0];
+        s.vy[i] = one.state.vy[0];
+        w.substeps += one.substeps;
+        if (!w.record_events) continue;
+        for (ImpactEvent e : one.events) {
+            e.id = i;
+            w.events.push_back(e);
+        }
+    }
+    // Events of the step in time order, then by particle (as the other integrators give them).
+    std::stable_sort(w.events.begin() + std::ptrdiff_t(ev0), w.events.end(),
+                     [](const ImpactEvent& x, const ImpactEvent& y) { return x.t < y.t; });
+}
+
+template void adaptive_step(World<float>&, float);
+template void adaptive_step(World<double>&, double);
+
+}  // namespace eulerlab
