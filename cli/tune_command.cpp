@@ -18,7 +18,7 @@ struct TuneArgs {
     int particles = 0;        // 0: automatic (all, or the first 100 of a large scene)
     std::string json;
     std::vector<std::string> integrators;  // empty: all
-    bool no_swept = false, whole_ladder = false, both_scalars = false;
+    bool no_swept = false, no_split = false, whole_ladder = false, both_scalars = false;
 };
 
 void check_args(const TuneArgs& a) {
@@ -31,6 +31,7 @@ TuneOptions options_of(const TuneArgs& a) {
     TuneOptions opt;
     opt.particles = a.particles;
     opt.swept = !a.no_swept;
+    opt.split = !a.no_split;
     opt.whole_ladder = a.whole_ladder;
     if (a.both_scalars) opt.scalars = {ScalarKind::f32, ScalarKind::f64};
     if (!a.integrators.empty()) opt.integrators.clear();
@@ -65,7 +66,8 @@ void register_tune_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--particles", args->particles,
                     "tune on the first N particles (default: all, or the first 100 of a larger scene)");
     cmd->add_option("--integrator", args->integrators, "try only this integrator (repeatable; default: all)");
-    cmd->add_flag("--no-swept", args->no_swept, "discrete collisions only");
+    cmd->add_flag("--no-swept", args->no_swept, "do not try swept collisions");
+    cmd->add_flag("--no-split", args->no_split, "do not try split collisions");
     cmd->add_flag("--both-scalars", args->both_scalars, "try float and double (default: the scene's run.scalar)");
     cmd->add_flag("--whole-ladder", args->whole_ladder, "measure every candidate dt, not only down to the first pass");
     cmd->add_option("--json", args->json, "the table and the recommendation as JSON (- for stdout)");

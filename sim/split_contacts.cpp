@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "sim/first_entry.h"
 #include "sim/forces.h"
@@ -43,8 +44,19 @@ template <class T>
 double gap_of(const Particle<T>& q, int target, const Kinematics<T>& s) {
     if (target == kGround) return double(s.y - (q.p.ground->y + q.p.props.radius[q.i]));
     const std::size_t k = std::size_t(target);
-    return std::hypot(double(s.x) - double(q.p.obstacles.cx[k]), double(s.y) - double(q.p.obstacles.cy[k])) -
-           double(contact_reach(q, target));
+    const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
+    return std::sqrt(dx * dx + dy * dy) - double(contact_reach(q, target));
+}
+
+// Is the gap surely above `limit`? A test on the squared distance, without the root,
+// because most surfaces are far from most particles.
+template <class T>
+bool gap_above(const Particle<T>& q, int target, const Kinematics<T>& s, double limit) {
+    if (target == kGround) return gap_of(q, target, s) > limit;
+    const std::size_t k = std::size_t(target);
+    const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
+    const double far = double(contact_reach(q, target)) + limit;
+    return far > 0.0 && dx * dx + dy * dy > 1.0000001 * far * far;
 }
 
 template <class T>
@@ -91,7 +103,7 @@ int gap_polynomial(const Particle<T>& q, int target, const Kinematics<T>& s, con
     const std::size_t k = std::size_t(target);
     const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
     const double rho = double(contact_reach(q, target));
-    const double d = std::hypot(dx, dy);
+    const double d = std::sqrt(dx * dx + dy * dy);
     c[0] = on_surface ? 0.0 : (d - rho) * (d + rho);
     c[1] = 2.0 * (dx * vx + dy * vy);
     c[2] = vx * vx + vy * vy + 2.0 * (dx * pp.c2x + dy * pp.c2y);
@@ -126,14 +138,13 @@ double secant_entry(G gap, double lo, double glo, double hi, double ghi) {
 }
 
 // Earliest entry into `target` within (0, left]; NaN when none.
+// `end` caches the state after the whole sub-step, which every surface may ask for.
 template <class T>
 double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
-                  const PositionPolynomial& pp, bool on_surface, double left) {
-    // No reach: the path over the sub-step stays within |v| s + |c2| s² of its start (the
-    // polynomial's bound; doubled where the polynomial is only an expansion).
+                  const PositionPolynomial& pp, bool on_surface, double left, double reach,
+                  std::optional<Kinematics<T>>& end) {
+    if (!on_surface && gap_above(q, target, s, reach)) return NAN;
     const double g0 = on_surface ? 0.0 : gap_of(q, target, s);
-    const double reach = std::hypot(double(s.vx), double(s.vy)) * left + std::hypot(pp.c2x, pp.c2y) * left * left;
-    if (g0 > (pp.exact ? 1.000001 : 2.0) * reach + 1e-12) return NAN;
     double c[5];
     const int n = gap_polynomial(q, target, s, pp, on_surface, c);
     const PolyEntry e = first_entry(c, n, left);
@@ -143,7 +154,8 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
     double hi = NAN, ghi = NAN;
     for (double u : {e.found ? e.time : NAN, left}) {
         if (std::isnan(u)) continue;
-        const double g = gap(u);
+        if (u == left && !end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl);
+        const double g = u == left ? gap_of(q, target, *end) : gap(u);
         if (!(g > 0.0)) { hi = u; ghi = g; break; }
     }
     if (std::isnan(hi)) return NAN;
@@ -192,7 +204,7 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
     T n1x = T(0), n1y = T(0);
     const int first = p.ground ? kGround : 0;
     for (int j = first; j < int(p.obstacles.size()); ++j) {
-        if (!(std::fabs(gap_of(q, j, s)) <= touch)) continue;
+        if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
         T nx, ny;
         normal_of(q, j, s, nx, ny);
         const T vn = s.vx * nx + s.vy * ny;
@@ -249,15 +261,23 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         const PositionPolynomial pp = position_polynomial(p, q.i, q.kind, s, sl);
         double best = NAN;
         int target = kNone;
+        std::optional<Kinematics<T>> end;
+        // No contact beyond reach: the path over the sub-step stays within |v| s + |c2| s² of
+        // its start (the polynomial's bound; doubled where it is only an expansion).
+        const double vx = double(s.vx), vy = double(s.vy), ls = double(left);
+        const double reach = (pp.exact ? 1.000001 : 2.0) *
+                                 (std::sqrt(vx * vx + vy * vy) * ls + std::sqrt(pp.c2x * pp.c2x + pp.c2y * pp.c2y) * ls * ls) +
+                             1e-12;
         for (int j = first; j < last; ++j) {
-            const double u = entry_time(q, j, s, sl, pp, j == on, double(left));
+            if (j == slid_on) continue;  // held on it: it cannot be entered
+            const double u = entry_time(q, j, s, sl, pp, j == on, ls, reach, end);
             if (!std::isnan(u) && !(u >= best)) {
                 best = u;
                 target = j;
             }
         }
         if (target == kNone) {
-            s = advance_particle(p, q.i, q.kind, s, left, sl);
+            s = end ? *end : advance_particle(p, q.i, q.kind, s, left, sl);
             if (sl.on && slid_on != kGround) {  // back onto the curved surface it slides on
                 place_on(q, slid_on, s);
                 T nx, ny;

@@ -119,10 +119,12 @@ std::vector<TuneConfig> configurations(const TuneOptions& opt, const std::vector
             const ResponseMode resp = k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
             out.push_back({k, CollisionMode::discrete, resp, x, {}, TuneStop::ladder_end});
         }
-        if (!opt.swept || !contacts) continue;
-        for (IntegratorKind k : opt.integrators)
-            if (k != IntegratorKind::book)
-                out.push_back({k, CollisionMode::swept, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
+        if (!contacts) continue;
+        for (CollisionMode mode : {CollisionMode::swept, CollisionMode::split}) {
+            if (!(mode == CollisionMode::swept ? opt.swept : opt.split)) continue;
+            for (IntegratorKind k : opt.integrators)
+                if (k != IntegratorKind::book) out.push_back({k, mode, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
+        }
     }
     return out;
 }
@@ -196,7 +198,7 @@ TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const 
     cand.divisor = k;
     cand.dt = base.run.dt / double(k);
     cand.step_length = ref.max_speed * cand.dt;
-    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    cand.tunnel_safe = c.collisions != CollisionMode::discrete || cand.step_length <= sw.detection_length;
     cand.max_position_error = cand.rms_position_error = inf;
     const Scene s = candidate_scene(base, c, cand.dt);
     Trajectory tr;
@@ -327,7 +329,7 @@ TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const Refer
     cand.divisor = k;
     cand.dt = s.run.dt;
     cand.step_length = ref.max_speed * cand.dt;
-    cand.tunnel_safe = c.collisions == CollisionMode::swept || cand.step_length <= sw.detection_length;
+    cand.tunnel_safe = c.collisions != CollisionMode::discrete || cand.step_length <= sw.detection_length;
     if (text) {
         decode(*text, cand);
         return cand;
@@ -437,7 +439,7 @@ bool TuneConfig::passes_at(std::size_t j, double tolerance, bool confirm) const 
 
 std::string TuneConfig::label() const {
     std::string l = to_string(integrator);
-    if (collisions == CollisionMode::swept) l += "/swept";
+    if (collisions != CollisionMode::discrete) l += std::string("/") + to_string(collisions);
     return l + "/" + to_string(scalar);
 }
 
@@ -583,7 +585,7 @@ std::string criterion_text(const TuneSweep& s) {
         t += "(b) no head-on tunnelling with discrete collisions: v_max dt <= min(R + r + tol) = " +
              g3(s.detection_length) + " m with v_max = " + g3(s.max_speed) +
              " m/s (fastest sample or impact of the reference run), i.e. dt <= " +
-             g3(s.detection_length / s.max_speed) + " s; void for swept collisions; ";
+             g3(s.detection_length / s.max_speed) + " s; void for swept and split collisions; ";
     else
         t += "(b) tunnelling: void (no obstacles; the ground is a half-plane test that nothing passes); ";
     t += "(c) max position error over all particles and samples (every " + g3(s.spacing) +

@@ -14,7 +14,7 @@
 //      (b) discrete collisions cannot miss a head-on pass: v_max·dt <= min(R + r + tol),
 //          v_max the largest speed of the reference run (samples and impact speeds),
 //          because the discrete rule only sees the first half-chord, which is R + r + tol
-//          long head-on (studies/study_geometry.h); void for swept collisions, and for the
+//          long head-on (studies/study_geometry.h); void for swept and split collisions, and for the
 //          ground (a half-plane test catches every particle below it); grazing passes
 //          can still slip through the rim at any dt (the tunnelling study measures them);
 //      (c) the max position error over all particles and samples against the reference
@@ -56,6 +56,7 @@ struct TuneOptions {
                                             IntegratorKind::rk4,      IntegratorKind::adaptive,
                                             IntegratorKind::implicit, IntegratorKind::substep};
     bool swept = true;                         // also try swept collisions (not for book) when contacts exist
+    bool split = true;                         // also try split collisions (not for book) when contacts exist
     std::vector<ScalarKind> scalars;           // arithmetic to try; empty: the scene's run.scalar
     bool whole_ladder = false;                 // measure every candidate, not only down to the first pass
     // Stop a configuration when its error has reached a floor that a smaller dt does not

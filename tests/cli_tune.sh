@@ -23,11 +23,11 @@ tol=$(json "$work/t.json" '.tolerance')
 awk -v e="$err" -v t="$tol" 'BEGIN { exit !(e + 0 > 0 && e + 0 <= t + 0) }' && ok ||
     fail "recommended error '$err' not within the tolerance '$tol'"
 n=$(json "$work/t.json" '.configurations | length')
-[ "$n" = 15 ] && ok || fail "$n configurations, want 15 (8 discrete + 7 swept)"
+[ "$n" = 22 ] && ok || fail "$n configurations, want 22 (8 discrete + 7 swept + 7 split)"
 
 # Nothing meets a tolerance that a book preset over a few seconds cannot reach: still exit 0.
 expect 0 "nothing meets the tolerance" -- "$exe" tune "$scenes/book-code.toml" --t-end 2 --particles 5 \
-    --integrator book --no-swept --tolerance 1e-4
+    --integrator book --no-swept --no-split --tolerance 1e-4
 grep -q "^no configuration meets" "$work/out" && ok || fail "no 'no configuration meets' line"
 
 printf '[world]\nwidth = 10.0\n[run]\ndt = "fast"\n' >"$work/bad.toml"
