@@ -11,6 +11,7 @@ add_library(eulerlab_studies STATIC
   cost.cpp
   tunnelling.cpp
   restitution.cpp
+  restitution_energy.cpp
   tune.cpp
   tuning.cpp
 )

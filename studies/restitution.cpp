@@ -15,9 +15,9 @@
 //   2. bounce heights h_{n+1}/h_n against e², time to rest against the Zeno time;
 //   3. resting contact: drift and jitter of y and vy, and the share of the book's wind
 //      a resting particle feels;
-//   4. energy at e = 1 over 200 bounces: the energy semi-implicit Euler conserves in
-//      flight, E* = KE + PE + ½ dt m (v·g) (derived in studies/study_geometry.h),
-//      beside the plain KE + PE.
+//   4. energy at e = 1 over about 100 bounces, as an ensemble over 16 phases of the impact
+//      within the step, per integrator, collision mode and response
+//      (studies/restitution_energy.h).
 #include "studies/restitution.h"
 
 #include <algorithm>
@@ -32,6 +32,7 @@
 #include "sim/step.h"
 #include "sim/world.h"
 #include "studies/progress.h"
+#include "studies/restitution_energy.h"
 #include "studies/study_files.h"
 #include "studies/study_geometry.h"
 
@@ -76,8 +77,8 @@ struct Sizes {
     std::vector<double> es, dts, phases;     // first-impact sweeps
     std::vector<double> zeno_es, zeno_dts;   // bouncing to rest
     long long resting_steps;
-    std::vector<double> resting_dts, energy_dts;
-    int energy_bounces;
+    std::vector<double> resting_dts;
+    double energy_t_end;  // s
 };
 
 // {a/10, (a+1)/10, ..., b/10}, each the double nearest the decimal.
@@ -97,7 +98,7 @@ std::vector<double> phase_grid() {
 Sizes sizes_for(bool quick) {
     Sizes z;
     z.es = tenths(0, 10);
-    z.energy_bounces = 200;
+    z.energy_t_end = 300.0;  // about 105 bounces of the 10 m drop, both sizes: the runs are cheap
     if (quick) {
         z.dts = {0.001, 0.01, 0.1};
         z.phases = phase_grid();
@@ -105,7 +106,6 @@ Sizes sizes_for(bool quick) {
         z.zeno_dts = {0.001, 0.01, 0.1};
         z.resting_steps = 10000;
         z.resting_dts = {0.1};
-        z.energy_dts = {0.01};
     } else {
         z.dts = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
         z.phases = phase_grid();
@@ -113,7 +113,6 @@ Sizes sizes_for(bool quick) {
         z.zeno_dts = z.dts;
         z.resting_steps = 1000000;
         z.resting_dts = {0.01, 0.1};
-        z.energy_dts = {0.001, 0.01, 0.1};
     }
     return z;
 }
@@ -404,58 +403,6 @@ double vx_after_wind(const Contact& c, double dt, bool with_ground) {
     return w.state.vx[0];
 }
 
-// --------------------------------------------------------------- 4. energy at e = 1
-
-struct EnergyArc {
-    int bounce;          // arcs after this many contacts
-    double t, e_star, e_plain;   // at the arc's highest sample, relative to the start
-};
-
-struct EnergyRun {
-    const char* response;
-    double dt;
-    std::vector<EnergyArc> arcs;
-    double flight_star_max_change = 0.0;   // max |ΔE*|/E*0 over steps without a contact
-    double star_max_excursion = 0.0, plain_max_excursion = 0.0;  // max |E - E0|/E0
-    int bounces = 0;
-};
-
-double e_star_of(const World<double>& w, double dt) {
-    return geometry::modified_energy(m, w.state.y[0] - Yc, w.state.vx[0], w.state.vy[0], gy, dt);
-}
-double e_plain_of(const World<double>& w) {
-    return geometry::plain_energy(m, w.state.y[0] - Yc, w.state.vx[0], w.state.vy[0], gy);
-}
-
-EnergyRun bounce_energy(const Contact& c, double dt, int bounces) {
-    const Plan<double> plan = compile_plan<double>(ground_scene(c, dt, 1.0, Yc + bounce_drop));
-    World<double> w = make_world(plan, true);
-    const double s0 = e_star_of(w, dt), p0 = e_plain_of(w);
-    EnergyRun run{c.name, dt, {}, 0.0, 0.0, 0.0, 0};
-    // Bounded: at most 3x the ideal flight time of all the bounces.
-    const double t_max = 3.0 * double(bounces) * 2.0 * std::sqrt(2.0 * bounce_drop / g_abs);
-    EnergyArc top{0, 0.0, NAN, NAN};
-    double top_y = -inf;
-    while (run.bounces < bounces && w.t < t_max) {
-        const double before = e_star_of(w, dt);
-        const std::size_t ev0 = w.events.size();
-        step(w);
-        const double es = e_star_of(w, dt), ep = e_plain_of(w);
-        run.star_max_excursion = std::max(run.star_max_excursion, std::fabs(es / s0 - 1.0));
-        run.plain_max_excursion = std::max(run.plain_max_excursion, std::fabs(ep / p0 - 1.0));
-        if (w.events.size() == ev0) {
-            run.flight_star_max_change = std::max(run.flight_star_max_change, std::fabs(es - before) / s0);
-            if (w.state.y[0] > top_y) { top_y = w.state.y[0]; top = {run.bounces, w.t, es / s0 - 1.0, ep / p0 - 1.0}; }
-            continue;
-        }
-        if (top_y > -inf) run.arcs.push_back(top);
-        top_y = -inf;
-        ++run.bounces;
-        w.events.clear();
-    }
-    return run;
-}
-
 // ---------------------------------------------------------------------- tables
 
 void write_ground(std::FILE* f, const std::vector<GroundRow>& rows) {
@@ -548,14 +495,6 @@ void write_resting(std::FILE* series, std::FILE* stats, const std::vector<Restin
                      num(s.vy_late - s.vy_early).c_str(), num(s.contact_fraction).c_str(), num(ws.vx_rest).c_str(),
                      num(ws.vx_free).c_str(), num(ws.vx_rest / ws.vx_free).c_str());
     }
-}
-
-void write_energy(std::FILE* f, const std::vector<EnergyRun>& runs) {
-    std::fputs("response,dt,bounce,t,e_star_rel,e_plain_rel\n", f);
-    for (const EnergyRun& run : runs)
-        for (const EnergyArc& a : run.arcs)
-            std::fprintf(f, "%s,%s,%d,%s,%s,%s\n", run.response, num(run.dt).c_str(), a.bounce, num(a.t).c_str(),
-                         num(a.e_star).c_str(), num(a.e_plain).c_str());
 }
 
 // ---------------------------------------------------------------------- figures
@@ -700,44 +639,6 @@ void add_resting_figures(StudySummary& s, const std::vector<RestingStats>& rs, c
     }
 }
 
-// Mean relative change over the last `count` arcs: the level a run has drifted to,
-// without the arc-to-arc alternation of the swept contact.
-EnergyArc late_level(const EnergyRun& run, std::size_t count) {
-    EnergyArc level{run.bounces, 0.0, 0.0, 0.0};
-    if (run.arcs.size() < count) return {run.bounces, 0.0, NAN, NAN};
-    for (std::size_t i = run.arcs.size() - count; i < run.arcs.size(); ++i) {
-        level.e_star += run.arcs[i].e_star / double(count);
-        level.e_plain += run.arcs[i].e_plain / double(count);
-    }
-    return level;
-}
-
-void write_energy_summary(std::FILE* f, const std::vector<EnergyRun>& runs) {
-    std::fputs("response,dt,bounces,drift_star,drift_plain,excursion_star,excursion_plain,flight_star_max_change\n", f);
-    for (const EnergyRun& run : runs) {
-        const EnergyArc late = late_level(run, 10);
-        std::fprintf(f, "%s,%s,%d,%s,%s,%s,%s,%s\n", run.response, num(run.dt).c_str(), run.bounces,
-                     num(late.e_star).c_str(), num(late.e_plain).c_str(), num(run.star_max_excursion).c_str(),
-                     num(run.plain_max_excursion).c_str(), num(run.flight_star_max_change).c_str());
-    }
-}
-
-void add_energy_figures(StudySummary& s, const std::vector<EnergyRun>& runs) {
-    double flight = 0.0;
-    for (const EnergyRun& run : runs) {
-        flight = std::max(flight, run.flight_star_max_change);
-        if (!same(run.dt, fine_dt)) continue;
-        const std::string n = run.response;
-        const EnergyArc late = late_level(run, 10);
-        const std::string where = " (" + n + ", e = 1, 10 m drop, dt = 0.01 s; mean over the highest samples of the "
-                                  "last 10 of " + std::to_string(run.bounces) + " bounces)";
-        s.add("energy_drift_e1_star_" + n, late.e_star, "1", "relative change of E* = KE + PE + dt m (v.g)/2" + where);
-        s.add("energy_drift_e1_plain_" + n, late.e_plain, "1", "relative change of plain KE + PE" + where);
-    }
-    s.add("energy_flight_star_max_change", flight, "1",
-          "max |change of E*|/E*0 over any step without a contact, every response and dt: E* is exact in flight");
-}
-
 // ---------------------------------------------------------------------- plots
 
 void plot_all(const StudyContext& ctx, StudySummary& s) {
@@ -752,7 +653,8 @@ void plot_all(const StudyContext& ctx, StudySummary& s) {
     study_files::plot(ctx, s, "restitution-zeno.gp", "restitution-zeno", {{"data", csv("restitution-zeno.csv")}});
     study_files::plot(ctx, s, "restitution-resting.gp", "restitution-resting",
                       {{"data", csv("restitution-resting.csv")}});
-    study_files::plot(ctx, s, "restitution-energy.gp", "restitution-energy", {{"data", csv("restitution-energy.csv")}});
+    study_files::plot(ctx, s, "restitution-energy.gp", "restitution-energy",
+                      {{"data", csv("restitution-energy-ensembles.csv")}});
 }
 
 const char* notes =
@@ -788,10 +690,7 @@ void add_findings(StudySummary& s) {
                          s.text("obstacle_m100_shortfall_max") + ", as (1 + e)/(1 + m/M) - 1 predicts: a model "
                          "choice of the book (finite mass in the impulse, obstacles that never move), not an "
                          "integration error.");
-    s.findings.push_back("At e = 1 and dt = 0.01 s over many bounces, the energy semi-implicit Euler conserves "
-                         "changes by " + s.text("energy_drift_e1_star_force") + " with the book's force, " +
-                         s.text("energy_drift_e1_star_swept") + " with swept impulses and " +
-                         s.text("energy_drift_e1_star_impulse") + " with discrete impulses (relative).");
+    s.findings.push_back(energy_ensemble_finding(s));
     s.findings.push_back("A particle resting on the ground under the book's force response jitters by " +
                          s.text("resting_jitter_force") + " m at dt = 0.1 s and feels " +
                          s.text("resting_wind_fraction_force") + " of the wind, because every contact step drops "
@@ -803,8 +702,11 @@ void add_findings(StudySummary& s) {
         "particle's position is snapped to the surface and the step's gravity is either skipped or applied after "
         "the jump, so the following flight is too high (force) or too low (impulse) by about g·dt/2 in speed. "
         "That is why bounce heights differ from e² H, why the book's particles never quite come to rest at "
-        "dt = 0.1 s, and why energy drifts at e = 1. Swept collisions place the impact at its exact time on the "
-        "step's path and keep energy to a small bounded error. To choose: for convincing bounces use a small dt "
+        "dt = 0.1 s, and why energy drifts at e = 1. Swept collisions place the impact on the step's straight "
+        "segment but throw away the rest of the step's motion, so they too change the energy, by an amount that "
+        "depends on the phase of the impact in the step; split collisions cut the step at the contact on the "
+        "integrator's own path and finish it with the same integrator, which keeps heun's and RK4's exactness for "
+        "constant acceleration through every bounce. To choose: for convincing bounces use a small dt "
         "or swept collisions; for resting piles, a rest threshold.";
 }
 
@@ -828,9 +730,7 @@ StudySummary run_restitution_study(const StudyContext& ctx) {
         }
     progress.tick();
 
-    std::vector<EnergyRun> energy;
-    for (double dt : z.energy_dts)
-        for (const Contact* c : {&force_c, &impulse_c, &swept_c}) energy.push_back(bounce_energy(*c, dt, z.energy_bounces));
+    const std::vector<EnergyEnsemble> energy = energy_ensembles(fine_dt, z.energy_t_end);
     progress.tick();
 
     {
@@ -842,15 +742,15 @@ StudySummary run_restitution_study(const StudyContext& ctx) {
         write_zeno(open_table(ctx, s, "restitution-zeno.csv").get(), bounces);
         write_resting(open_table(ctx, s, "restitution-resting.csv").get(),
                       open_table(ctx, s, "restitution-resting-stats.csv").get(), resting, wind);
-        write_energy(open_table(ctx, s, "restitution-energy.csv").get(), energy);
-        write_energy_summary(open_table(ctx, s, "restitution-energy-summary.csv").get(), energy);
+        write_energy_ensembles(open_table(ctx, s, "restitution-energy-ensembles.csv").get(),
+                               open_table(ctx, s, "restitution-energy-phases.csv").get(), energy);
     }
 
     add_ratio_figures(s, ground, obstacle);
     add_height_figures(s, ground);
     add_zeno_figures(s, bounces);
     add_resting_figures(s, resting, wind);
-    add_energy_figures(s, energy);
+    add_energy_ensemble_figures(s, energy);
     s.extra["notes"] = notes;
     s.extra["setup"] = "m = 1 kg, r = 0.1 m, g = (0, -9.8) m/s^2, no drag, ground y = 100 m, obstacle R = 20 m at "
                        "(512, 200) with the drop 5 m off its centre line; integrator symplectic";
