@@ -168,11 +168,31 @@ Case drag_case(double t_end) {
 
 Case free_case(double t_end) { return {"free", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end}; }
 
-Case impact_case(double t_end) {
-    Case c{"impact", one_particle(1.0, 0.1, {x_start, ground_y + 0.1 + drop}, {0.0, 0.0}), t_end};
+std::string mode_suffix(CollisionMode m) {
+    return m == CollisionMode::discrete ? "" : std::string("_") + to_string(m);
+}
+
+Case impact_case(double t_end, CollisionMode mode = CollisionMode::discrete) {
+    Case c{"impact" + mode_suffix(mode), one_particle(1.0, 0.1, {x_start, ground_y + 0.1 + drop}, {0.0, 0.0}), t_end};
     c.scene.ground = GroundDef{ground_y, impact_e};
+    c.scene.run.collisions = mode;
     return c;
 }
+
+// The same drop with still-air drag and a sideways 2 m/s: no closed form, and smooth
+// between impacts (drag -k|v|v has a discontinuous second derivative at v = 0, which a
+// purely vertical bounce crosses at each apex and which costs RK4 an order there).
+Case drag_bounce_case(double t_end, CollisionMode mode) {
+    Case c{"drag_bounce" + mode_suffix(mode), one_particle(1.0, 0.1, {x_start, ground_y + 0.1 + drop}, {2.0, 0.0}),
+           t_end};
+    c.scene.ground = GroundDef{ground_y, impact_e};
+    c.scene.drag = DragDef{};
+    c.scene.run.collisions = mode;
+    return c;
+}
+
+bool is_impact(const std::string& name) { return name.rfind("impact", 0) == 0; }
+bool is_bounce(const std::string& name) { return is_impact(name) || name.rfind("drag_bounce", 0) == 0; }
 
 // Closed form of each scene's reference trajectory at time t (DESIGN.md §2).
 Vec2d closed_form_position(const Case& c, const Plan<double>& plan, double t) {
@@ -183,6 +203,7 @@ Vec2d closed_form_position(const Case& c, const Plan<double>& plan, double t) {
         return {x0, closed_form::drag_fall_position(y0, vt, g_abs, t)};
     }
     if (c.name == "free") return {x0, closed_form::free_fall_position(y0, 0.0, -g_abs, t)};
+    if (!is_impact(c.name)) return {nan_v, nan_v};  // drag bounce: no closed form
     const double line = ground_y + plan.props.radius[0];
     return {x0, line + closed_form::bounce_height(y0 - line, g_abs, impact_e, t)};
 }
@@ -404,6 +425,11 @@ std::vector<Point> convergence_sweep(const std::vector<Case>& cases, const std::
     std::vector<Point> pts;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         for (IntegratorKind kind : all_integrators) {
+            // Swept and split contacts take the impulse; the book's scheme is its force.
+            if (kind == IntegratorKind::book && cases[i].scene.run.collisions != CollisionMode::discrete) {
+                progress.tick();
+                continue;
+            }
             if (kind == IntegratorKind::adaptive) {
                 for (double tol : z.tolerances) pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, 1));
             } else {
@@ -731,6 +757,31 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
         s.add("impact_error_slope_" + n, im->line.slope, "1",
               "least-squares slope of log(max position error) on log(dt) over every resolved point of the bouncing "
               "drop (10 m, e = 0.6): not an asymptotic order, the contact's place within a step scatters it");
+        for (CollisionMode m : {CollisionMode::discrete, CollisionMode::swept, CollisionMode::split}) {
+            if (kind == IntegratorKind::book && m != CollisionMode::discrete) continue;
+            const std::string mode = to_string(m), sfx = mode_suffix(m);
+            if (m != CollisionMode::discrete) {
+                const OrderFit* is = find_fit(fits, "impact" + sfx, n, "all");
+                s.add("impact_error_slope_" + n + "_" + mode, is->line.slope, "1",
+                      "the same slope with " + mode + " contacts (NaN: " +
+                          (is->note.empty() ? "-" : is->note + "; heun and rk4 with split contacts are exact here") +
+                          ")");
+            }
+            if (m == CollisionMode::split) {
+                // Discrete and swept errors move in plateaus (the contact's place in the step), on
+                // which the asymptotic rule finds a flat "range": their slope is the plain fit.
+                const OrderFit* da = find_fit(fits, "drag_bounce" + sfx, n);
+                s.add("drag_bounce_order_" + n + "_" + mode, da->line.slope, "1",
+                      "observed order (asymptotic-range rule) through the impacts of the drop with drag and 2 m/s "
+                      "sideways (10 m, e = 0.6, 4.5 s, three bounces), split contacts; NaN: " +
+                          (da->note.empty() ? "-" : da->note));
+                s.add("drag_bounce_order_points_" + n + "_" + mode, da->points, "1", "points in that asymptotic range");
+            }
+            const OrderFit* dp = find_fit(fits, "drag_bounce" + sfx, n, "all");
+            s.add("drag_bounce_slope_" + n + "_" + mode, dp->line.slope, "1",
+                  "least-squares slope of log(max position error) on log(dt) over every resolved point of the drop "
+                  "with drag and 2 m/s sideways (10 m, e = 0.6, 4.5 s), " + mode + " contacts");
+        }
     }
     const OrderFit* tol = find_fit(fits, "drag", "adaptive", "tolerance");
     s.add("observed_tolerance_exponent_adaptive_drag", tol->line.slope, "1",
@@ -831,6 +882,17 @@ void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const Floa
                          ", Heun " + order_text(find_fit(fits, "drag", "heun")) + ", the book's scheme " +
                          order_text(find_fit(fits, "drag", "book")) + ", explicit Euler " +
                          order_text(find_fit(fits, "drag", "euler")) + ".");
+    s.findings.push_back("Through impacts (10 m drop with drag, e = 0.6, three bounces) discrete and swept contacts make "
+                         "every integrator first order: slope " + s.text("drag_bounce_slope_rk4_discrete") +
+                         " for RK4 discrete, " + s.text("drag_bounce_slope_rk4_swept") + " swept, " +
+                         s.text("drag_bounce_slope_heun_swept") + " for Heun swept. Split contacts keep each "
+                         "integrator's order: Heun " + order_text(find_fit(fits, "drag_bounce_split", "heun")) +
+                         ", RK4 " + order_text(find_fit(fits, "drag_bounce_split", "rk4")) +
+                         " (down to the reference's floor), semi-implicit Euler " +
+                         order_text(find_fit(fits, "drag_bounce_split", "symplectic")) +
+                         "; without drag, Heun and RK4 with split contacts are exact (at the reference's floor at "
+                         "every dt). The adaptive step (per particle, on position and velocity) has order " +
+                         order_text(find_fit(fits, "free", "adaptive")) + " on the free fall.");
     s.findings.push_back("In float the book's scheme stops improving at dt = " + fmt(fb.dt) +
                          " s, where its max position error is " + fmt(fb.error) + " m" +
                          (std::isnan(fb.double_error) ? "" : " (" + fmt(fb.double_error) + " m in double)") + ".");
@@ -879,7 +941,8 @@ std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Lim
 void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
-    for (const char* scene : {"drag", "free", "impact"})
+    for (const char* scene : {"drag", "free", "impact", "impact_swept", "impact_split", "drag_bounce",
+                              "drag_bounce_swept", "drag_bounce_split"})
         study_files::plot(ctx, s, "stability-error.gp", std::string("stability-error-") + scene,
                           {{"data", csv("stability-errors.csv")},
                            {"fits", csv("stability-fit-lines.csv")},
@@ -898,9 +961,16 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor)
 StudySummary run_stability_study(const StudyContext& ctx) {
     const Sizes z = sizes_for(ctx.quick);
     StudySummary s;
-    Progress progress("stability", 3 + 3 * long(all_integrators.size()) + 2 + 2 * long(limit_integrators.size()) + 2);
+    Progress progress("stability", 8 + 8 * long(all_integrators.size()) + 2 + 2 * long(limit_integrators.size()) + 2);
 
-    const std::vector<Case> cases = {drag_case(z.t_drag), free_case(z.t_free), impact_case(z.t_impact)};
+    const std::vector<Case> cases = {drag_case(z.t_drag),
+                                     free_case(z.t_free),
+                                     impact_case(z.t_impact),
+                                     impact_case(z.t_impact, CollisionMode::swept),
+                                     impact_case(z.t_impact, CollisionMode::split),
+                                     drag_bounce_case(z.t_impact, CollisionMode::discrete),
+                                     drag_bounce_case(z.t_impact, CollisionMode::swept),
+                                     drag_bounce_case(z.t_impact, CollisionMode::split)};
     std::vector<ReferenceRun> refs;
     for (const Case& c : cases) {
         refs.push_back(reference_for(c));
@@ -918,7 +988,7 @@ StudySummary run_stability_study(const StudyContext& ctx) {
             OrderFit o = asymptotic_fit(ser, by_h);
             o.scene = c.name; o.integrator = to_string(kind); o.scalar = "double"; o.axis = "dt";
             fits.push_back(o);
-            if (c.name == "impact") {
+            if (is_bounce(c.name)) {
                 OrderFit a = plain_fit(ser);
                 a.scene = c.name; a.integrator = to_string(kind); a.scalar = "double"; a.axis = "all";
                 fits.push_back(a);
