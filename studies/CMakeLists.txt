@@ -9,6 +9,7 @@ add_library(eulerlab_studies STATIC
   thresholds.cpp
   stability.cpp
   cost.cpp
+  cost_bounce.cpp
   tunnelling.cpp
   restitution.cpp
   restitution_energy.cpp

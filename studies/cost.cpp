@@ -48,6 +48,7 @@
 #include "sim/rng.h"
 #include "sim/run.h"
 #include "sim/scene_toml.h"
+#include "studies/cost_bounce.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
@@ -632,6 +633,8 @@ void plot_all(const StudyContext& ctx, StudySummary& s, int particles) {
     study_files::plot(ctx, s, "cost-work.gp", "cost-evals",
                       {{"data", csv("cost-work.csv")}, {"front", csv("cost-pareto.csv")}, {"xcol", "7"},
                        {"target", num(target_error)}, {"particles", std::to_string(particles)}});
+    study_files::plot(ctx, s, "cost-bounce.gp", "cost-bounce",
+                      {{"data", csv("cost-bounce.csv")}, {"target", num(target_error)}});
     study_files::plot(ctx, s, "cost-effects.gp", "cost-effects",
                       {{"effects", csv("cost-effects.csv")}, {"ratios", csv("cost-effect-ratios.csv")}});
 }
@@ -660,6 +663,8 @@ StudySummary run_cost_study(const StudyContext& ctx) {
     for (WorkPoint& p : reference_points(ref_plan, times, truth, z, progress)) pts.push_back(std::move(p));
     mark_pareto(pts);
 
+    const std::vector<BouncePoint> bounce = bounce_work_precision(ctx.quick, ctx.seed);
+
     time_effects(effects, z, progress);
     const std::vector<EffectRatio> added = effect_ratios(effects);
     const std::vector<EffectRatio> absent = absent_ratios(effects);
@@ -670,10 +675,19 @@ StudySummary run_cost_study(const StudyContext& ctx) {
         write_pareto(open_table(ctx, s, "cost-pareto.csv").get(), pts);
         write_effects(open_table(ctx, s, "cost-effects.csv").get(), effects);
         write_ratios(open_table(ctx, s, "cost-effect-ratios.csv").get(), added, absent);
+        write_bounce_work(open_table(ctx, s, "cost-bounce.csv").get(), bounce);
     }
+    add_bounce_figures(s, bounce);
     add_work_figures(s, pts, truth);
     add_effect_figures(s, added, absent);
     add_findings(s, pts, added, absent, z.particles);
+    s.findings.push_back(
+        "Through impacts (drops with drag onto the ground, e = 0.6) only split contacts keep the integrators' order: "
+        "the cheapest way to 1 mm is " + s.extra.value("bounce_cheapest_1mm", std::string("none in the sweep")) +
+        "; semi-implicit Euler with swept contacts, at its most accurate dt in the sweep (error " +
+        fmt(s.extra.value("bounce_symplectic_swept_best_error_m", nan_v)) + " m), costs " +
+        s.text("bounce_cost_ratio_symplectic_swept_best_vs_rk4_split") +
+        "x RK4 with split contacts at least as accurate.");
     s.explanation = explanation(pts, added);
     s.extra["timing"] = "CPU time (CLOCK_PROCESS_CPUTIME_ID) around the stepping loop only, each measurement the mean "
                         "of as many runs as fill " + fmt(z.min_seconds) + " s, repeated " + std::to_string(z.repeats) +

@@ -1,0 +1,150 @@
+#include "studies/cost_bounce.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "sim/plan.h"
+#include "sim/rng.h"
+#include "studies/sim_runs.h"
+#include "studies/study_files.h"
+
+namespace eulerlab {
+
+namespace {
+
+using study_files::num;
+
+constexpr double sample_dt = 0.1;  // s
+constexpr double ground_y = 100.0, e = 0.6;
+
+struct Size {
+    int particles;
+    double t_end;
+    std::vector<int> ks;
+    int repeats;
+    double min_seconds;
+};
+
+Size size_for(bool quick) {
+    if (quick) return {20, 3.0, {1, 2, 5, 10, 20, 50, 100}, 2, 0.005};
+    return {50, 5.0, {1, 2, 4, 5, 10, 20, 25, 50, 100, 200, 500}, 3, 0.01};
+}
+
+Scene bounce_scene(const Size& z, std::uint64_t seed) {
+    Scene s = bare_scene("cost study, bounces");
+    s.run.t_end = z.t_end;
+    s.gravity = GravityDef{};
+    s.drag = DragDef{};
+    s.ground = GroundDef{ground_y, e};
+    Rng rng = make_rng(seed + 1, RngStream::study);  // a stream apart from the drag-fall scene's
+    for (int i = 0; i < z.particles; ++i) {
+        const double x = rng.uniform_real(412.0, 612.0), y = rng.uniform_real(105.1, 115.1);
+        const double vx = rng.uniform_real(-5.0, 5.0), vy = rng.uniform_real(-5.0, 5.0);
+        add_particle(s, {x, y}, {vx, vy});
+    }
+    return s;
+}
+
+struct Mode {
+    IntegratorKind k;
+    CollisionMode c;
+};
+
+std::vector<Mode> modes() {
+    std::vector<Mode> out{{IntegratorKind::book, CollisionMode::discrete}};
+    for (IntegratorKind k : {IntegratorKind::euler, IntegratorKind::symplectic, IntegratorKind::heun, IntegratorKind::rk4})
+        for (CollisionMode c : {CollisionMode::discrete, CollisionMode::swept, CollisionMode::split}) out.push_back({k, c});
+    return out;
+}
+
+std::string tag(const BouncePoint& p) { return p.integrator + "_" + p.collisions; }
+
+}  // namespace
+
+std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed) {
+    const Size z = size_for(quick);
+    const Scene base = bounce_scene(z, seed);
+    const Plan<double> ref_plan = compile_plan<double>(base);
+    const std::vector<double> times = uniform_sample_times(z.t_end, sample_dt);
+    ReferenceOptions o;
+    o.rtol = o.atol = 1e-12;
+    const ReferenceResult truth = integrate_reference(ref_plan, times, o);
+    const double floor = 10.0 * reference_error_estimate(ref_plan, times, o, truth).max_position_error;
+    std::vector<BouncePoint> pts;
+    std::vector<Plan<double>> plans;
+    for (const Mode& m : modes())
+        for (int k : z.ks) {
+            Scene s = base;
+            s.run.integrator = m.k;
+            s.run.collisions = m.c;
+            s.run.dt = sample_dt / k;
+            plans.push_back(compile_plan<double>(s));
+            BouncePoint p;
+            p.integrator = to_string(m.k);
+            p.collisions = to_string(m.c);
+            p.dt = s.run.dt;
+            p.floor = floor;
+            const sim_runs::Sampled r = sim_runs::sampled_run(plans.back(), k);
+            p.stable = !r.bad && r.traj.t.size() == truth.trajectory.t.size();
+            p.error = p.stable ? compare_trajectories(r.traj, truth.trajectory, ref_plan.world).max_position_error : NAN;
+            p.time = INFINITY;
+            pts.push_back(p);
+        }
+    // Interleaved repetitions, the minimum kept: other processes only ever add time.
+    const double per = double(z.particles) * z.t_end;
+    for (int rep = 0; rep < z.repeats; ++rep)
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            pts[i].time = std::min(pts[i].time, sim_runs::timed_run(plans[i], z.min_seconds).seconds / per);
+    return pts;
+}
+
+void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts) {
+    std::fputs("integrator,collisions,label,dt,time,error,bound,resolved,stable\n", f);
+    for (const BouncePoint& p : pts) {
+        const bool resolved = p.stable && p.error >= p.floor;
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%d\n", p.integrator.c_str(), p.collisions.c_str(), p.label().c_str(),
+                     num(p.dt).c_str(), num(p.time).c_str(), num(resolved ? p.error : NAN).c_str(),
+                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable));
+    }
+}
+
+void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts) {
+    // The cheapest point of configuration t within the target (nullptr: none in the sweep).
+    auto cheapest_of = [&](const std::string& t, double target) {
+        const BouncePoint* best = nullptr;
+        for (const BouncePoint& q : pts)
+            if ((t.empty() || tag(q) == t) && q.stable && q.error <= target && (!best || q.time < best->time)) best = &q;
+        return best;
+    };
+    for (const double target : {1e-3, 1e-2}) {
+        const std::string at = target < 5e-3 ? "1mm" : "1cm";
+        std::vector<std::string> done;
+        for (const BouncePoint& p : pts) {
+            if (std::find(done.begin(), done.end(), tag(p)) != done.end()) continue;
+            done.push_back(tag(p));
+            const BouncePoint* best = cheapest_of(tag(p), target);
+            const std::string what = " of " + p.label() + " reaching " + num(target) +
+                                     " m max position error on the bouncing drops (NaN: none in the sweep)";
+            s.add("bounce_dt_at_" + at + "_" + tag(p), best ? best->dt : NAN, "s", "dt of the cheapest point" + what);
+            s.add("bounce_time_at_" + at + "_" + tag(p), best ? best->time : NAN, "s",
+                  "CPU time per particle per simulated second of the cheapest point" + what);
+        }
+        if (const BouncePoint* c = cheapest_of("", target))
+            s.extra["bounce_cheapest_" + at] = c->label() + " at dt = " + num(c->dt) + " s";
+    }
+    // Equal accuracy: semi-implicit Euler's most accurate swept point against the cheapest
+    // split RK4 point that is at least as accurate.
+    const BouncePoint* a = nullptr;
+    for (const BouncePoint& q : pts)
+        if (tag(q) == "symplectic_swept" && q.stable && (!a || q.error < a->error)) a = &q;
+    const BouncePoint* b = a ? cheapest_of("rk4_split", a->error) : nullptr;
+    s.add("bounce_cost_ratio_symplectic_swept_best_vs_rk4_split", a && b ? a->time / b->time : NAN, "1",
+          "CPU time of semi-implicit Euler with swept contacts at its most accurate dt in the sweep over that of RK4 "
+          "with split contacts at its cheapest dt that is at least as accurate (a ratio within one run)");
+    if (a) s.extra["bounce_symplectic_swept_best_error_m"] = a->error;
+}
+
+}  // namespace eulerlab

@@ -1,0 +1,37 @@
+// Cost study, part 2: work-precision through impacts. Particles (m = 1 kg, r = 0.1 m)
+// between 5 and 15 m above the ground (y = 100 m, e = 0.6) with velocities uniform in
+// [-5, 5]² m/s (the study's seeded generator), gravity and still-air drag, a few bounces
+// each; every integrator of the Euler family, Heun and RK4 with discrete, swept and split
+// contacts (the book's scheme with its own force), dt = 0.1/k. Error: max position error
+// against the reference (CVODE, rtol = atol = 1e-12; below 10x its own estimate it is
+// only a bound); cost: CPU seconds of the stepping per particle per simulated second, the
+// minimum of the repetitions (as in the drag-fall diagram).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "studies/study.h"
+
+namespace eulerlab {
+
+struct BouncePoint {
+    std::string integrator, collisions;
+    double dt = 0.0;
+    double error = 0.0;     // m
+    double floor = 0.0;     // m: 10x the reference estimate
+    double time = 0.0;      // s per particle per simulated second (minimum)
+    bool stable = true;
+    std::string label() const { return integrator + "/" + collisions; }
+};
+
+std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed);
+
+// CSV integrator,collisions,label,dt,time,error,bound,resolved,stable
+void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts);
+
+// Per configuration: the dt and cost of its cheapest point within 1 mm and within 1 cm,
+// the cheapest configuration, and the cost ratio of swept semi-implicit Euler to split RK4.
+void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts);
+
+}  // namespace eulerlab
