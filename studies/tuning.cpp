@@ -159,11 +159,11 @@ const TuneConfig* config_of(const TuneSweep& sw, IntegratorKind k, CollisionMode
 }
 
 // What a higher order buys: the geometric mean, over the dt both measured, of a number
-// of rk4 over the same number of symplectic Euler (swept, double). For the rms error:
-// below 1 rk4 is more accurate at the same dt; 1 or more, it buys nothing.
-double rk4_over_symplectic(const TuneSweep& sw, double TuneCandidate::*field) {
-    const TuneConfig* a = config_of(sw, IntegratorKind::rk4, CollisionMode::swept, ScalarKind::f64);
-    const TuneConfig* b = config_of(sw, IntegratorKind::symplectic, CollisionMode::swept, ScalarKind::f64);
+// of rk4 over the same number of symplectic Euler (double, collisions `m`). For the rms
+// error: below 1 rk4 is more accurate at the same dt; 1 or more, it buys nothing.
+double rk4_over_symplectic(const TuneSweep& sw, double TuneCandidate::*field, CollisionMode m = CollisionMode::swept) {
+    const TuneConfig* a = config_of(sw, IntegratorKind::rk4, m, ScalarKind::f64);
+    const TuneConfig* b = config_of(sw, IntegratorKind::symplectic, m, ScalarKind::f64);
     if (!a || !b) return NAN;
     double sum = 0.0;
     int n = 0;
@@ -312,6 +312,12 @@ void add_preset_figures(StudySummary& s, const PresetRun& run) {
     s.add("rk4_over_symplectic_rms_" + p, rk4_over_symplectic(sw, &TuneCandidate::rms_position_error), "1",
           run.preset.name + ": geometric mean over the dt both tried of rms error(rk4) / rms error(symplectic), "
           "swept collisions, double (below 1: rk4 more accurate at the same dt)");
+    s.add("rk4_over_symplectic_rms_split_" + p,
+          rk4_over_symplectic(sw, &TuneCandidate::rms_position_error, CollisionMode::split), "1",
+          run.preset.name + ": the same ratio with split collisions (the step cut at the contact on each "
+          "integrator's own path), double");
+    s.add("best_error_split_double_" + p, best_error(sw, is(any, CollisionMode::split, ScalarKind::f64)), "m",
+          run.preset.name + ": the smallest max position error over split collisions in double");
     s.add("book_stable_at_spacing_" + p, book_stable_at_spacing(sw), "1",
           run.preset.name + ": 1 when the book's scheme (float, force response) stays stable at the scene's dt");
     for (const TuneResult& r : run.results) add_result_figures(s, run, r);
@@ -391,9 +397,13 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          "collisions in double, rk4's rms error at the same dt is on average " +
          g3(fig("rk4_over_symplectic_rms_book_code")) + "x symplectic Euler's on book-code and " +
          g3(fig("rk4_over_symplectic_rms_book_text")) + "x on book-text (below 1 would be a gain), at " + g3(fig("rk4_over_symplectic_cost_book_code")) +
-         "x the cost (book-code). ";
-    e += "Three choices matter more: swept collisions (the exact contact time instead of an overlap test at the "
-         "step's start); double precision (in float a unit in the last place is " +
+         "x the cost (book-code). With split collisions, which keep each integrator's order through a bounce, the "
+         "same ratio is " + g3(fig("rk4_over_symplectic_rms_split_book_code")) + "x on book-code and " +
+         g3(fig("rk4_over_symplectic_rms_split_book_text")) + "x on book-text (best split error in double " +
+         g3(fig("best_error_split_double_book_code")) + " m and " + g3(fig("best_error_split_double_book_text")) +
+         " m). ";
+    e += "Three choices matter more: swept or split collisions (the contact time instead of an overlap test at "
+         "the step's start); double precision (in float a unit in the last place is " +
          g3(std::nextafter(512.0f, 1024.0f) - 512.0f) + " m at x = 512 m, and a step that would move a particle by "
          "less than half of it moves nothing: " + std::to_string(st.particles) +
          " of the first 100 book-code particles freeze for a second or more, the best float error there is " +
@@ -411,7 +421,8 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          " and the cheapest setting (" + g3(book_cost_at_spacing(code.results.front().sweep) * 1e6) +
          " us per particle-second on book-code), but no dt makes it accurate (best " +
          g3(fig("book_best_error_book_code")) + " m and " + g3(fig("book_best_error_book_text")) +
-         " m). When trajectories must be right to a metre, use swept collisions in double at the dt of the table.";
+         " m). When trajectories must be right to a metre, use the recommended setting of the table (swept or split "
+         "collisions, in double).";
     return e;
 }
 
