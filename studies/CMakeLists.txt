@@ -13,6 +13,7 @@ add_library(eulerlab_studies STATIC
   tunnelling.cpp
   restitution.cpp
   restitution_energy.cpp
+  restitution_split.cpp
   tune.cpp
   tuning.cpp
 )

@@ -33,6 +33,7 @@
 #include "sim/world.h"
 #include "studies/progress.h"
 #include "studies/restitution_energy.h"
+#include "studies/restitution_split.h"
 #include "studies/study_files.h"
 #include "studies/study_geometry.h"
 
@@ -691,6 +692,11 @@ void add_findings(StudySummary& s) {
                          "choice of the book (finite mass in the impulse, obstacles that never move), not an "
                          "integration error.");
     s.findings.push_back(energy_ensemble_finding(s));
+    s.findings.push_back("With split contacts at dt = 0.01 s the bounces of a 10 m drop (e = 0.6) end " +
+                         s.text("zeno_rest_time_error_split_rk4") + " s from the Zeno time t1 (1 + e)/(1 - e) "
+                         "with RK4 (Heun " + s.text("zeno_rest_time_error_split_heun") +
+                         " s; the rest rule ends them that early, as in the reference), and " +
+                         s.text("zeno_rest_time_error_split_symplectic") + " s from it with semi-implicit Euler.");
     s.findings.push_back("A particle resting on the ground under the book's force response jitters by " +
                          s.text("resting_jitter_force") + " m at dt = 0.1 s and feels " +
                          s.text("resting_wind_fraction_force") + " of the wind, because every contact step drops "
@@ -751,6 +757,7 @@ StudySummary run_restitution_study(const StudyContext& ctx) {
     add_zeno_figures(s, bounces);
     add_resting_figures(s, resting, wind);
     add_energy_ensemble_figures(s, energy);
+    add_split_zeno_figures(s);
     s.extra["notes"] = notes;
     s.extra["setup"] = "m = 1 kg, r = 0.1 m, g = (0, -9.8) m/s^2, no drag, ground y = 100 m, obstacle R = 20 m at "
                        "(512, 200) with the drop 5 m off its centre line; integrator symplectic";

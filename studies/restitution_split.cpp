@@ -1,0 +1,44 @@
+#include "studies/restitution_split.h"
+
+#include <cmath>
+
+#include "sim/plan.h"
+#include "sim/step.h"
+#include "sim/world.h"
+
+namespace eulerlab {
+
+namespace {
+
+constexpr double G = 100.0, r = 0.1, g = 9.8, drop = 10.0, e = 0.6, dt = 0.01, t_end = 12.0;
+
+// Time of the impact whose rebound the rest rule set to zero; NaN if none by t_end.
+double rest_time(IntegratorKind k) {
+    Scene s = bare_scene("restitution zeno, split");
+    s.run.integrator = k;
+    s.run.collisions = CollisionMode::split;
+    s.run.response = ResponseMode::impulse;
+    s.run.dt = dt;
+    s.run.t_end = t_end;
+    add_particle(s, {512.0, G + r + drop}, {0.0, 0.0});
+    s.gravity = GravityDef{{0.0, -g}};
+    s.ground = GroundDef{G, e};
+    const Plan<double> plan = compile_plan<double>(s);
+    World<double> w = make_world(plan, true);
+    for (long long n = 0, steps = std::llround(t_end / dt); n < steps; ++n) step(w);
+    for (const ImpactEvent& ev : w.events)
+        if (ev.vn_out == 0.0) return ev.t;
+    return NAN;
+}
+
+}  // namespace
+
+void add_split_zeno_figures(StudySummary& s) {
+    const double zeno = std::sqrt(2.0 * drop / g) * (1.0 + e) / (1.0 - e);
+    for (IntegratorKind k : {IntegratorKind::euler, IntegratorKind::symplectic, IntegratorKind::heun, IntegratorKind::rk4})
+        s.add(std::string("zeno_rest_time_error_split_") + to_string(k), rest_time(k) - zeno, "s",
+              std::string("time the bounces end (rebound below the rest speed 1e-4 m/s) minus t1 (1 + e)/(1 - e), ") +
+                  to_string(k) + " with split contacts, 10 m drop, e = 0.6, dt = 0.01 s (NaN: not at rest by 12 s)");
+}
+
+}  // namespace eulerlab
