@@ -177,6 +177,11 @@ void respond(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, do
     normal_of(q, target, s, nx, ny);
     const T vn = s.vx * nx + s.vy * ny;
     if (!(vn < T(0))) return;
+    if (double(vn) > -kRestSpeed) {  // a touch, not an impact (e.g. a tangent pass): the rest rule
+        s.vx -= vn * nx;
+        s.vy -= vn * ny;
+        return;
+    }
     const T inv_m = p.props.inv_mass[q.i];
     const T J = target == kGround ? -vn * (p.ground->restitution + T(1)) * p.props.mass[q.i]
                                   : contact_impulse(vn, p.obstacles.restitution[std::size_t(target)], inv_m,
@@ -247,13 +252,16 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         int slid_on = kNone;
         if (!resting_state(q, s, sl, slid_on)) return s;  // held in a corner
         if (slid_on != kNone) on = slid_on;
-        // Contacts already at the start of the sub-step (spawned inside, wrapped in).
+        // Contacts already at the start of the sub-step (spawned inside, wrapped in): put
+        // back on the surface and given the impulse.
         for (int j = first; j < last && contacts < kMaxSplitContacts; ++j) {
             if (j == on || j == slid_on || gap_of(q, j, s) > 0.0) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
             if (!(s.vx * nx + s.vy * ny < T(0))) continue;
+            place_on(q, j, s);  // back onto the surface, as the discrete and swept tests do
             respond(w, q, j, s, t + done);
+            on = j;
             ++contacts;
         }
         if (!(left > T(0))) return s;

@@ -12,7 +12,7 @@
 // the step itself (the gap after an integrator step of s) narrows it to round-off.
 //
 // Resting: the reference's rule (sim/rest_rule.h). A rebound slower than kRestSpeed is
-// set to zero; a particle touching a surface with a normal speed below kRestSpeed slides
+// set to zero, and so is an approach slower than it (a touch, not an impact: no event); a particle touching a surface with a normal speed below kRestSpeed slides
 // on it while the net force (plus the centripetal need of a curved surface) pushes into
 // it: each force evaluation loses its inward normal part. Touching two surfaces with
 // independent normals, both pushing, it is held. A particle that needs more than

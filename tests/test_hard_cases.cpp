@@ -93,8 +93,8 @@ struct HardRun {
 HardRun run_hard_case(const std::string& name, CollisionMode mode) {
     Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + name + ".toml");
     s.run.collisions = mode;
-    if (mode == CollisionMode::swept) {
-        s.run.integrator = IntegratorKind::symplectic;
+    if (mode != CollisionMode::discrete) {
+        s.run.integrator = mode == CollisionMode::split ? IntegratorKind::rk4 : IntegratorKind::symplectic;
         s.run.response = ResponseMode::impulse;
     }
     const Plan<double> plan = compile_plan<double>(s);
@@ -117,6 +117,10 @@ TEST(HardCases, WedgedBetweenObstacles) {
     EXPECT_FALSE(swept.unstable);
     EXPECT_LE(swept.depth, 1e-9);
     EXPECT_GT(swept.events, 0u);
+    const HardRun split = run_hard_case("wedged", CollisionMode::split);
+    EXPECT_FALSE(split.unstable);
+    EXPECT_LE(split.depth, 1e-9);
+    EXPECT_GT(split.events, 0u);
     const HardRun book = run_hard_case("wedged", CollisionMode::discrete);
     EXPECT_FALSE(book.unstable);
     EXPECT_GT(book.depth, 0.1);
@@ -130,6 +134,9 @@ TEST(HardCases, GrazingContacts) {
     EXPECT_FALSE(swept.unstable);
     EXPECT_LE(swept.depth, 1e-9);
     EXPECT_EQ(swept.events, 1u);
+    const HardRun split = run_hard_case("grazing", CollisionMode::split);  // rk4 on the same straight paths
+    EXPECT_LE(split.depth, 1e-9);
+    EXPECT_EQ(split.events, 1u);
     const HardRun book = run_hard_case("grazing", CollisionMode::discrete);
     EXPECT_EQ(book.events, 0u);
     EXPECT_NEAR(book.depth, 0.01, 1e-6);  // the inside pass crosses 1 cm deep
@@ -137,13 +144,15 @@ TEST(HardCases, GrazingContacts) {
 
 TEST(HardCases, FastParticleAgainstSmallObstacle) {
     EXPECT_EQ(run_hard_case("fast-small-obstacle", CollisionMode::discrete).events, 0u);  // tunnels
-    const HardRun swept = run_hard_case("fast-small-obstacle", CollisionMode::swept);
-    EXPECT_EQ(swept.events, 1u);
-    EXPECT_LE(swept.depth, 1e-9);
+    for (CollisionMode m : {CollisionMode::swept, CollisionMode::split}) {
+        const HardRun r = run_hard_case("fast-small-obstacle", m);
+        EXPECT_EQ(r.events, 1u) << to_string(m);
+        EXPECT_LE(r.depth, 1e-9) << to_string(m);
+    }
 }
 
 TEST(HardCases, SpawnedInsideAnObstacleStaysFinite) {
-    for (CollisionMode m : {CollisionMode::discrete, CollisionMode::swept})
+    for (CollisionMode m : {CollisionMode::discrete, CollisionMode::swept, CollisionMode::split})
         EXPECT_FALSE(run_hard_case("spawned-inside", m).unstable);
 }
 
