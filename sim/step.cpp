@@ -3,12 +3,35 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/adaptive_step.h"
 #include "sim/contacts.h"
 #include "sim/integrators.h"
 #include "sim/run.h"
 #include "sim/split_contacts.h"
 
 namespace eulerlab {
+
+template <class T>
+void wrap_positions(World<T>& w, double t) {
+    const WorldDef& wd = w.plan->world;
+    State<T>& s = w.state;
+    const std::size_t n = s.size();
+    // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.
+    auto wrap_axis = [&](std::vector<T>& pos, const std::vector<T>& vel, T extent) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (pos[i] > extent) {
+                pos[i] = T(0);
+                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
+            }
+            if (pos[i] < T(0)) {
+                pos[i] = extent;
+                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
+            }
+        }
+    };
+    if (wd.wrap_x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
+    if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
+}
 
 namespace {
 
@@ -45,89 +68,11 @@ void substepped_step(World<T>& w, T dt) {
     w.substeps += n;
 }
 
-// The largest velocity difference between a and b, and the particle that has it.
-template <class T>
-std::pair<double, std::size_t> max_velocity_difference(const State<T>& a, const State<T>& b) {
-    double e = 0.0;
-    std::size_t worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const double d = std::hypot(double(a.vx[i] - b.vx[i]), double(a.vy[i] - b.vy[i]));
-        if (d > e) {
-            e = d;
-            worst = i;
-        }
-    }
-    return {e, worst};
-}
-
-// Step doubling around semi-implicit Euler (chapter 7): one step of h against two of
-// h/2; their velocity difference estimates the local error of a first-order method,
-// which scales with h², hence the rule h_new = h·sqrt(tol/err). The two-half-step
-// result is kept when accepted. The step is shared by all particles (the worst sets it)
-// and lands exactly on the outer step's end. No step is below h_min, accepted or not; a
-// run that spends more than adaptive_trials_per_step on average stops (World::stalled).
-template <class T>
-void adaptive_step(World<T>& w, T dt) {
-    const double tol = w.plan->run.adaptive_tolerance;
-    const double h_min = static_cast<double>(dt) * 1e-6;
-    const long long cap = 3 * adaptive_trials_per_step * (w.steps + 1);
-    double done = 0.0;
-    double h = std::min<double>(w.adaptive_h, dt);
-    State<T> start = w.state, single;
-    while (done < static_cast<double>(dt)) {
-        const double remaining = static_cast<double>(dt) - done;
-        if (h >= remaining * (1.0 - 1e-9)) h = remaining;
-        const double t0 = w.t + done;
-        const std::size_t ev0 = w.events.size();
-        start = w.state;
-        full_step(w, IntegratorKind::symplectic, t0, static_cast<T>(h), h);
-        single = w.state;
-        w.events.resize(ev0);
-        w.state = start;
-        const T hh = static_cast<T>(h / 2);
-        full_step(w, IntegratorKind::symplectic, t0, hh, h / 2);
-        full_step(w, IntegratorKind::symplectic, t0 + h / 2, hh, h / 2);
-        w.substeps += 3;
-        const auto [err, worst] = max_velocity_difference(single, w.state);
-        if (w.substeps > cap) {
-            w.stalled = worst;
-            return;
-        }
-        const double factor = err > 0.0 ? 0.9 * std::sqrt(tol / err) : 2.0;
-        if (err <= tol || h <= h_min) {
-            done += h;
-            if (h < remaining) w.adaptive_h = static_cast<T>(std::max(h_min, h * std::clamp(factor, 0.2, 2.0)));
-            h = static_cast<double>(w.adaptive_h);
-        } else {
-            w.events.resize(ev0);
-            w.state = start;
-            h = std::max(h_min, h * std::clamp(factor, 0.2, 0.9));
-        }
-    }
-}
-
 }  // namespace
 
 template <class T>
-void wrap_positions(World<T>& w, double t) {
-    const WorldDef& wd = w.plan->world;
-    State<T>& s = w.state;
-    const std::size_t n = s.size();
-    // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.
-    auto wrap_axis = [&](std::vector<T>& pos, const std::vector<T>& vel, T extent) {
-        for (std::size_t i = 0; i < n; ++i) {
-            if (pos[i] > extent) {
-                pos[i] = T(0);
-                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
-            }
-            if (pos[i] < T(0)) {
-                pos[i] = extent;
-                if (w.record_events) w.events.push_back({t, i, EventKind::wrap, -1, double(vel[i]), double(vel[i])});
-            }
-        }
-    };
-    if (wd.wrap_x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
-    if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
+void step_stages(World<T>& w, IntegratorKind kind, double t, T h) {
+    full_step(w, kind, t, h, double(h));
 }
 
 template <class T>
@@ -142,6 +87,8 @@ void step(World<T>& w) {
     w.t = step_time(w.steps, w.plan->run.dt);
 }
 
+template void step_stages(World<float>&, IntegratorKind, double, float);
+template void step_stages(World<double>&, IntegratorKind, double, double);
 template void step(World<float>&);
 template void step(World<double>&);
 template void wrap_positions(World<float>&, double);

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <memory>
 #include <vector>
 
 #include "sim/events.h"
@@ -36,6 +37,9 @@ struct StepScratch {
 };
 
 template <class T>
+struct AdaptiveParticles;  // sim/adaptive_step.h
+
+template <class T>
 struct World {
     const Plan<T>* plan = nullptr;
     State<T> state;
@@ -49,6 +53,7 @@ struct World {
     long long substeps = 0;            // inner steps (substep, adaptive), for the cost
     T adaptive_h = T(0);               // adaptive: step carried to the next outer step
     std::optional<std::size_t> stalled;  // adaptive: the particle that exhausted the substep budget
+    std::shared_ptr<AdaptiveParticles<T>> adaptive_particles;  // adaptive: one world per particle
     std::vector<double> drag_rate;     // substep: k/m per particle (1/m), constant
     std::vector<double> drag_speed_floor;  // substep: v_eq per particle (m/s), constant
     bool record_events = false;

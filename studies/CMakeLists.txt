@@ -10,8 +10,11 @@ add_library(eulerlab_studies STATIC
   thresholds.cpp
   stability.cpp
   cost.cpp
+  cost_bounce.cpp
   tunnelling.cpp
   restitution.cpp
+  restitution_energy.cpp
+  restitution_split.cpp
   tune.cpp
   tuning.cpp
   bench.cpp

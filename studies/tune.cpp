@@ -137,7 +137,7 @@ double max_step_length_of(const TuneSweep& sw) {
 }
 
 void judge_tunnelling(const TuneSweep& sw, const TuneConfig& c, TuneCandidate& cand) {
-    cand.missed_share = c.collisions == CollisionMode::swept ? 0.0 : missed_share_of(sw, cand.step_length);
+    cand.missed_share = c.collisions != CollisionMode::discrete ? 0.0 : missed_share_of(sw, cand.step_length);
     cand.tunnel_safe = cand.missed_share <= sw.miss;
 }
 
@@ -154,10 +154,12 @@ std::vector<TuneConfig> configurations(const TuneOptions& opt, const std::vector
             const ResponseMode resp = k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
             out.push_back({k, CollisionMode::discrete, resp, x, {}, TuneStop::ladder_end});
         }
-        if (!opt.swept || !contacts) continue;
-        for (IntegratorKind k : opt.integrators)
-            if (k != IntegratorKind::book)
-                out.push_back({k, CollisionMode::swept, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
+        if (!contacts) continue;
+        for (CollisionMode mode : {CollisionMode::swept, CollisionMode::split}) {
+            if (!(mode == CollisionMode::swept ? opt.swept : opt.split)) continue;
+            for (IntegratorKind k : opt.integrators)
+                if (k != IntegratorKind::book) out.push_back({k, mode, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
+        }
     }
     return out;
 }
@@ -472,7 +474,7 @@ bool TuneConfig::passes_at(std::size_t j, double tolerance, bool confirm) const 
 
 std::string TuneConfig::label() const {
     std::string l = to_string(integrator);
-    if (collisions == CollisionMode::swept) l += "/swept";
+    if (collisions != CollisionMode::discrete) l += std::string("/") + to_string(collisions);
     return l + "/" + to_string(scalar);
 }
 
@@ -623,7 +625,7 @@ std::string criterion_text(const TuneSweep& s) {
              g3(s.max_speed) + " m/s (fastest sample or impact of the reference run): v_max dt <= " +
              g3(s.max_step_length) + " m (head-on alone would allow " + g3(s.detection_length) +
              " m, which misses 21 % of such passes), i.e. dt <= " + g3(s.max_step_length / s.max_speed) +
-             " s; void for swept collisions; ";
+             " s; void for swept and split collisions; ";
     else
         t += "(b) tunnelling: void (no obstacles; the ground is a half-plane test that nothing passes); ";
     t += "(c) max position error over all particles and samples (every " + g3(s.spacing) +

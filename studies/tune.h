@@ -18,7 +18,7 @@
 //          and impact speeds). The discrete rule sees only the first half-chord, so a
 //          head-on bound v_max·dt <= R + r + tol still lets 1 - pi/4 = 21 % of a uniform
 //          beam through; 1 % needs v_max·dt <= 0.24 (R + r) (tol = 0). Void for swept
-//          collisions, and for the ground (a half-plane test catches every particle below it);
+//          and split collisions, and for the ground (a half-plane test catches every particle below it);
 //      (c) the max position error over all particles and samples against the reference
 //          is <= the tolerance;
 //    and the next smaller candidate passes too (TuneOptions::confirm);
@@ -58,6 +58,7 @@ struct TuneOptions {
                                             IntegratorKind::rk4,      IntegratorKind::adaptive,
                                             IntegratorKind::implicit, IntegratorKind::substep};
     bool swept = true;                         // also try swept collisions (not for book) when contacts exist
+    bool split = true;                         // also try split collisions (not for book) when contacts exist
     std::vector<ScalarKind> scalars;           // arithmetic to try; empty: the scene's run.scalar
     bool whole_ladder = false;                 // measure every candidate, not only down to the first pass
     // Stop a configuration when its error has reached a floor that a smaller dt does not
