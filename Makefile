@@ -6,11 +6,11 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
 # Debian 12 packages the project needs: compiler and build tools, libraries, gnuplot,
-# jq (the CLI tests read JSON with it).
+# jq and xmllint (libxml2-utils; the CLI tests read JSON and JUnit XML with them).
 PACKAGES := g++ make cmake pkg-config \
             libeigen3-dev libsundials-dev libgsl-dev libgtest-dev \
             libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
-            libbenchmark-dev gnuplot-nox jq
+            libbenchmark-dev gnuplot-nox jq libxml2-utils
 
 .PHONY: deps configure build test report quick-report clean
 

@@ -1,8 +1,10 @@
 #include "cli/study_command.h"
 
+#include <filesystem>
 #include <memory>
 
 #include "cli/cli_common.h"
+#include "studies/junit.h"
 #include "studies/study.h"
 #include "studies/thresholds.h"
 
@@ -18,8 +20,44 @@ struct StudyArgs {
 };
 
 struct CheckArgs {
-    std::string thresholds, results;
+    std::string thresholds, results, junit;
 };
+
+// Every problem of the thresholds file or the results, each on its own line naming the
+// file at fault; nothing is checked and nothing written (exit 2).
+CommandError bad_check_input(const ThresholdFileError& e, const CheckArgs& a) {
+    for (std::size_t i = 0; i + 1 < e.messages.size(); ++i) std::fprintf(stderr, "eulerlab: %s\n", e.messages[i].c_str());
+    return CommandError(exit_usage, e.messages.back() + (e.messages.size() > 1 ? "\ncheck: " +
+                                    std::to_string(e.messages.size()) + " problems with " + a.thresholds +
+                                    " against " + a.results + "; nothing checked" : ""));
+}
+
+int run_check(const CheckArgs& a) {
+    std::error_code ec;
+    if (!a.junit.empty() && a.junit != "-" && std::filesystem::equivalent(a.junit, a.thresholds, ec))
+        throw CommandError(exit_usage, "--junit " + a.junit + ": is the thresholds file itself");
+    std::vector<ThresholdResult> results;
+    try {
+        results = check_thresholds(load_thresholds(a.thresholds), a.results);
+    } catch (const ThresholdFileError& e) {
+        throw bad_check_input(e, a);
+    }
+    std::unique_ptr<OutputFile> junit;
+    if (!a.junit.empty()) junit = std::make_unique<OutputFile>(a.junit);
+    // With the XML on stdout the listing goes to stderr, so the XML stays well-formed.
+    std::FILE* listing = a.junit == "-" ? stderr : stdout;
+    std::size_t held = 0;
+    for (const ThresholdResult& r : results) {
+        if (r.holds) ++held;
+        else std::fprintf(listing, "FAIL %s\n", r.message.c_str());
+    }
+    std::fprintf(listing, "check: %zu of %zu thresholds hold\n", held, results.size());
+    if (junit) {
+        std::fputs(junit_xml(results, a.thresholds).c_str(), junit->get());
+        junit->commit();
+    }
+    return held == results.size() ? exit_ok : exit_failure;
+}
 
 std::string study_names() {
     std::string names;
@@ -49,18 +87,8 @@ void register_study_commands(CLI::App& app, int& exit_code) {
     CLI::App* check = app.add_subcommand("check", "compare study summaries to thresholds");
     check->add_option("THRESHOLDS", ca->thresholds, "thresholds file (TOML)")->required();
     check->add_option("RESULTS_DIR", ca->results, "folder holding STUDY/summary.json")->required();
-    check->callback([ca, &exit_code] {
-        std::vector<Threshold> th;
-        try {
-            th = load_thresholds(ca->thresholds);
-        } catch (const ThresholdFileError& e) {
-            throw CommandError(exit_usage, e.what());
-        }
-        const std::vector<ThresholdViolation> bad = check_thresholds(th, ca->results);
-        for (const ThresholdViolation& v : bad) std::printf("FAIL %s\n", v.message.c_str());
-        std::printf("check: %zu of %zu thresholds hold\n", th.size() - bad.size(), th.size());
-        exit_code = bad.empty() ? exit_ok : exit_failure;
-    });
+    check->add_option("--junit", ca->junit, "also write JUnit XML: one testcase per threshold ('-' for stdout)");
+    check->callback([ca, &exit_code] { exit_code = run_check(*ca); });
 }
 
 }  // namespace eulerlab::cli

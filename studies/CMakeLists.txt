@@ -7,6 +7,9 @@ add_library(eulerlab_studies STATIC
   progress.cpp
   registry.cpp
   thresholds.cpp
+  regular_file.cpp
+  summary_file.cpp
+  junit.cpp
   stability.cpp
   cost.cpp
   tunnelling.cpp

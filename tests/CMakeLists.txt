@@ -53,3 +53,12 @@ set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies
 
 add_test(NAME cli.check_fails_out_of_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)
+
+# `eulerlab check`, the CI gate: input it refuses (exit 2, the file named), its JUnit
+# report, and the recipe of gating a scene of one's own with compare's summary.
+add_executable(eulerlab_check_tests test_check.cpp)
+target_link_libraries(eulerlab_check_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
+gtest_discover_tests(eulerlab_check_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.check_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_inputs.sh $<TARGET_FILE:eulerlab>)
+add_test(NAME cli.check_junit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_junit.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
