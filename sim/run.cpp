@@ -23,6 +23,9 @@ std::optional<long long> step_count(double t_end, double dt) {
     const double q = t_end / dt;
     const double r = std::round(q);
     if (r < 1.0 || std::fabs(q - r) > 1e-9 * std::max(1.0, q)) return std::nullopt;
+    // A count long long cannot hold (t_end = 1e300) has no step count: casting it would be
+    // undefined (UBSan float-cast-overflow), 2^62 is far beyond any run anyway.
+    if (!(r <= 0x1p62)) return std::nullopt;
     return static_cast<long long>(r);
 }
 

@@ -62,3 +62,6 @@ gtest_discover_tests(eulerlab_check_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.check_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_inputs.sh $<TARGET_FILE:eulerlab>)
 add_test(NAME cli.check_junit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_junit.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+
+# Fuzz targets for the scene loader and the CLI options, with short mutation runs.
+add_subdirectory(fuzz)
