@@ -62,7 +62,7 @@ sanitize: deps
 	  echo "sanitize: reports in $(SANITIZE_LOGS):"; cat $(SANITIZE_LOGS)/*; exit 1; fi
 	@echo "sanitize: the whole suite ran clean under ASan and UBSan"
 
-# libFuzzer (clang) on the scene loader and the CLI options, under ASan and UBSan, in its
+# libFuzzer (clang) on the scene loader, the CLI options and the readers of check, under ASan and UBSan, in its
 # own folder; it installs clang's packages, which nothing else needs. FUZZ_RUNS
 # executions per target (the documented long run is 10^6); inputs that grow coverage are
 # kept in FUZZ_BUILD/corpus/, a finding is written as crash-*, timeout-* or oom-* there
@@ -75,12 +75,14 @@ fuzz:
 	$(MAKE) deps PACKAGES="$(PACKAGES) $(FUZZ_PACKAGES)"
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DEULERLAB_SANITIZE=ON -DEULERLAB_FUZZ=ON $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_scene fuzz_cli_options
-	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/cli
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_scene fuzz_cli_options fuzz_check
+	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/cli $(FUZZ_BUILD)/corpus/check
 	cd $(FUZZ_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ./tests/fuzz/fuzz_scene $(FUZZ_FLAGS) \
 	  -dict=$(CURDIR)/tests/fuzz/scene.dict corpus/scene $(CURDIR)/scenes $(CURDIR)/tests/fuzz/scene_seeds
 	cd $(FUZZ_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ./tests/fuzz/fuzz_cli_options $(FUZZ_FLAGS) \
 	  -dict=$(CURDIR)/tests/fuzz/cli.dict corpus/cli $(CURDIR)/tests/fuzz/cli_seeds
+	cd $(FUZZ_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ./tests/fuzz/fuzz_check $(FUZZ_FLAGS) \
+	  -dict=$(CURDIR)/tests/fuzz/check.dict corpus/check $(CURDIR)/tests/fuzz/check_seeds
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)

@@ -461,8 +461,9 @@ std::string unknown_top_level_message(std::string_view key, const toml::node& no
 
 void check_top_level(const Ctx& ctx, const toml::table& root) {
     for (auto&& [key, node] : root) {
+        const std::string_view name = key.str();   // clang 14 cannot capture a structured binding
         const bool known = std::any_of(std::begin(table_specs), std::end(table_specs),
-                                       [&](const TableSpec& spec) { return spec.name == key.str(); });
+                                       [&](const TableSpec& spec) { return spec.name == name; });
         if (!known) fail_at(ctx, key.source(), unknown_top_level_message(key.str(), node));
     }
 }

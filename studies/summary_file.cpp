@@ -36,8 +36,9 @@ std::size_t too_deep_at(const std::string& text, int max_depth) {
 
 }  // namespace
 
-nlohmann::json read_summary(const std::string& path) {
-    const std::string text = read_regular_file(path);
+nlohmann::json read_summary(const std::string& path) { return parse_summary(read_regular_file(path), path); }
+
+nlohmann::json parse_summary(const std::string& text, const std::string& path) {
     if (const std::size_t at = too_deep_at(text, max_summary_depth); at != std::string::npos)
         throw InputFileError(path + ":" + line_col(text, at) + ": JSON nested deeper than " +
                              std::to_string(max_summary_depth) + " levels");

@@ -20,6 +20,9 @@ constexpr int max_summary_depth = 64;
 // max_summary_depth, not an object).
 nlohmann::json read_summary(const std::string& path);
 
+// The same for a summary already in memory; path names it in messages.
+nlohmann::json parse_summary(const std::string& text, const std::string& path);
+
 // The figure named `figure` in a summary: a member of its `figures` object when it has
 // one (a study summary), else a member of the summary itself (compare's summary). A name
 // with dots that is not a member addresses nested objects: `raw_errors.max_position_error`.

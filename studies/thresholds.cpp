@@ -119,11 +119,19 @@ std::string bounds_text(const Threshold& th) {
 }
 
 std::vector<Threshold> load_thresholds(const std::string& path) {
-    toml::table doc;
+    std::string text;
     try {
-        doc = toml::parse(read_regular_file(path), path);
+        text = read_regular_file(path);
     } catch (const InputFileError& e) {
         throw ThresholdFileError({e.what()});
+    }
+    return parse_thresholds(text, path);
+}
+
+std::vector<Threshold> parse_thresholds(const std::string& text, const std::string& path) {
+    toml::table doc;
+    try {
+        doc = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
         throw ThresholdFileError({position(path, e.source()) + ": " + std::string(e.description())});
     }

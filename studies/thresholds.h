@@ -40,6 +40,9 @@ struct ThresholdFileError : std::runtime_error {
 
 std::vector<Threshold> load_thresholds(const std::string& path);
 
+// The same for a thresholds file already in memory; path names it in messages.
+std::vector<Threshold> parse_thresholds(const std::string& text, const std::string& path);
+
 struct ThresholdResult {
     Threshold threshold;
     std::string summary;           // the summary file the figure was read from
