@@ -53,6 +53,11 @@ nlohmann::json parse_summary(const std::string& text, const std::string& path) {
         // line L, column C: "; the position is given in the usual form instead.
         if (const std::size_t colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         throw InputFileError(path + ":" + line_col(text, at) + ": invalid JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {
+        // Other parser errors (a number beyond double, 1e400) carry no position.
+        std::string what = e.what();
+        if (const std::size_t close = what.find("] "); close != std::string::npos) what = what.substr(close + 2);
+        throw InputFileError(path + ": invalid JSON: " + what);
     }
     if (!j.is_object()) throw InputFileError(path + ":1:1: a summary must be a JSON object");
     return j;

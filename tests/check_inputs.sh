@@ -45,6 +45,10 @@ check 2 "a directory as summary.json" "$work/dir.toml" "dir/summary.json: is a d
 mkdir -p "$res/broken" && printf '{"figures": {"rate": 0.5,\n  "x": tru}}' >"$res/broken/summary.json"
 entry broken >"$work/broken.toml"
 check 2 "invalid JSON" "$work/broken.toml" "broken/summary.json:2:"
+# Found by fuzz_check: a number beyond double escaped as nlohmann's out_of_range (exit 1).
+mkdir -p "$res/huge" && echo '{"figures": {"rate": 2e308}}' >"$res/huge/summary.json"
+entry huge >"$work/huge.toml"
+check 2 "a number beyond double" "$work/huge.toml" "huge/summary.json: invalid JSON: number overflow parsing '2e308'"
 mkdir -p "$res/list" && echo '[1, 2]' >"$res/list/summary.json"
 entry list >"$work/list.toml"
 check 2 "a summary that is not an object" "$work/list.toml" "list/summary.json:1:1: a summary must be a JSON object"
