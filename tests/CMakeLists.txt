@@ -86,3 +86,15 @@ set_tests_properties(report.hygiene PROPERTIES FIXTURES_REQUIRED quick_studies)
 add_test(NAME report.page
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh $<TARGET_FILE:eulerlab> ${CMAKE_BINARY_DIR}/quick-report)
 set_tests_properties(report.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# `eulerlab check`, the CI gate: input it refuses (exit 2, the file named), its JUnit
+# report, and the recipe of gating a scene of one's own with compare's summary.
+add_executable(eulerlab_check_tests test_check.cpp)
+target_link_libraries(eulerlab_check_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
+gtest_discover_tests(eulerlab_check_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.check_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_inputs.sh $<TARGET_FILE:eulerlab>)
+add_test(NAME cli.check_junit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_junit.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+
+# Fuzz targets for the scene loader and the CLI options, with short mutation runs.
+add_subdirectory(fuzz)
