@@ -1,27 +1,26 @@
-# Restitution study: energy at e = 1 over 200 bounces of a 10 m drop (dt = 0.01 s), at the
-# highest sample of each arc, relative to the start: the energy semi-implicit Euler keeps
-# in flight, E* = KE + PE + dt m (v.g)/2, and the plain KE + PE.
+# Restitution study: energy at e = 1, a 10 m drop, dt = 0.01 s, 300 s (about 100 bounces),
+# the impact at 16 phases of the step: the relative change of KE + PE at the top of the
+# last arc, minimum, median and maximum over the phases, per integrator/collisions/response.
 # Variables set with -e:
-#   data  CSV response,dt,bounce,t,e_star_rel,e_plain_rel
+#   data  CSV index,label,min,median,max,abs_max,fewest_bounces
 #   out   output path without extension; fmt "png" or "svg"
-if (fmt eq "svg") { set terminal svg size 1100,520 dynamic font "sans,12"; set output out.".svg" } \
-else { set terminal pngcairo size 1100,520 font "sans,11"; set output out.".png" }
+if (fmt eq "svg") { set terminal svg size 1200,560 dynamic font "sans,12"; set output out.".svg" } \
+else { set terminal pngcairo size 1200,560 font "sans,11"; set output out.".png" }
 set datafile separator ","
 set grid lc rgb "#dddddd"
-set xlabel "bounce number"
-set ylabel "relative energy change (E - E_0)/E_0"
-set key box opaque font ",10" spacing 1.1
-sel(resp) = (strcol(1) eq resp && abs($2 - 0.01) < 1e-12)
-set multiplot layout 1,2 title "Energy at e = 1, dt = 0.01 s: E* = KE + PE + dt m (v.g)/2 and plain KE + PE" font ",13"
-set title "impulse response"
-set key right top
-plot data using (sel("impulse") ? $3 : NaN):5 every ::1 with lines lw 2 lc rgb "#1f4e9a" title "E*", \
-     data using (sel("impulse") ? $3 : NaN):6 every ::1 with lines lw 1 dt 2 lc rgb "black" title "KE + PE"
-set title "force response (book) and swept"
-set key right center
-set format y "%.3f"
-plot data using (sel("force") ? $3 : NaN):5 every ::1 with lines lw 2 lc rgb "#c0392b" title "E*, force", \
-     data using (sel("force") ? $3 : NaN):6 every ::1 with lines lw 1 dt 2 lc rgb "#7f1d1d" title "KE + PE, force", \
-     data using (sel("swept") ? $3 : NaN):5 every ::1 with points pt 7 ps 0.4 lc rgb "#2e7d32" title "E*, swept", \
-     data using (sel("swept") ? $3 : NaN):6 every ::1 with points pt 6 ps 0.5 lc rgb "#14532d" title "KE + PE, swept"
+set xtics rotate by 50 right font ",9"
+set bmargin 9
+set multiplot layout 1,2 title "Energy at e = 1 over about 100 bounces, 16 impact phases (dt = 0.01 s)" font ",13"
+set title "(E - E_0)/E_0: median, with min ... max over the phases"
+set ylabel "relative energy change"
+set offsets 0.6, 0.6, 0, 0
+set yrange [-1.15:*]
+plot data using 1:4:3:5:xticlabels(2) every ::1 with yerrorbars pt 7 ps 0.8 lw 1.5 lc rgb "#1f4e9a" notitle, \
+     0 with lines lc rgb "black" notitle
+set title "largest |E - E_0|/E_0 over the phases (log scale)"
+set ylabel "|relative energy change|"
+set logscale y
+set yrange [1e-15:10]
+set format y "10^{%T}"
+plot data using 1:($6 > 0 ? $6 : 1e-17):xticlabels(2) every ::1 with impulses lw 6 lc rgb "#c0392b" notitle
 unset multiplot

@@ -6,7 +6,7 @@
 #          roundoff_bound,resolved,above_roundoff,in_fit
 #   fits   CSV scene,integrator,scalar,h,error: the fitted line over each asymptotic
 #          range, two rows per fit, blocks separated by blank lines
-#   scene  "drag", "free" or "impact"
+#   scene  "drag", "free", "impact[_swept|_split]" or "drag_bounce[_swept|_split]"
 #   out    output path without extension; fmt "png" or "svg"
 if (fmt eq "svg") { set terminal svg size 900,680 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 900,680 font "sans,11"; set output out.".png" }
@@ -20,9 +20,12 @@ set yrange [*:1e4]
 set xlabel "time step dt (s)   [adaptive: mean time per step-doubling attempt]"
 set ylabel "max position error against the reference (m)"
 set key inside left top vertical maxrows 8 box opaque font ",9" spacing 1.05 samplen 2.5 width -2
+mode = (scene[strlen(scene)-5:] eq "swept" ? "swept contacts, impulse" : \
+        (scene[strlen(scene)-4:] eq "split" ? "split contacts, impulse" : "discrete (book: force; others: impulse)"))
 set title (scene eq "drag" ? "Drag fall (m = 1 kg, r = 0.1 m, from rest, gravity + drag)" : \
            (scene eq "free" ? "Free fall (gravity only)" : \
-            "10 m drop on the ground, e = 0.6 (book: force response; others: impulse)"))
+            (scene[1:6] eq "impact" ? "10 m drop on the ground, e = 0.6, no drag: ".mode : \
+             "10 m drop with drag and 2 m/s sideways, e = 0.6: ".mode)))
 names = "book euler symplectic heun rk4 adaptive implicit substep"
 colors = "#000000 #c0392b #e67e22 #2e7d32 #1f4e9a #8e44ad #16a085 #7f8c8d"
 points = "7 5 9 11 13 4 6 8"
