@@ -9,31 +9,13 @@ namespace eulerlab {
 
 namespace {
 
-// Particle i's slice of the plan: the same effects and obstacles, one particle.
-template <class T>
-std::unique_ptr<Plan<T>> particle_plan(const Plan<T>& p, std::size_t i) {
-    auto one = std::make_unique<Plan<T>>(p);
-    auto slice = [i](std::vector<T>& v) { v = std::vector<T>{v[i]}; };
-    slice(one->props.mass);
-    slice(one->props.inv_mass);
-    slice(one->props.radius);
-    slice(one->props.area);
-    slice(one->initial.x);
-    slice(one->initial.y);
-    slice(one->initial.vx);
-    slice(one->initial.vy);
-    if (one->wind) slice(one->wind->force);
-    if (one->listing) one->listing->area = std::vector<double>{one->listing->area[i]};
-    return one;
-}
-
 template <class T>
 AdaptiveParticles<T>& particles_of(World<T>& w) {
     if (!w.adaptive_particles) {
         auto a = std::make_shared<AdaptiveParticles<T>>();
         const std::size_t n = w.state.size();
         for (std::size_t i = 0; i < n; ++i) {
-            a->plans.push_back(particle_plan(*w.plan, i));
+            a->plans.push_back(std::make_unique<Plan<T>>(slice_plan(*w.plan, i, i + 1)));
             // Events always recorded: they tell the error control that a contact happened.
             a->worlds.push_back(make_world(*a->plans.back(), true));
         }

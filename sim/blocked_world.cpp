@@ -14,25 +14,6 @@ int resolve_threads(int requested, std::size_t particles, IntegratorKind integra
     return static_cast<int>(std::min<std::size_t>(std::size_t(machine_threads()), by_size));
 }
 
-namespace {
-
-template <class V>
-void keep_range(V& v, std::size_t begin, std::size_t end) {
-    v = V(v.begin() + static_cast<std::ptrdiff_t>(begin), v.begin() + static_cast<std::ptrdiff_t>(end));
-}
-
-}  // namespace
-
-template <class T>
-Plan<T> sub_plan(const Plan<T>& plan, std::size_t begin, std::size_t end) {
-    Plan<T> p = plan;
-    for (std::vector<T>* v : {&p.props.mass, &p.props.inv_mass, &p.props.radius, &p.props.area, &p.initial.x,
-                              &p.initial.y, &p.initial.vx, &p.initial.vy})
-        keep_range(*v, begin, end);
-    if (p.wind) keep_range(p.wind->force, begin, end);
-    return p;
-}
-
 template <class T>
 BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int threads) {
     BlockedWorld<T> bw;
@@ -43,7 +24,7 @@ BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int 
         bw.worlds.push_back(make_world(plan, record_events));
     } else {
         for (std::size_t b = 0; b < blocks; ++b) {
-            bw.plans.push_back(std::make_unique<Plan<T>>(sub_plan(plan, bw.first[b], bw.first[b + 1])));
+            bw.plans.push_back(std::make_unique<Plan<T>>(slice_plan(plan, bw.first[b], bw.first[b + 1])));
             bw.worlds.push_back(make_world(*bw.plans.back(), record_events));
         }
         bw.pool = std::make_unique<WorkerPool>(static_cast<int>(blocks));
@@ -139,8 +120,6 @@ long long substeps(const BlockedWorld<T>& bw) {
     return n;
 }
 
-template Plan<float> sub_plan(const Plan<float>&, std::size_t, std::size_t);
-template Plan<double> sub_plan(const Plan<double>&, std::size_t, std::size_t);
 template BlockedWorld<float> make_blocked_world(const Plan<float>&, bool, int);
 template BlockedWorld<double> make_blocked_world(const Plan<double>&, bool, int);
 template std::optional<Instability> advance(BlockedWorld<float>&, long long, bool, EventLog&);

@@ -42,11 +42,6 @@ struct BlockedWorld {
     std::size_t size() const { return worlds.size(); }
 };
 
-// The plan of particles [begin, end) of plan: their properties and initial state, every
-// effect and obstacle of the whole plan.
-template <class T>
-Plan<T> sub_plan(const Plan<T>& plan, std::size_t begin, std::size_t end);
-
 template <class T>
 BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int threads);
 
@@ -64,8 +59,6 @@ void gather_state(const BlockedWorld<T>& bw, State<T>& out);
 template <class T>
 long long substeps(const BlockedWorld<T>& bw);
 
-extern template Plan<float> sub_plan(const Plan<float>&, std::size_t, std::size_t);
-extern template Plan<double> sub_plan(const Plan<double>&, std::size_t, std::size_t);
 extern template BlockedWorld<float> make_blocked_world(const Plan<float>&, bool, int);
 extern template BlockedWorld<double> make_blocked_world(const Plan<double>&, bool, int);
 extern template std::optional<Instability> advance(BlockedWorld<float>&, long long, bool, EventLog&);

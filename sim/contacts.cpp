@@ -28,7 +28,7 @@ void obstacle_normal(const World<T>& w, T dx, T dy, T d, T& nx, T& ny) {
         if (w.plan->listing) {
             nx = dx;
             ny = dy;
-            listing::normalize(nx, ny);
+            listing::normalize(nx, ny, d);
             return;
         }
     }

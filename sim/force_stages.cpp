@@ -51,7 +51,7 @@ void add_listing_drag(const ForceArgs<float>& a) {
         const float speed = std::sqrt(vx * vx + vy * vy);
         const float mag = listing::aero_magnitude(c, speed, area[i]);
         float dx = 0.0f - vx, dy = 0.0f - vy;
-        listing::normalize(dx, dy);
+        listing::normalize(dx, dy, speed);  // |0 - v| is |v|, bit for bit
         a.fx[i] += dx * mag;
         a.fy[i] += dy * mag;
     }

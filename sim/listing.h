@@ -37,10 +37,11 @@ inline float aero_magnitude(const Constants& c, float speed, double area) {
     return static_cast<float>(c.half_rho * double(speed) * double(speed) * area * c.cd);
 }
 
-// mymath.h's Vector::Normalize on a 2-D vector (its z is 0 and adds +0 to the sum).
-inline void normalize(float& x, float& y) {
-    float m = std::sqrt(x * x + y * y);
-    if (m <= tolerance) m = 1.0f;
+// mymath.h's Vector::Normalize on a 2-D vector (its z is 0 and adds +0 to the sum), with
+// the length sqrt(x² + y²) already computed by the caller (the same expression, so the
+// same float: the listing takes it twice, once as fSpeed or the separation, once here).
+inline void normalize(float& x, float& y, float length) {
+    const float m = length <= tolerance ? 1.0f : length;
     x /= m;
     y /= m;
     if (std::fabs(x) < tolerance) x = 0.0f;

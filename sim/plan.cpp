@@ -190,6 +190,28 @@ Plan<T> compile_plan(const Scene& scene) {
     return plan;
 }
 
+namespace {
+
+template <class V>
+void keep_range(V& v, std::size_t begin, std::size_t end) {
+    v = V(v.begin() + static_cast<std::ptrdiff_t>(begin), v.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+}  // namespace
+
+template <class T>
+Plan<T> slice_plan(const Plan<T>& plan, std::size_t begin, std::size_t end) {
+    Plan<T> p = plan;
+    for (std::vector<T>* v : {&p.props.mass, &p.props.inv_mass, &p.props.radius, &p.props.area, &p.initial.x,
+                              &p.initial.y, &p.initial.vx, &p.initial.vy})
+        keep_range(*v, begin, end);
+    if (p.wind) keep_range(p.wind->force, begin, end);
+    if (p.listing) keep_range(p.listing->area, begin, end);
+    return p;
+}
+
+template Plan<float> slice_plan(const Plan<float>&, std::size_t, std::size_t);
+template Plan<double> slice_plan(const Plan<double>&, std::size_t, std::size_t);
 template Plan<float> compile_plan<float>(const Scene&);
 template Plan<double> compile_plan<double>(const Scene&);
 

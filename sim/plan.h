@@ -99,6 +99,13 @@ Layout make_layout(const Scene& scene);
 template <class T>
 Plan<T> compile_plan(const Scene& scene);
 
+// The plan of particles [begin, end) alone: the same effects, obstacles and constants,
+// every per-particle array cut to that range (a block of threads, one adaptive particle).
+template <class T>
+Plan<T> slice_plan(const Plan<T>& plan, std::size_t begin, std::size_t end);
+
+extern template Plan<float> slice_plan(const Plan<float>&, std::size_t, std::size_t);
+extern template Plan<double> slice_plan(const Plan<double>&, std::size_t, std::size_t);
 extern template Plan<float> compile_plan<float>(const Scene&);
 extern template Plan<double> compile_plan<double>(const Scene&);
 

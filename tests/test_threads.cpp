@@ -96,6 +96,16 @@ TEST(Threads, BookCodeWithContactsIsBitIdenticalFor1_2_3Threads) {
     expect_same_for_1_2_3_threads<float>(s, true);
 }
 
+TEST(Threads, ListingWithMixedRadiiIsBitIdenticalFor1_2_3Threads) {
+    // Explicit particles of other radii first: every block must carry its own particles'
+    // per-particle constants (the listing's double areas, the wind forces), not the first
+    // block's.
+    Scene s = preset("book-code.toml", 100, 10.0);
+    ASSERT_EQ(s.run.scalar, ScalarKind::listing);
+    for (int i = 0; i < 60; ++i) add_particle(s, {300.0 + 5.0 * i, 700.0}, {0.0, 0.0}, 1.0, 0.05 + 0.01 * i);
+    expect_same_for_1_2_3_threads<float>(s, false);
+}
+
 TEST(Threads, Rk4SweptIsBitIdenticalFor1_2_3Threads) {
     Scene s = preset("book-text.toml", 200, 10.0);
     s.run.integrator = IntegratorKind::rk4;
