@@ -11,7 +11,7 @@ set grid lc rgb "#dddddd"
 set logscale xy
 set format y "10^{%L}"
 set format x "10^{%L}"
-set xlabel "adaptive tolerance (velocity error per step, m/s)"
+set xlabel "run.adaptive\\_atol (per-step bound on the position (m) and velocity (m/s) error)"
 set ylabel "max position error against the reference (m)"
 set key left top box opaque font ",10" spacing 1.1
 set title "Adaptive step doubling: error against its tolerance (outer dt = 0.1 s)"

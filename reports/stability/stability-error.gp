@@ -20,8 +20,8 @@ set yrange [*:1e4]
 set xlabel "time step dt (s)   [adaptive: mean time per step-doubling attempt]"
 set ylabel "max position error against the reference (m)"
 set key inside left top vertical maxrows 8 box opaque font ",9" spacing 1.05 samplen 2.5 width -2
-mode = (scene[strlen(scene)-5:] eq "swept" ? "swept contacts, impulse" : \
-        (scene[strlen(scene)-4:] eq "split" ? "split contacts, impulse" : "discrete (book: force; others: impulse)"))
+mode = (strstrt(scene, "_swept") > 0 ? "swept contacts, impulse" : \
+        (strstrt(scene, "_split") > 0 ? "split contacts, impulse" : "discrete (book: force; others: impulse)"))
 set title (scene eq "drag" ? "Drag fall (m = 1 kg, r = 0.1 m, from rest, gravity + drag)" : \
            (scene eq "free" ? "Free fall (gravity only)" : \
             (scene[1:6] eq "impact" ? "10 m drop on the ground, e = 0.6, no drag: ".mode : \

@@ -1,6 +1,6 @@
 # Tuning study (studies/tuning.cpp): max position error against the reference over all
 # particles and samples, against dt, one line per integrator (dashed, dots: discrete
-# collisions; solid, circles: swept), one panel per arithmetic (float, double); the tolerances as horizontal
+# collisions; solid, circles: swept; long dashes, squares: split), one panel per arithmetic (float, double); the tolerances as horizontal
 # lines and the recommendation at each tolerance as a star. substep draws over symplectic
 # and rk4 over heun where they coincide (no drag limit binds; contacts dominate the error).
 # Variables set with -e:
@@ -10,8 +10,8 @@
 #   title   plot title
 #   tol1, tol2   the tolerances (m)
 #   out     output path without extension; fmt "png" or "svg"
-if (fmt eq "svg") { set terminal svg size 1200,620 dynamic font "sans,12"; set output out.".svg" } \
-else { set terminal pngcairo size 1200,620 font "sans,11"; set output out.".png" }
+if (fmt eq "svg") { set terminal svg size 1200,800 dynamic font "sans,12"; set output out.".svg" } \
+else { set terminal pngcairo size 1200,800 font "sans,11"; set output out.".png" }
 set datafile separator ","
 set datafile missing "nan"
 set grid lc rgb "#dddddd"
@@ -20,7 +20,7 @@ set format x "%g"
 set format y "10^{%L}"
 set xrange [0.00007:0.14]
 set yrange [0.002:3000]
-set xlabel "time step dt (s)  (log scale)"
+set xlabel "time step dt (s)  (log scale)" offset 0,0.8
 
 names = "book euler symplectic heun rk4 adaptive implicit substep"
 colors = "#000000 #c0392b #1f4e9a #e67e22 #2e7d32 #8e44ad #16a085 #7f8c8d"
@@ -31,13 +31,16 @@ do for [p = 1:2] {
   sc = (p == 1) ? "float" : "double"
   set title sprintf("%s arithmetic", sc)
   if (p == 1) { set ylabel "max position error over all particles and samples (m)" } else { unset ylabel }
-  # The key sits where no data can be: large dt and small error (bottom right), in the
-  # double panel only (both panels draw the same series).
-  if (p == 2) { set key bottom right box opaque font ",8" spacing 0.9 maxrows 9 samplen 2.5 } else { unset key }
+  # The key goes below the panels, never over data (both panels draw the same series, so
+  # the double panel's key serves both; the float panel keeps the same height with an
+  # empty key of the same size).
+  set key outside below center horizontal box font ",8" spacing 0.9 maxrows 6 samplen 2.5 width -1 height 1
   plot for [i = 1:8] data using (is(sc, word(names, i), "discrete") ? $6 : NaN):10 every ::1 \
          with linespoints lw 1.2 dt (6,4) pt 7 ps 0.5 lc rgb word(colors, i) title word(names, i), \
        for [i = 2:8] data using (is(sc, word(names, i), "swept") ? $6 : NaN):10 every ::1 \
          with linespoints lw 2 pt 6 ps 0.8 lc rgb word(colors, i) title word(names, i)." swept", \
+       for [i = 2:8] data using (is(sc, word(names, i), "split") ? $6 : NaN):10 every ::1 \
+         with linespoints lw 1.6 dt (12,4) pt 4 ps 0.7 lc rgb word(colors, i) title word(names, i)." split", \
        tol1 with lines lw 1.2 lc rgb "#444444" dt 4 title sprintf("tolerance %g m", tol1), \
        tol2 with lines lw 1.2 lc rgb "#999999" dt 4 title sprintf("tolerance %g m", tol2), \
        picks using (strcol(2) eq sc ? $5 : NaN):6 every ::1 with points pt 3 ps 2.5 lw 2 lc rgb "#d4ac0d" \
