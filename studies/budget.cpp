@@ -33,7 +33,6 @@ struct Variant {
     std::string change;
     Scene scene;
     long long every;
-    std::string note = {};
 };
 
 std::vector<Variant> variants(const Scene& scene, long long every) {
@@ -138,7 +137,6 @@ ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& 
             continue;
         }
         BudgetRow row = measure(v.name, v.change, tr, reference, scene.world, threshold);
-        row.note = v.note;
         row.removed_median = removed(row.median_error, base.median_error);
         row.removed_p90 = removed(row.p90_error, base.p90_error);
         row.removed_max = removed(row.max_error, base.max_error);
@@ -179,8 +177,6 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
                      err(r.max_error).c_str(), err(r.median_error).c_str(), err(r.p90_error).c_str(), horizon, share,
                      share_max);
     }
-    for (const BudgetRow& r : b.rows)
-        if (!r.note.empty()) std::fprintf(f, "  note (%s): %s\n", r.name.c_str(), r.note.c_str());
 }
 
 void write_budget_csv(std::FILE* f, const ErrorBudget& b) {
@@ -211,7 +207,6 @@ nlohmann::json budget_json(const ErrorBudget& b) {
                          {"removed_p90", number_or_null(r.removed_p90)},
                          {"removed_max", number_or_null(r.removed_max)}};
         if (r.unstable) j["instability"] = r.instability;
-        if (!r.note.empty()) j["note"] = r.note;
         rows.push_back(j);
     }
     return rows;

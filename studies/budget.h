@@ -27,7 +27,6 @@ struct BudgetRow {
     std::string change;  // what the row switches, in words
     bool unstable = false;
     std::string instability;     // the run's message when it went unstable (figures NaN)
-    std::string note;            // a caveat on what the row measures besides its switch
     double max_error = 0.0;      // m: largest position error of any particle at any sample
     double median_error = 0.0;   // m: median over particles of each particle's largest error
     double p90_error = 0.0;      // m: 90th percentile of the same

@@ -77,8 +77,6 @@ TEST(Budget, BookCodeTableAgainstOneReference) {
     }
     const BudgetRow& base = b.rows[0];
     EXPECT_EQ(base.removed_median, 0.0);
-    // Every row solves the same contact law (the swept test meets the 1 m shell too): no caveats.
-    for (std::size_t k = 0; k < 6; ++k) EXPECT_TRUE(b.rows[k].note.empty()) << names[k];
 
     // Each row is its own run measured against the same reference: the fine-dt row, which
     // samples every 100 of its steps, gives compare_trajectories' maximum on its own run.
