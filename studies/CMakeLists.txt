@@ -4,6 +4,9 @@ add_library(eulerlab_studies STATIC
   comparison.cpp
   budget.cpp
   report.cpp
+  report_captions.cpp
+  report_curation.cpp
+  impact_speeds.cpp
   study.cpp
   progress.cpp
   registry.cpp

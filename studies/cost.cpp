@@ -545,6 +545,36 @@ std::string method_label(const WorkPoint& p) {
     return p.method + " at dt = " + fmt(p.dt) + " s";
 }
 
+// Evaluations against CPU time: the reference spends the fewest right-hand-side
+// evaluations for an accuracy, but each of its evaluations carries the solver's work
+// (error estimate, step and order control, event checks), so per evaluation it costs far
+// more than an explicit step's force evaluation. "At every accuracy" is checked, not
+// assumed: for each stable simulator point, is there a reference point at least as
+// accurate with no more evaluations?
+std::string evaluations_finding(const std::vector<WorkPoint>& pts, const WorkPoint& ref, const WorkPoint& rk4) {
+    int sim_points = 0, beaten = 0;
+    for (const WorkPoint& p : pts) {
+        if (p.method == "reference" || !p.stable || !std::isfinite(p.evals)) continue;
+        ++sim_points;
+        for (const WorkPoint& r : pts)
+            if (r.method == "reference" && r.ranked_error() <= p.ranked_error() && r.evals <= p.evals) {
+                ++beaten;
+                break;
+            }
+    }
+    const double ref_per_eval = ref.t_min() / ref.evals, rk4_per_eval = rk4.t_min() / rk4.evals;
+    const std::string lead = beaten == sim_points
+                                 ? "The reference needs the fewest right-hand-side evaluations at every accuracy: "
+                                 : "The reference does not always need the fewest right-hand-side evaluations: ";
+    return lead + "for " + std::to_string(beaten) + " of " + std::to_string(sim_points) +
+           " simulator points a reference tolerance is at least as accurate with no more evaluations; at rtol 1e-10 it uses " + fmt(ref.evals, 3) + " per particle per simulated second "
+           "against " + fmt(rk4.evals, 3) + " for RK4's cheapest 1 mm point (dt = " + fmt(rk4.dt) + " s). Yet it "
+           "costs " + times_text(ref.t_min() / rk4.t_min()) + "x RK4's CPU time, because each of its evaluations "
+           "costs " + fmt(ref_per_eval * 1e9, 3) + " ns with the solver's work around it against " +
+           fmt(rk4_per_eval * 1e9, 3) + " ns for RK4's (the cost-evals plot shows the same runs against "
+           "evaluations).";
+}
+
 void add_findings(StudySummary& s, const std::vector<WorkPoint>& pts, const std::vector<EffectRatio>& added,
                   const std::vector<EffectRatio>& absent, int particles) {
     const WorkPoint* best = nullptr;
@@ -586,17 +616,19 @@ void add_findings(StudySummary& s, const std::vector<WorkPoint>& pts, const std:
     s.findings.push_back(std::to_string(front) + " points form the Pareto front; they come from " + members + ".");
     for (const WorkPoint& p : pts)
         if (p.method == "reference" && p.rtol == 1e-10 && rk4)
-            s.findings.push_back("The reference at rtol 1e-10 costs " + times_text(p.t_min() / rk4->t_min()) +
-                                 "x RK4's cheapest 1 mm point and uses " + fmt(p.evals, 3) +
-                                 " right-hand-side evaluations per particle per simulated second.");
+            s.findings.push_back(evaluations_finding(pts, p, *rk4));
     std::string effects;
     for (const EffectRatio& r : added) effects += (effects.empty() ? "" : ", ") + r.effect + " x" + fmt(r.ratio, 3);
-    double worst = 0.0;
+    double worst = 0.0, gravity = nan_v;
     for (const EffectRatio& r : absent)
         if (r.effect != "gravity") worst = std::max(worst, r.ratio);
+        else gravity = r.ratio;
     s.findings.push_back("On the book-code preset each effect multiplies the time per particle-step by: " + effects +
-                         "; an absent effect costs at most " + fmt(worst, 3) +
-                         "x the same effect present but doing nothing.");
+                         ". Leaving an effect out of the scene is cheaper than keeping it at zero strength (zero "
+                         "wind, say): the time without it is at most " + fmt(worst, 3) +
+                         "x the time with it present but doing nothing, because the plan drops an absent effect "
+                         "from the step (gravity aside: one constant addition per particle-step, its ratio " +
+                         fmt(gravity, 3) + " is timing noise).");
 }
 
 std::string explanation(const std::vector<WorkPoint>& pts, const std::vector<EffectRatio>& added) {

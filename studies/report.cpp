@@ -15,7 +15,10 @@
 #include "studies/comparison.h"
 #include "studies/frames.h"
 #include "studies/gnuplot.h"
+#include "studies/impact_speeds.h"
 #include "studies/progress.h"
+#include "studies/report_captions.h"
+#include "studies/report_curation.h"
 #include "studies/study.h"
 
 namespace eulerlab {
@@ -81,6 +84,27 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     return p;
 }
 
+// Where the book's and the reference's impact counts differ: above and below g·dt.
+std::string impact_count_finding(const PresetComparison& pc) {
+    const double gdt = std::fabs(pc.scene.gravity ? pc.scene.gravity->acceleration.y : 9.8) * pc.scene.run.dt;
+    const ImpactSpeedCounts b = count_impacts_by_speed(pc.c.sim.events, gdt);
+    const ImpactSpeedCounts r = count_impacts_by_speed(pc.c.reference.trajectory.events, gdt);
+    const auto n = [](std::size_t v) { return std::to_string(v); };
+    std::string where;
+    const long fast_gap = std::labs(long(b.fast) - long(r.fast)), slow_gap = std::labs(long(b.slow) - long(r.slow));
+    if (fast_gap == 0 && slow_gap == 0)
+        where = " The counts agree.";
+    else if (fast_gap >= slow_gap)
+        where = " Most of the difference is in the fast impacts.";
+    else
+        where = " Most of the difference is in the slow contacts: under the book's scheme a particle resting or "
+                "sliding on a surface falls g·dt² into it in every step and touches it again at about g·dt, while "
+                "the reference's particle comes to rest (below 1e-4 m/s) and stops counting.";
+    return pc.preset + ": the book's run counts " + n(b.slow + b.fast) + " impacts, the reference " +
+           n(r.slow + r.fast) + ". Faster than g·dt = " + fmt_value(gdt) + " m/s they count " + n(b.fast) + " and " +
+           n(r.fast) + "; slower, " + n(b.slow) + " and " + n(r.slow) + "." + where;
+}
+
 struct Page {
     std::ostringstream html, md;
 };
@@ -96,10 +120,17 @@ void paragraph(Page& p, const std::string& text) {
     p.md << text << "\n\n";
 }
 
-void image(Page& p, const std::string& src, const std::string& alt) {
-    p.html << "<p><img src=\"" << html_escape(src) << "\" alt=\"" << html_escape(alt)
-           << "\" style=\"max-width:100%\"></p>\n";
-    p.md << "![" << alt << "](" << src << ")\n\n";
+// A plot with its caption: what it shows, what to look at, and the command that redraws
+// it (studies/report_captions.h); in Markdown the caption is the paragraph under the image.
+void figure(Page& p, const std::string& src, bool quick) {
+    const Caption& c = caption_for(src);
+    const std::string redraw = redraw_command(src, quick);
+    p.html << "<figure>\n<img src=\"" << html_escape(src) << "\" alt=\"" << html_escape(c.shows)
+           << "\" style=\"max-width:100%\">\n<figcaption><b>" << html_escape(src) << ".</b> " << html_escape(c.shows)
+           << " <i>Look at:</i> " << html_escape(c.look_at) << " <i>Redraw:</i> <code>" << html_escape(redraw)
+           << "</code></figcaption>\n</figure>\n";
+    p.md << "![" << src << "](" << src << ")\n\n*" << src << ".* " << c.shows << " *Look at:* " << c.look_at
+         << " *Redraw:* `" << redraw << "`\n\n";
 }
 
 void table(Page& p, const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
@@ -161,7 +192,7 @@ void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
     }
 }
 
-void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
+void comparison_section(Page& p, const std::vector<PresetComparison>& presets, bool quick) {
     heading(p, 2, "The book's simulator against the reference", "compare");
     paragraph(p, "Each preset run with the book's own scheme (semi-implicit Euler, dt = 0.1 s, the published "
                  "program's float/double arithmetic, the one-step impact force) beside the reference solution of the "
@@ -186,25 +217,65 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
            "reference error estimate (m)", "impacts book / reference", "mean first-impact time error (s)",
            "book CPU per particle (µs)", "reference CPU per particle (µs)"},
           rows);
-    for (const PresetComparison& pc : presets) image(p, pc.plot, pc.preset + ": book against reference");
+    for (const PresetComparison& pc : presets) figure(p, pc.plot, quick);
     budget_section(p, presets);
 }
 
-void study_section(Page& p, const StudyInfo& info, const StudySummary& s) {
+std::vector<std::string> figure_row(const Figure& f) { return {f.name, fmt_value(f.value), f.unit, f.doc}; }
+
+const std::vector<std::string> figure_head{"figure", "value", "unit", "meaning"};
+
+// The study's curated table (its key figures) in the report text; every figure goes to
+// the study's appendix page.
+void study_section(Page& p, const StudyInfo& info, const StudySummary& s, bool quick) {
     heading(p, 2, info.title, info.name);
     if (!s.explanation.empty()) paragraph(p, s.explanation);
-    for (const std::string& plot : s.plots) image(p, std::string(info.name) + "/" + plot, plot);
+    for (const std::string& plot : s.plots) figure(p, std::string(info.name) + "/" + plot, quick);
     std::vector<std::vector<std::string>> rows;
-    for (const Figure& f : s.figures) rows.push_back({f.name, fmt_value(f.value), f.unit, f.doc});
-    table(p, {"figure", "value", "unit", "meaning"}, rows);
-    paragraph(p, "Tables and plots: " + std::string(info.name) + "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).");
+    for (const std::string& name : key_figures(info.name)) {
+        const Figure* f = s.find(name);
+        if (!f) throw std::logic_error(std::string(info.name) + ": key figure " + name + " was not measured");
+        rows.push_back(figure_row(*f));
+    }
+    if (!rows.empty()) table(p, figure_head, rows);
+    const std::string appendix = std::string(info.name) + "/appendix";
+    p.html << "<p>All " << s.figures.size() << " figures of this study: <a href=\"" << appendix
+           << ".html\">" << appendix << ".html</a>. Tables and plots: " << info.name
+           << "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).</p>\n";
+    p.md << "All " << s.figures.size() << " figures of this study: [" << appendix << ".md](" << appendix
+         << ".md). Tables and plots: " << info.name << "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).\n\n";
+}
+
+const char* page_style();
+
+void write_pages(const std::string& stem, const std::string& title, const Page& p) {
+    std::ofstream html(stem + ".html");
+    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
+         << "</title>\n<style>" << page_style() << "</style>\n</head>\n<body>\n" << p.html.str() << "</body>\n</html>\n";
+    std::ofstream md(stem + ".md");
+    md << p.md.str();
+    if (!html || !md) throw std::runtime_error(stem + ": cannot write the report pages");
+}
+
+// STUDY/appendix.{html,md}: every figure the study measured, with its meaning.
+void write_appendix(const std::string& out, const StudyInfo& info, const StudySummary& s) {
+    Page p;
+    heading(p, 1, std::string(info.title) + ": every figure");
+    p.html << "<p><a href=\"../index.html#" << info.name << "\">Back to the report</a>. Source: "
+           << info.name << "/summary.json.</p>\n";
+    p.md << "[Back to the report](../README.md). Source: " << info.name << "/summary.json.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const Figure& f : s.figures) rows.push_back(figure_row(f));
+    table(p, figure_head, rows);
+    write_pages(out + "/" + info.name + "/appendix", std::string(info.title) + ": every figure", p);
 }
 
 const char* page_style() {
     return "body{font-family:sans-serif;max-width:1050px;margin:2em auto;padding:0 1em;line-height:1.45}"
            "table{border-collapse:collapse;margin:1em 0;font-size:90%}"
            "td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}"
-           "th{background:#f0f0f0}h2{border-bottom:1px solid #ccc;margin-top:2em}";
+           "th{background:#f0f0f0}h2{border-bottom:1px solid #ccc;margin-top:2em}"
+           "figure{margin:1.5em 0}figcaption{font-size:90%;color:#333;margin-top:.3em}";
 }
 
 }  // namespace
@@ -253,6 +324,9 @@ void write_report(const ReportOptions& opt) {
                               fmt_value(pc.c.estimate.max_position_error) + " m).";
         p.html << "<li><b>Book against reference:</b> " << html_escape(f) << "</li>\n";
         p.md << "- **Book against reference:** " << f << "\n";
+        const std::string i = impact_count_finding(pc);
+        p.html << "<li><b>Book against reference:</b> " << html_escape(i) << "</li>\n";
+        p.md << "- **Book against reference:** " << i << "\n";
     }
     p.html << "</ul>\n";
     p.md << "\n";
@@ -260,17 +334,16 @@ void write_report(const ReportOptions& opt) {
     heading(p, 2, "The chapter's simulation", "frames");
     paragraph(p, "Frames of both presets at t = 0, 5, 8 and 30 s, like the chapter's Figures 8-1 to 8-4: the ground "
                  "line, the obstacles and the particles, in world coordinates.");
-    for (const std::string& f : frames) image(p, f, f);
-    comparison_section(p, presets);
-    for (const auto& [info, s] : done) study_section(p, *info, s);
+    for (const std::string& f : frames) figure(p, f, opt.quick);
+    comparison_section(p, presets, opt.quick);
+    for (const auto& [info, s] : done) {
+        study_section(p, *info, s, opt.quick);
+        write_appendix(opt.out, *info, s);
+    }
 
-    std::ofstream html(opt.out + "/index.html");
-    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>eulerlab report</title>\n"
-         << "<style>" << page_style() << "</style>\n</head>\n<body>\n"
-         << p.html.str() << "</body>\n</html>\n";
-    std::ofstream md(opt.out + "/README.md");
-    md << p.md.str();
-    if (!html || !md) throw std::runtime_error(opt.out + ": cannot write the report pages");
+    write_pages(opt.out + "/index", "eulerlab report", p);
+    // The Markdown page is the folder's README so that it shows when the folder is browsed.
+    std::filesystem::rename(opt.out + "/index.md", opt.out + "/README.md");
 }
 
 }  // namespace eulerlab

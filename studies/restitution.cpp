@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -431,7 +432,7 @@ void write_obstacle(std::FILE* f, const std::vector<ObstacleRow>& rows) {
 // Per dt: the largest errors over e and phase of the first-impact sweeps, for the plot.
 void write_dt_table(std::FILE* f, const Sizes& z, const std::vector<GroundRow>& g, const std::vector<ObstacleRow>& o) {
     std::fputs("dt,arc_force,arc_impulse,height_force,height_impulse,event_force,event_impulse,"
-               "obstacle_event,half_kick_over_v\n", f);
+               "obstacle_event,arc_error_model\n", f);
     for (double dt : z.dts) {
         double af = 0, ai = 0, hf = 0, hi = 0, ef = 0, ei = 0, ob = 0, kick = 0;
         for (const GroundRow& w : g) {
@@ -440,7 +441,9 @@ void write_dt_table(std::FILE* f, const Sizes& z, const std::vector<GroundRow>& 
             (force ? af : ai) = std::max(force ? af : ai, std::fabs(arc_ratio(w) - w.e));
             (force ? hf : hi) = std::max(force ? hf : hi, std::fabs(w.h_out / w.h_in - w.e * w.e));
             (force ? ef : ei) = std::max(force ? ef : ei, std::fabs(w.event_ratio - w.e));
-            kick = std::max(kick, 0.5 * g_abs * dt / w.V);
+            // The arc ratio's error to first order: u_in = V - g dt/2 and u_out = eV + g dt/2
+            // (force; the signs swap for the impulse), so u_out/u_in - e = (1 + e) g dt/(2V).
+            kick = std::max(kick, (1.0 + w.e) * 0.5 * g_abs * dt / w.V);
         }
         for (const ObstacleRow& w : o)
             if (same(w.dt, dt)) ob = std::max(ob, std::fabs(w.event_ratio - w.expected));
@@ -602,7 +605,7 @@ void add_zeno_figures(StudySummary& s, const std::vector<BounceRun>& runs) {
     s.add("zeno_time_relative_error_impulse", worst(impulse_c, zeno_dt), "1",
           "max over e of |t_rest/T_zeno - 1|, T_zeno = t1(1+e)/(1-e), impulse, dt = 0.001 s; " + rule);
     s.add("zeno_time_relative_error_force", worst(force_c, zeno_dt), "1", "the same, force response, dt = 0.001 s");
-    s.add("zeno_time_relative_error_impulse_fine_dt", worst(impulse_c, fine_dt), "1",
+    s.add("zeno_time_relative_error_impulse_dt_0_01", worst(impulse_c, fine_dt), "1",
           "the same, impulse response, dt = 0.01 s");
     s.add("zeno_rule_bias", bias, "1",
           "max over e of |t_rule/T_zeno - 1| for the ideal ball under the same rest rule: the part of the error "
@@ -631,6 +634,7 @@ void add_resting_figures(StudySummary& s, const std::vector<RestingStats>& rs, c
               "mean y - (G + r) over the second half: where the particle sits (negative: inside the ground)" + where);
         s.add("resting_drift_" + n, st.y_late - st.y_early, "m",
               "mean y over the last tenth of the steps minus over the second tenth" + where);
+        s.add("resting_vy_mean_" + n, st.vy_mean, "m/s", "mean vy at step ends over the second half" + where);
         s.add("resting_vy_jitter_" + n, st.vy_max - st.vy_min, "m/s", "peak-to-peak vy over the second half" + where);
         s.add("resting_vy_drift_" + n, st.vy_late - st.vy_early, "m/s",
               "mean vy over the last tenth minus over the second tenth" + where);
@@ -701,6 +705,21 @@ void add_findings(StudySummary& s) {
                          s.text("resting_jitter_force") + " m at dt = 0.1 s and feels " +
                          s.text("resting_wind_fraction_force") + " of the wind, because every contact step drops "
                          "all other loads.");
+    // The impulse response's rest state is a fixed point: at each step's start the ball is
+    // in contact and approaching, v -> -e v, then the step adds -g dt, so v = -e v - g dt
+    // gives v = -g dt/(1 + e), and y = G + r + v dt after the snap.
+    const double vy_fixed = -g_abs * book_dt / 1.6, y_fixed = vy_fixed * book_dt;
+    auto fmt = [](double v, int digits) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.*g", digits, v);
+        return std::string(b);
+    };
+    s.findings.push_back("With the impulse response a ball resting on the ground does not sit on it: at dt = 0.1 s "
+                         "and e = 0.6 every step end finds it " + fmt(-s.value("resting_offset_impulse") * 100.0, 4) +
+                         " cm inside the ground, moving at vy = " + s.text("resting_vy_mean_impulse", 4) +
+                         " m/s; that is the fixed point of the step (v -> -e v at the contact, then -g dt), "
+                         "vy = -g dt/(1 + e) = " + fmt(vy_fixed, 4) + " m/s and y - (G + r) = vy dt = " +
+                         fmt(y_fixed * 100.0, 4) + " cm.");
     s.explanation =
         "The coefficient of restitution e is the ratio of the normal speed after an impact to the speed before it. "
         "The book applies the impulse as a force J/dt for one step and drops gravity on that step; the impulse "

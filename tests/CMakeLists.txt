@@ -89,7 +89,7 @@ set_tests_properties(report.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # `eulerlab check`, the CI gate: input it refuses (exit 2, the file named), its JUnit
 # report, and the recipe of gating a scene of one's own with compare's summary.
-add_executable(eulerlab_check_tests test_check.cpp)
+add_executable(eulerlab_check_tests test_check.cpp test_impact_speeds.cpp)
 target_link_libraries(eulerlab_check_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
 gtest_discover_tests(eulerlab_check_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.check_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_inputs.sh $<TARGET_FILE:eulerlab>)

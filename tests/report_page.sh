@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The report as a reader meets it: `eulerlab report --quick` rendered in headless Chromium,
-# every image loaded (natural width > 0), no link dead, and a screenshot of the page
+# every image loaded (natural width > 0) and inside a figure with a caption, no link dead, and a screenshot of the page
 # (REPORT_DIR/index-screenshot.png) to look at. Skipped (exit 77) without Chromium
 # (Debian package chromium).
 # Usage: report_page.sh EULERLAB REPORT_DIR
@@ -25,9 +25,9 @@ timeout 120 "$chromium" "${flags[@]}" --virtual-time-budget=20000 --dump-dom "$c
     >"$work/dom.html" 2>"$work/chromium.err"
 verdict=$(grep -o "VERDICT[^<]*" "$work/dom.html" | head -1)
 echo "$verdict"
-grep -E "^(broken image|dead link): " "$work/dom.html" | sed 's/^/  /'
+grep -E "^(broken image|uncaptioned image|dead link): " "$work/dom.html" | sed 's/^/  /'
 case "$verdict" in
-    "VERDICT images "*" broken 0 links "*" dead 0") ok ;;
+    "VERDICT images "*" broken 0 links "*" dead 0 uncaptioned 0") ok ;;
     *) fail "page check: ${verdict:-no verdict}"; tail -5 "$work/chromium.err" ;;
 esac
 # At least the chapter's frames, the comparisons and one plot per study.

@@ -1,0 +1,173 @@
+#include "studies/report_captions.h"
+
+#include <map>
+#include <stdexcept>
+
+namespace eulerlab {
+
+namespace {
+
+// Numbers never appear here: a caption says where to look, the findings and tables give
+// the measured values.
+const std::map<std::string, Caption>& captions() {
+    static const std::map<std::string, Caption> table{
+        {"figures/book-text-frames.png",
+         {"The text preset at t = 0, 5, 8 and 30 s in world coordinates: ground line, the 15 obstacles, the particles.",
+          "The block falls, strikes the upper obstacles and splashes sideways; by 30 s nearly every particle lies on "
+          "the ground, spread to the right by the text's 10 m/s wind."}},
+        {"figures/book-code-frames.png",
+         {"The code preset (the published program) at t = 0, 5, 8 and 30 s, drawn like the chapter's Figures 8-1 "
+          "to 8-4.",
+          "With the code's weak wind the block falls almost straight down; with restitution 0.2 and the 1 m "
+          "collision tolerance the particles come to rest on the obstacles' upper sides and on the ground."}},
+        {"figures/compare-book-text.png",
+         {"Left: height of four particles against time, the book's run as points over the reference's line. Right: "
+          "each particle's position error against time, with 10x the reference's own error estimate dashed.",
+          "Before the first contact the error grows smoothly (the scheme's first-order drift in the fall); each "
+          "contact makes it jump, and it keeps growing (the scene is chaotic), far above the reference's own "
+          "error."}},
+        {"figures/compare-book-code.png",
+         {"As above for the code preset: heights (points: book, lines: reference) and position errors of four "
+          "particles.",
+          "In the long fall the error levels off at the drift of the first-order scheme at terminal speed; at the "
+          "first contacts it jumps up or down, and a particle resting on the ground oscillates about the "
+          "reference."}},
+
+        {"stability/stability-error-drag.png",
+         {"Largest position error against dt for every integrator on the drag fall (log-log), with the asymptotic "
+          "points circled and the fitted lines drawn thick.",
+          "The slopes: 1 for the Euler family, 2 for Heun, 4 for RK4, until a line meets the reference's floor "
+          "(dashed)."}},
+        {"stability/stability-error-free.png",
+         {"Largest position error against dt on the free fall without drag.",
+          "Heun and RK4 are exact for constant acceleration: their points sit at the round-off bound (crosses), "
+          "while the Euler family keeps slope 1."}},
+        {"stability/stability-error-impact.png",
+         {"Error against dt through one impact with the ground (discrete contacts).",
+          "Every integrator, RK4 included, falls to slope 1: a contact resolved at a step boundary costs O(dt)."}},
+        {"stability/stability-error-impact_swept.png",
+         {"Error against dt through one impact with swept contacts.",
+          "Still slope 1 for every integrator: the swept test finds the contact point but throws away the rest of "
+          "the step's motion."}},
+        {"stability/stability-error-impact_split.png",
+         {"Error against dt through one impact with split contacts (the step cut at the contact time).",
+          "Each integrator keeps its own order through the impact; Heun and RK4 stay at the floor without drag."}},
+        {"stability/stability-error-drag_bounce.png",
+         {"Error against dt for a 10 m drop with drag, e = 0.6, three bounces, discrete contacts.",
+          "All lines are parallel at slope 1: the impacts, not the integrator, set the error."}},
+        {"stability/stability-error-drag_bounce_swept.png",
+         {"The bouncing drop with drag, swept contacts.", "Slope 1 again for every integrator."}},
+        {"stability/stability-error-drag_bounce_split.png",
+         {"The bouncing drop with drag, split contacts.",
+          "Slopes 2 (Heun) and 4 (RK4) come back, down to the reference's floor: what a higher order buys in a "
+          "scene with bounces."}},
+        {"stability/stability-adaptive.png",
+         {"The adaptive step-doubling integrator: largest error against its tolerance run.adaptive_atol, per scene.",
+          "Error follows the tolerance on smooth scenes; impacts put a floor under it."}},
+        {"stability/stability-float.png",
+         {"The book's scheme and semi-implicit Euler in float and double on the drag fall: error against dt, with "
+          "the float round-off bound dashed.",
+          "Float stops improving where the truncation error meets the round-off bound; double goes on."}},
+        {"stability/stability-limit.png",
+         {"Smoke stability limits: measured limit dt over the linear prediction, per integrator, for the smoke in "
+          "wind, the smoke falling, and the bounded-from-rest limit.",
+          "Bars at 1 mean the linear stability analysis predicts the limit exactly."}},
+        {"stability/stability-smoke_wind.png",
+         {"Smoke (1 g, 5 cm) in the book's 10 m/s wind from rest: speed over the equilibrium speed against time, "
+          "per integrator at dt = 0.1 s and 1 s.",
+          "Lines that stop went unstable; implicit drag and drag-limited substeps stay at 1."}},
+        {"stability/stability-smoke_thrown.png",
+         {"Smoke thrown at 20 m/s in still air: speed over the terminal speed against time.",
+          "The explicit schemes overshoot and diverge at the book's dt; the stable options settle at the terminal "
+          "speed."}},
+
+        {"cost/cost-work.png",
+         {"Work-precision on the drag fall: largest error against CPU time per particle per simulated second, every "
+          "integrator at every dt and the reference at every tolerance; the Pareto front joined.",
+          "Lower left is better: for a target error, read across to the cheapest method left of the crossing."}},
+        {"cost/cost-evals.png",
+         {"The same runs as the work-precision plot, with right-hand-side evaluations per particle per simulated "
+          "second on the x axis instead of CPU time.",
+          "Against evaluations the reference is the leftmost at every accuracy; against CPU time it is not, because "
+          "each of its evaluations carries the solver's overhead."}},
+        {"cost/cost-bounce.png",
+         {"Work-precision through impacts (drops with drag onto the ground, e = 0.6): error against CPU time per "
+          "integrator and contact mode.",
+          "Only the split lines keep falling steeply; discrete and swept lines flatten at slope 1."}},
+        {"cost/cost-effects.png",
+         {"Left: time per particle-step of the book-code preset with effects added one at a time. Right: the time "
+          "with an effect absent over the time with it present but idle.",
+          "Right panel below 1: an effect left out of the scene is never computed."}},
+
+        {"tunnelling/tunnelling-ratio.png",
+         {"Share of particles that pass through an obstacle without a response, against the step ratio v dt / (2R), "
+          "measured (points) and predicted from the chord geometry (lines), discrete and swept.",
+          "Discrete collisions start to tunnel at (R + r)/(2R); swept collisions never do."}},
+        {"tunnelling/tunnelling-impact.png",
+         {"Tunnel fraction against the impact parameter b / (R + r) at three speeds.",
+          "Glancing passes (large b) tunnel first: the chord is short there, so a head-on bound on v dt is not "
+          "enough."}},
+
+        {"restitution/restitution-ratio.png",
+         {"Measured restitution minus nominal e for the ground (left) and an obstacle (right), every dt and phase.",
+          "The event ratio is e to round-off; against the obstacle of finite mass it falls short by "
+          "(1 + e)/(1 + m/M) - 1."}},
+        {"restitution/restitution-dt.png",
+         {"Error of the first impact's rebound against dt: the event ratio and the speed ratio of the arcs before "
+          "and after, with the guide line |g| dt / (2V).",
+          "The event is exact; the arcs distort at O(dt)."}},
+        {"restitution/restitution-phase.png",
+         {"Rebound of the first bounce against the phase of the impact within its step.",
+          "The arcs' ratio depends on where in the step the contact falls; the event ratio does not."}},
+        {"restitution/restitution-bounces.png",
+         {"Rebound heights against bounce number for e = 0.6 and 0.9 at two dt, with the ideal H e^(2n).",
+          "Heights follow e^(2n) at small dt and depart from it at the book's dt."}},
+        {"restitution/restitution-zeno.png",
+         {"Time to rest of a 10 m drop over the Zeno time t1 (1 + e)/(1 - e), against e.",
+          "The ideal ball under the same rest rule is the reference line; missing points never came to rest."}},
+        {"restitution/restitution-resting.png",
+         {"A ball resting on the ground at dt = 0.1 s: its height above the contact line and its vertical speed at "
+          "step ends, per response.",
+          "The force response jitters; the impulse response sits below the contact line with a constant vy."}},
+        {"restitution/restitution-energy.png",
+         {"Energy at e = 1 over about 100 bounces, the impact at 16 phases of the step: median with min ... max "
+          "(left) and the largest change (right, log scale), per integrator, contact mode and response.",
+          "Split contacts with Heun and RK4 sit at round-off; everything else drifts by tens of per cent."}},
+
+        {"tuning/tuning-book-text.png",
+         {"Largest error against dt on the text preset for every candidate integrator and contact mode, in double "
+          "and float, with the recommended setting per tolerance starred.",
+          "The star is the cheapest point under each tolerance line."}},
+        {"tuning/tuning-book-code.png",
+         {"As above for the code preset.",
+          "The errors do not fall below the book code's collision tolerance with the contact laws that move a "
+          "particle in to touching."}},
+    };
+    return table;
+}
+
+std::string study_of(const std::string& plot) { return plot.substr(0, plot.find('/')); }
+
+}  // namespace
+
+const Caption& caption_for(const std::string& plot) {
+    const auto& t = captions();
+    const auto it = t.find(plot);
+    if (it == t.end()) throw std::logic_error(plot + ": the plot has no caption (studies/report_captions.cpp)");
+    return it->second;
+}
+
+std::string redraw_command(const std::string& plot, bool quick) {
+    const std::string q = quick ? " --quick" : "";
+    const std::string study = study_of(plot);
+    if (study == "figures") {
+        if (plot.find("/compare-") != std::string::npos) {
+            const std::string preset = plot.substr(plot.find("compare-") + 8, plot.size() - plot.find("compare-") - 12);
+            return "eulerlab report" + q + " (the comparison of scenes/" + preset + ".toml)";
+        }
+        return "eulerlab report" + q + " (the frames)";
+    }
+    return "eulerlab study " + study + q + " --out reports";
+}
+
+}  // namespace eulerlab
