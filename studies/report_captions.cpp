@@ -83,17 +83,22 @@ const std::map<std::string, Caption>& captions() {
 
         {"cost/cost-work.png",
          {"Work-precision on the drag fall: largest error against CPU time per particle per simulated second, every "
-          "integrator at every dt and the reference at every tolerance; the Pareto front joined.",
-          "Lower left is better: for a target error, read across to the cheapest method left of the crossing."}},
+          "integrator at every dt and the reference at every tolerance, in two panels on the same axes (first-order "
+          "schemes; higher order, adaptive and the reference), with the Pareto front over all methods in both.",
+          "Lower left is better: for a target error, the cheapest method is the leftmost point under the target "
+          "line. The book's scheme, semi-implicit Euler and the substepped variant lie almost on one line."}},
         {"cost/cost-evals.png",
-         {"The same runs as the work-precision plot, with right-hand-side evaluations per particle per simulated "
-          "second on the x axis instead of CPU time.",
+         {"The same runs with right-hand-side (force) evaluations per particle per simulated second on the x axis "
+          "instead of CPU time.",
           "Against evaluations the reference is the leftmost at every accuracy; against CPU time it is not, because "
-          "each of its evaluations carries the solver's overhead."}},
+          "each of its evaluations carries the solver's work. On the left, lines that share their evaluations and "
+          "errors lie on top of each other (the book's scheme, semi-implicit Euler and the substeps; explicit Euler "
+          "and implicit drag)."}},
         {"cost/cost-bounce.png",
          {"Work-precision through impacts (drops with drag onto the ground, e = 0.6): error against CPU time per "
-          "integrator and contact mode.",
-          "Only the split lines keep falling steeply; discrete and swept lines flatten at slope 1."}},
+          "integrator, one panel per contact mode on common axes.",
+          "With discrete and swept contacts every integrator runs at slope 1 and none reaches the target; with "
+          "split contacts Heun and RK4 fall steeply below it."}},
         {"cost/cost-effects.png",
          {"Left: time per particle-step of the book-code preset with effects added one at a time. Right: the time "
           "with an effect absent over the time with it present but idle.",
