@@ -1,3 +1,8 @@
+# The least-squares fits every study shares (observed order, error constant), on Eigen.
+add_library(eulerlab_fit STATIC fit.cpp)
+target_include_directories(eulerlab_fit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eulerlab_fit PRIVATE eulerlab_flags Eigen3::Eigen)
+
 add_library(eulerlab_studies STATIC
   gnuplot.cpp
   frames.cpp
@@ -27,4 +32,4 @@ target_compile_definitions(eulerlab_studies PRIVATE
   EULERLAB_REPORTS_DIR="${PROJECT_SOURCE_DIR}/reports"
   EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(eulerlab_studies PUBLIC eulerlab_sim nlohmann_json::nlohmann_json PRIVATE eulerlab_flags tomlplusplus::tomlplusplus)
-target_link_libraries(eulerlab_studies PUBLIC eulerlab_reference)
+target_link_libraries(eulerlab_studies PUBLIC eulerlab_reference eulerlab_fit)

@@ -49,6 +49,7 @@
 #include "sim/run.h"
 #include "sim/scene_toml.h"
 #include "studies/cost_bounce.h"
+#include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
@@ -304,11 +305,11 @@ double extrapolated_time(const std::vector<WorkPoint>& pts, const std::string& m
     std::sort(r.begin(), r.end(),
               [](const WorkPoint* a, const WorkPoint* b) { return a->err.max_position_error < b->err.max_position_error; });
     if (r.size() < 2) return nan_v;
-    const WorkPoint& a = *r[0];
-    const WorkPoint& b = *r[1];
-    const double slope = std::log(a.t_min() / b.t_min()) / std::log(a.err.max_position_error / b.err.max_position_error);
-    if (!(slope < 0.0)) return nan_v;
-    return a.t_min() * std::pow(target_error / a.err.max_position_error, slope);
+    // time = C error^p through the two points (fit::power of time on error).
+    const fit::Power pw = fit::power({r[0]->err.max_position_error, r[1]->err.max_position_error},
+                                     {r[0]->t_min(), r[1]->t_min()});
+    if (!(pw.p < 0.0)) return nan_v;
+    return pw.at(target_error);
 }
 
 // An error as a phrase: the value, or "below" the bound when it is not resolved.

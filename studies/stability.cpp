@@ -67,6 +67,7 @@
 #include "sim/stability.h"
 #include "sim/step.h"
 #include "sim/world.h"
+#include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
@@ -314,32 +315,9 @@ Point run_point(const Case& c, const ReferenceRun& ref, IntegratorKind kind, dou
 
 // ------------------------------------------------------------------------ fits
 
-struct Line {
-    double slope = nan_v, intercept = nan_v, se = nan_v;
-};
-
-Line least_squares(const std::vector<double>& x, const std::vector<double>& y) {
-    Line l;
-    const std::size_t n = x.size();
-    if (n < 2) return l;
-    double mx = 0, my = 0;
-    for (std::size_t i = 0; i < n; ++i) { mx += x[i] / double(n); my += y[i] / double(n); }
-    double sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < n; ++i) { sxx += (x[i] - mx) * (x[i] - mx); sxy += (x[i] - mx) * (y[i] - my); }
-    l.slope = sxy / sxx;
-    l.intercept = my - l.slope * mx;
-    double ssr = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double r = y[i] - l.intercept - l.slope * x[i];
-        ssr += r * r;
-    }
-    if (n > 2) l.se = std::sqrt(ssr / double(n - 2) / sxx);
-    return l;
-}
-
 struct OrderFit {
     std::string scene, integrator, scalar, axis;  // axis: "dt" or "tolerance"
-    Line line;
+    fit::Line line;
     int points = 0;
     double x_min = nan_v, x_max = nan_v;
     std::string note;
@@ -380,7 +358,7 @@ OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(c
         sum += s[++last];
     std::vector<double> fx(lx.begin() + long(first), lx.begin() + long(last) + 2);
     std::vector<double> fy(ly.begin() + long(first), ly.begin() + long(last) + 2);
-    f.line = least_squares(fx, fy);
+    f.line = fit::line(fx, fy);
     f.points = int(fx.size());
     f.x_min = std::exp(fx.front());
     f.x_max = std::exp(fx.back());
@@ -405,7 +383,7 @@ OrderFit plain_fit(const std::vector<Point*>& series) {
         f.note = "every point has the same step";
         return f;
     }
-    f.line = least_squares(lx, ly);
+    f.line = fit::line(lx, ly);
     f.x_min = std::exp(*std::min_element(lx.begin(), lx.end()));
     f.x_max = std::exp(*std::max_element(lx.begin(), lx.end()));
     return f;
@@ -666,7 +644,7 @@ void write_fits(std::FILE* f, const std::vector<OrderFit>& fits) {
     std::fputs("scene,integrator,scalar,axis,order,uncertainty,intercept,points,x_min,x_max,note\n", f);
     for (const OrderFit& o : fits)
         std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s\n", o.scene.c_str(), o.integrator.c_str(), o.scalar.c_str(),
-                     o.axis.c_str(), num(o.line.slope).c_str(), num(o.line.se).c_str(), num(o.line.intercept).c_str(),
+                     o.axis.c_str(), num(o.line.slope).c_str(), num(o.line.se_slope).c_str(), num(o.line.intercept).c_str(),
                      o.points, num(o.x_min).c_str(), num(o.x_max).c_str(), o.note.c_str());
 }
 
@@ -749,7 +727,7 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
             s.add("observed_order_" + n + "_" + scene, o->line.slope, "1",
                   "least-squares slope of log(max position error) on log(" + axis + ") over the asymptotic range, " +
                       n + ", " + what + "; NaN: " + (o->note.empty() ? "-" : o->note));
-            s.add("observed_order_uncertainty_" + n + "_" + scene, o->line.se, "1",
+            s.add("observed_order_uncertainty_" + n + "_" + scene, o->line.se_slope, "1",
                   "standard uncertainty of that slope, sqrt(SSR/(n-2)/Sxx)");
             s.add("observed_order_points_" + n + "_" + scene, o->points, "1", "points in that asymptotic range");
         }
@@ -787,7 +765,7 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
     s.add("observed_tolerance_exponent_adaptive_drag", tol->line.slope, "1",
           "slope of log(max position error) on log(tolerance), adaptive on the drag fall, asymptotic-range rule "
           "(expected 1/2: the step-doubling step is h ~ sqrt(tol) and the error ~ h)");
-    s.add("observed_tolerance_exponent_uncertainty_adaptive_drag", tol->line.se, "1", "its standard uncertainty");
+    s.add("observed_tolerance_exponent_uncertainty_adaptive_drag", tol->line.se_slope, "1", "its standard uncertainty");
 }
 
 void add_reference_figures(StudySummary& s, const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs) {
@@ -872,7 +850,7 @@ std::string plus_minus(double v, double u) {
 
 std::string order_text(const OrderFit* o) {
     if (!o || std::isnan(o->line.slope)) return "none";
-    return plus_minus(o->line.slope, o->line.se) + " (dt " + fmt(o->x_min) + "-" + fmt(o->x_max) + " s, " +
+    return plus_minus(o->line.slope, o->line.se_slope) + " (dt " + fmt(o->x_min) + "-" + fmt(o->x_max) + " s, " +
            std::to_string(o->points) + " points)";
 }
 

@@ -25,9 +25,14 @@ add_executable(eulerlab_reference_tests
   test_reference.cpp
   test_split_order.cpp
 )
-target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
+target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_fit eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
+
+# The least-squares fits of the studies (studies/fit.h).
+add_executable(eulerlab_fit_tests test_fit.cpp)
+target_link_libraries(eulerlab_fit_tests PRIVATE eulerlab_fit eulerlab_flags GTest::gtest_main)
+gtest_discover_tests(eulerlab_fit_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.bench
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)

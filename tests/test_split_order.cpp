@@ -16,6 +16,7 @@
 #include "reference/reference.h"
 #include "sim/plan.h"
 #include "sim/run.h"
+#include "studies/fit.h"
 
 namespace eulerlab {
 namespace {
@@ -43,17 +44,6 @@ Trajectory reference_run(const Plan<double>& p, double tol) {
     return integrate_reference(p, uniform_sample_times(t_end, sample_dt), o).trajectory;
 }
 
-// Least-squares slope of log(err) on log(dt).
-double slope(const std::vector<double>& dt, const std::vector<double>& err) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double n = double(dt.size());
-    for (std::size_t i = 0; i < dt.size(); ++i) {
-        const double x = std::log(dt[i]), y = std::log(err[i]);
-        sx += x; sy += y; sxx += x * x; sxy += x * y;
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 TEST(SplitOrder, HeunSecondAndRk4FourthOrderThroughImpacts) {
     const Plan<double> rp = compile_plan<double>(drag_drop(IntegratorKind::rk4, sample_dt));
     const Trajectory ref = reference_run(rp, 1e-12);
@@ -76,7 +66,7 @@ TEST(SplitOrder, HeunSecondAndRk4FourthOrderThroughImpacts) {
             errs.push_back(err);
         }
         ASSERT_GE(dts.size(), 6u) << to_string(x.k);
-        const double order = slope(dts, errs);
+        const double order = fit::power(dts, errs).p;
         std::printf("split %s: observed order %.3f over %zu points\n", to_string(x.k), order, dts.size());
         EXPECT_NEAR(order, x.order, 0.15) << to_string(x.k);
     }
