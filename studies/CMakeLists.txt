@@ -17,6 +17,7 @@ add_library(eulerlab_studies STATIC
   summary_file.cpp
   junit.cpp
   stability.cpp
+  stability_smoke.cpp
   cost.cpp
   cost_bounce.cpp
   tunnelling.cpp

@@ -32,19 +32,8 @@
 // 1e-5 s (1e-6 s at full size): the smallest max error reached and the dt where it is
 // reached (below it float rounding grows faster than the truncation error shrinks).
 //
-// Stability limit of stiff drag: smoke (m = 1 g, r = 5 cm) in the book's 10 m/s wind and
-// falling in still air. Derivation: drag a = -(k/m)|v|v has the Jacobian
-// -(k/m)(|v| I + v v^T/|v|), eigenvalues -2k|v|/m along v and -k|v|/m across it. At the
-// equilibrium speed v_eq (sim/drag_scale.h) the stiffest rate is lambda = -2 k v_eq/m.
-// A one-stage explicit update of the velocity (explicit Euler, semi-implicit Euler = the
-// book: the velocity update is the same) multiplies a perturbation by R(z) = 1 + z,
-// z = dt lambda, stable while |R| <= 1, i.e. z >= -2: dt* = 2/|lambda| = m/(k v_eq)
-// (= vt/g for gravity alone). Heun: R = 1 + z + z²/2, |R| <= 1 for z in [-2, 0]: the same
-// dt*. RK4: R = 1 + z + z²/2 + z³/6 + z⁴/24, R(z) = 1 again where 1 + z/2 + z²/6 + z³/24 = 0,
-// z = -2.7853 (solved below): dt* = 2.7853/|lambda| = 1.3926 m/(k v_eq).
-// Measured: the largest dt at which a perturbation of 1e-6 v_eq along v_eq decays over the
-// probe (bisection), and the largest dt at which a run from rest stays bounded (the
-// simulator's own instability test), both against dt*.
+// Stiff drag (smoke) is studies/stability_smoke.cpp: scans over dt, the bifurcation diagram,
+// the stability functions, the relative wind and the stable options.
 #include "studies/stability.h"
 
 #include <algorithm>
@@ -70,13 +59,18 @@
 #include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
+#include "studies/stability_smoke.h"
 #include "studies/study_files.h"
+#include "studies/text_format.h"
 
 namespace eulerlab {
 
 namespace {
 
 using study_files::num;
+using text::fixed;
+using text::fmt;
+using text::plus_minus;
 
 constexpr double sample_dt = 0.1;      // s: every dt of the sweep divides it
 constexpr double g_abs = 9.8;          // m/s²
@@ -88,36 +82,17 @@ constexpr double impact_e = 0.6;
 constexpr double reference_rtol = 1e-12;
 constexpr double resolution_factor = 10.0;  // errors below 10x the reference estimate are not reported
 constexpr double slope_agreement = 0.1;
-constexpr double smoke_mass = 0.001;   // kg
-constexpr double smoke_radius = 0.05;  // m
-constexpr double probe_perturbation = 1e-6;  // of v_eq
 const double nan_v = std::numeric_limits<double>::quiet_NaN();
 
 const std::vector<IntegratorKind> all_integrators = {
     IntegratorKind::book, IntegratorKind::euler,    IntegratorKind::symplectic, IntegratorKind::heun,
     IntegratorKind::rk4,  IntegratorKind::adaptive, IntegratorKind::implicit,   IntegratorKind::substep};
-const std::vector<IntegratorKind> limit_integrators = {IntegratorKind::book, IntegratorKind::euler,
-                                                       IntegratorKind::heun, IntegratorKind::rk4};
-
-std::string fmt(double v, int digits = 3) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
-
-std::string fixed(double v, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
 
 struct Sizes {
     std::vector<int> ks;           // dt = 0.1/k, every integrator but adaptive
     std::vector<int> float_ks;     // float sweep
     std::vector<double> tolerances;  // adaptive, m/s per step
-    double t_drag, t_free, t_impact, t_smoke;  // s
-    long long probe_steps;         // linear probe of the equilibrium
-    long long blowup_steps;        // run from rest
+    double t_drag, t_free, t_impact;  // s
 };
 
 Sizes sizes_for(bool quick) {
@@ -129,9 +104,6 @@ Sizes sizes_for(bool quick) {
         z.t_drag = 10.0;
         z.t_free = 10.0;
         z.t_impact = 4.5;
-        z.t_smoke = 10.0;
-        z.probe_steps = 4000;
-        z.blowup_steps = 2000;
     } else {
         z.ks = {1, 2, 4, 5, 8, 10, 16, 20, 25, 40, 50, 80, 100, 125, 200, 250, 400, 500, 1000, 2000, 5000, 10000};
         z.float_ks = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
@@ -139,9 +111,6 @@ Sizes sizes_for(bool quick) {
         z.t_drag = 30.0;
         z.t_free = 30.0;
         z.t_impact = 4.5;
-        z.t_smoke = 30.0;
-        z.probe_steps = 40000;
-        z.blowup_steps = 20000;
     }
     return z;
 }
@@ -428,199 +397,6 @@ std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const 
     return pts;
 }
 
-// ------------------------------------------------------------------------ stiff drag
-
-struct Smoke {
-    std::string name;
-    Scene scene;          // one smoke particle, at rest unless thrown
-    double k = 0, m = 0;  // kg/m, kg
-    double v_eq = 0;      // m/s
-    double ex = 0, ey = 0;  // direction of the equilibrium velocity (that of the constant forces)
-};
-
-Smoke make_smoke(const std::string& name, bool wind, Vec2d velocity) {
-    Smoke s;
-    s.name = name;
-    s.scene = one_particle(smoke_mass, smoke_radius, {x_start, y_start}, velocity);
-    s.scene.drag = DragDef{};
-    if (wind) s.scene.wind = WindDef{};  // the book's model, 10 m/s along +x
-    s.scene.run.dt = 0.1;
-    s.scene.run.t_end = 0.1;
-    const Plan<double> plan = compile_plan<double>(s.scene);
-    const AeroDrag<double> air = aero_drag(plan);
-    s.m = plan.props.mass[0];
-    s.k = drag_constant_of(plan, air, 0);
-    s.v_eq = equilibrium_speed(plan, air, 0);
-    double fx = s.m * plan.gravity->gx, fy = s.m * plan.gravity->gy;
-    if (plan.wind) { fx += plan.wind->force[0] * plan.wind->dir_x; fy += plan.wind->force[0] * plan.wind->dir_y; }
-    s.ex = fx / std::hypot(fx, fy);
-    s.ey = fy / std::hypot(fx, fy);
-    return s;
-}
-
-// RK4's real-axis stability bound: R(z) = 1 has the root z = 0 and the root of
-// 1 + z/2 + z²/6 + z³/24 = 0 (a cubic with one real root, in [-3, -2.5]); bisection.
-double rk4_real_axis_bound() {
-    auto q = [](double z) { return 1.0 + z / 2.0 + z * z / 6.0 + z * z * z / 24.0; };
-    double lo = -3.0, hi = -2.5;  // q(-3) < 0 < q(-2.5)
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (q(mid) < 0.0 ? lo : hi) = mid;
-    }
-    return -0.5 * (lo + hi);
-}
-
-// Linear prediction dt* = |z*| / |lambda|, lambda = -2 k v_eq / m.
-double predicted_limit(const Smoke& s, IntegratorKind kind) {
-    const double rate = 2.0 * s.k * s.v_eq / s.m;
-    const double z = kind == IntegratorKind::rk4 ? rk4_real_axis_bound() : 2.0;
-    return z / rate;
-}
-
-Plan<double> smoke_plan(const Smoke& s, IntegratorKind kind, double dt, Vec2d velocity) {
-    Scene sc = s.scene;
-    sc.run.integrator = kind;
-    sc.run.dt = dt;
-    sc.run.t_end = dt;  // stepped by hand
-    sc.particle[0].velocity = velocity;
-    return compile_plan<double>(sc);
-}
-
-// A perturbation of probe_perturbation·v_eq along v_eq decays over the probe.
-bool perturbation_decays(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
-    const double a = 1.0 + probe_perturbation;
-    const Plan<double> plan = smoke_plan(s, kind, dt, {a * s.v_eq * s.ex, a * s.v_eq * s.ey});
-    World<double> w = make_world(plan, false);
-    const double d0 = probe_perturbation * s.v_eq;
-    for (long long k = 0; k < steps; ++k) {
-        step(w);
-        if (find_instability(w)) return false;
-    }
-    return std::hypot(w.state.vx[0] - s.v_eq * s.ex, w.state.vy[0] - s.v_eq * s.ey) < d0;
-}
-
-// A run from rest stays within the simulator's instability bounds.
-bool stays_bounded(const Smoke& s, IntegratorKind kind, double dt, long long steps) {
-    const Plan<double> plan = smoke_plan(s, kind, dt, {0.0, 0.0});
-    World<double> w = make_world(plan, false);
-    for (long long k = 0; k < steps; ++k) {
-        step(w);
-        if (find_instability(w)) return false;
-    }
-    return true;
-}
-
-struct Limit {
-    std::string scene, integrator, criterion;
-    double predicted = nan_v, measured = nan_v;  // s
-    double below = nan_v, above = nan_v;         // s: the last stable and unstable probes
-    int probes = 0;
-    std::string note;
-    double ratio() const { return measured / predicted; }
-};
-
-// Largest stable dt by bisection between a stable and an unstable probe found from the
-// prediction by halving and doubling. Assumes one transition (a scheme that is stable,
-// then unstable, then stable again would be caught by the check of the neighbours).
-Limit bisect_limit(const Smoke& s, IntegratorKind kind, const std::string& criterion,
-                   const std::function<bool(double)>& stable) {
-    Limit l;
-    l.scene = s.name;
-    l.integrator = to_string(kind);
-    l.criterion = criterion;
-    l.predicted = predicted_limit(s, kind);
-    double lo = l.predicted, hi = l.predicted;
-    while (stable(hi) && hi < 1e3 * l.predicted) { lo = hi; hi *= 2.0; ++l.probes; }
-    while (!stable(lo) && lo > 1e-3 * l.predicted) { hi = lo; lo /= 2.0; ++l.probes; }
-    l.probes += 2;
-    if (stable(hi) || !stable(lo)) {
-        l.note = "no transition found between 1e-3 and 1e3 times the prediction";
-        return l;
-    }
-    while ((hi - lo) > 1e-9 * lo) {
-        const double mid = 0.5 * (lo + hi);
-        (stable(mid) ? lo : hi) = mid;
-        ++l.probes;
-    }
-    l.measured = lo;
-    l.below = lo;
-    l.above = hi;
-    // Neighbours 1% either side must agree with a single transition.
-    if (!stable(0.99 * lo) || stable(1.01 * hi)) l.note = "not a single transition within 1% of the limit";
-    return l;
-}
-
-std::vector<Limit> stability_limits(const std::vector<Smoke>& smokes, const Sizes& z, Progress& progress) {
-    std::vector<Limit> out;
-    for (const Smoke& s : smokes) {
-        if (s.name == "smoke_thrown") continue;  // same equilibrium as smoke_fall
-        for (IntegratorKind kind : limit_integrators) {
-            out.push_back(bisect_limit(s, kind, "equilibrium",
-                                       [&](double dt) { return perturbation_decays(s, kind, dt, z.probe_steps); }));
-            out.push_back(bisect_limit(s, kind, "bounded_from_rest",
-                                       [&](double dt) { return stays_bounded(s, kind, dt, z.blowup_steps); }));
-            progress.tick();
-        }
-    }
-    return out;
-}
-
-// A whole smoke run at one dt: speed over time, the largest speed against the physical
-// bound max(|v0|, v_eq) (drag relaxes the speed monotonically towards v_eq from either
-// side), the final velocity against the equilibrium, and the instability if any.
-struct SmokeRun {
-    std::string scene, integrator;
-    double dt = 0;
-    bool stable = true;
-    double max_speed_ratio = 0;     // max |v| / max(|v0|, v_eq)
-    double final_error = nan_v;     // |v(T) - v_eq| / v_eq
-    double unstable_t = nan_v;
-    std::string cause;
-    std::vector<std::pair<double, double>> speed;  // (t, |v|/v_eq) at every outer step
-};
-
-SmokeRun smoke_run(const Smoke& s, IntegratorKind kind, double dt, double t_end) {
-    const Plan<double> plan = smoke_plan(s, kind, dt, s.scene.particle[0].velocity);
-    World<double> w = make_world(plan, false);
-    SmokeRun r;
-    r.scene = s.name;
-    r.integrator = to_string(kind);
-    r.dt = dt;
-    const double bound = std::max(std::hypot(plan.initial.vx[0], plan.initial.vy[0]), s.v_eq);
-    r.speed.push_back({0.0, std::hypot(w.state.vx[0], w.state.vy[0]) / s.v_eq});
-    const long long n = std::llround(t_end / dt);
-    for (long long k = 0; k < n; ++k) {
-        step(w);
-        if (const std::optional<Instability> bad = find_instability(w)) {
-            // The state that broke the bounds still shows where the run was heading.
-            const double v = std::hypot(w.state.vx[0], w.state.vy[0]);
-            if (std::isfinite(v)) r.speed.push_back({w.t, v / s.v_eq});
-            r.stable = false;
-            r.unstable_t = bad->t;
-            r.cause = bad->cause;
-            r.max_speed_ratio = std::numeric_limits<double>::infinity();
-            return r;
-        }
-        const double v = std::hypot(w.state.vx[0], w.state.vy[0]);
-        r.max_speed_ratio = std::max(r.max_speed_ratio, v / bound);
-        r.speed.push_back({w.t, v / s.v_eq});
-    }
-    r.final_error = std::hypot(w.state.vx[0] - s.v_eq * s.ex, w.state.vy[0] - s.v_eq * s.ey) / s.v_eq;
-    return r;
-}
-
-std::vector<SmokeRun> stable_option_runs(const std::vector<Smoke>& smokes, const Sizes& z, Progress& progress) {
-    std::vector<SmokeRun> out;
-    for (const Smoke& s : smokes) {
-        if (s.name == "smoke_fall") continue;  // stable at the book's dt anyway
-        for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::euler, IntegratorKind::heun,
-                                    IntegratorKind::rk4, IntegratorKind::implicit, IntegratorKind::substep})
-            for (double dt : {0.1, 1.0}) out.push_back(smoke_run(s, kind, dt, z.t_smoke));
-        progress.tick();
-    }
-    return out;
-}
-
 // ------------------------------------------------------------------------ tables
 
 void write_errors(std::FILE* f, const std::vector<Point>& pts) {
@@ -669,48 +445,12 @@ void write_references(std::FILE* f, const std::vector<Case>& cases, const std::v
                      refs[i].stats.rhs_evals);
 }
 
-void write_limits(std::FILE* f, const std::vector<Limit>& ls, const std::vector<Smoke>& smokes) {
-    std::fputs("scene,integrator,criterion,k,m,v_eq,predicted_dt,measured_dt,ratio,stable_probe,unstable_probe,probes,"
-               "note\n", f);
-    for (const Limit& l : ls) {
-        const Smoke* s = nullptr;
-        for (const Smoke& c : smokes)
-            if (c.name == l.scene) s = &c;
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%s\n", l.scene.c_str(), l.integrator.c_str(),
-                     l.criterion.c_str(), num(s->k).c_str(), num(s->m).c_str(), num(s->v_eq).c_str(),
-                     num(l.predicted).c_str(), num(l.measured).c_str(), num(l.ratio()).c_str(), num(l.below).c_str(),
-                     num(l.above).c_str(), l.probes, l.note.c_str());
-    }
-}
-
-void write_smoke(std::FILE* runs, std::FILE* series, const std::vector<SmokeRun>& rs) {
-    std::fputs("scene,integrator,dt,stable,max_speed_ratio,final_speed_error,unstable_t,cause\n", runs);
-    std::fputs("scene,integrator,dt,t,speed_over_v_eq\n", series);
-    for (const SmokeRun& r : rs) {
-        // The simulator's message, quoted (it holds commas).
-        std::fprintf(runs, "%s,%s,%s,%d,%s,%s,%s,\"%s\"\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
-                     int(r.stable), num(r.max_speed_ratio).c_str(), num(r.final_error).c_str(),
-                     num(r.unstable_t).c_str(), r.cause.c_str());
-        for (const auto& [t, v] : r.speed)
-            std::fprintf(series, "%s,%s,%s,%s,%s\n", r.scene.c_str(), r.integrator.c_str(), num(r.dt).c_str(),
-                         num(t).c_str(), num(v).c_str());
-        std::fputs("\n", series);
-    }
-}
-
 // ------------------------------------------------------------------------ figures
 
 const OrderFit* find_fit(const std::vector<OrderFit>& fits, const std::string& scene, const std::string& integrator,
                          const std::string& axis = "dt", const std::string& scalar = "double") {
     for (const OrderFit& o : fits)
         if (o.scene == scene && o.integrator == integrator && o.axis == axis && o.scalar == scalar) return &o;
-    return nullptr;
-}
-
-const Limit* find_limit(const std::vector<Limit>& ls, const std::string& scene, const std::string& integrator,
-                        const std::string& criterion) {
-    for (const Limit& l : ls)
-        if (l.scene == scene && l.integrator == integrator && l.criterion == criterion) return &l;
     return nullptr;
 }
 
@@ -800,53 +540,7 @@ FloatFloor float_floor(std::vector<Point>& fpts, std::vector<Point>& dpts, Integ
     return ff;
 }
 
-void add_limit_figures(StudySummary& s, const std::vector<Limit>& ls) {
-    for (IntegratorKind kind : limit_integrators) {
-        const std::string n = to_string(kind);
-        const Limit* w = find_limit(ls, "smoke_wind", n, "equilibrium");
-        const Limit* f = find_limit(ls, "smoke_fall", n, "equilibrium");
-        const Limit* b = find_limit(ls, "smoke_wind", n, "bounded_from_rest");
-        const std::string pred = kind == IntegratorKind::rk4 ? "2.7853 m/(2 k v_eq)" : "m/(k v_eq)";
-        s.add("stability_limit_ratio_" + n, w->ratio(), "1",
-              "smoke (m = 1 g, r = 5 cm) in the book's 10 m/s wind: largest dt at which a 1e-6 perturbation of the "
-              "equilibrium velocity decays (bisection), over the linear prediction " + pred);
-        s.add("stability_limit_predicted_" + n, w->predicted, "s", "that prediction " + pred + " for the smoke in wind");
-        s.add("stability_limit_ratio_" + n + "_fall", f->ratio(), "1",
-              "the same for the smoke falling in still air (v_eq = terminal speed)");
-        s.add("stability_blowup_ratio_" + n, b->ratio(), "1",
-              "smoke in wind from rest: largest dt at which the run stays within the simulator's instability bounds, "
-              "over the linear prediction (above 1: the scheme oscillates around v_eq before it diverges)");
-    }
-}
-
-void add_smoke_figures(StudySummary& s, const std::vector<SmokeRun>& rs) {
-    double worst = 0.0, worst_final = 0.0;
-    for (const SmokeRun& r : rs) {
-        if (r.integrator != "implicit" && r.integrator != "substep") continue;
-        worst = std::max(worst, r.max_speed_ratio);
-        worst_final = std::max(worst_final, r.stable ? r.final_error : std::numeric_limits<double>::infinity());
-    }
-    s.add("stable_options_max_speed_ratio", worst, "1",
-          "implicit and substep, smoke in the book's wind from rest and smoke thrown at 20 m/s in still air, dt = 0.1 "
-          "and 1 s: largest speed over max(|v0|, v_eq) (1 or less: bounded by the physics)");
-    s.add("stable_options_final_speed_error", worst_final, "1",
-          "the same runs: largest |v(T) - v_eq|/v_eq at the end");
-    for (const SmokeRun& r : rs) {
-        if (r.integrator != "book") continue;
-        const std::string tag = r.scene + "_dt_" + (r.dt < 0.5 ? "0_1" : "1");
-        s.add("book_unstable_" + tag, r.stable ? 0.0 : 1.0, "1",
-              "1 if the book's scheme went unstable (" + r.scene + ", dt = " + fmt(r.dt) + " s)");
-    }
-}
-
 // ------------------------------------------------------------------------ prose
-
-// value ± uncertainty, with the uncertainty to two significant digits (at most 6 decimals).
-std::string plus_minus(double v, double u) {
-    int decimals = 2;
-    if (u > 0.0 && std::isfinite(u)) decimals = std::clamp(1 - int(std::floor(std::log10(u))), 2, 6);
-    return fixed(v, decimals) + " ± " + fixed(u, decimals);
-}
 
 std::string order_text(const OrderFit* o) {
     if (!o || std::isnan(o->line.slope)) return "none";
@@ -854,8 +548,7 @@ std::string order_text(const OrderFit* o) {
            std::to_string(o->points) + " points)";
 }
 
-void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb, const std::vector<Limit>& ls,
-                  const std::vector<SmokeRun>& rs, double ref_max, double ref_cf) {
+void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb) {
     s.findings.push_back("Observed orders on the drag fall: RK4 " + order_text(find_fit(fits, "drag", "rk4")) +
                          ", Heun " + order_text(find_fit(fits, "drag", "heun")) + ", the book's scheme " +
                          order_text(find_fit(fits, "drag", "book")) + ", explicit Euler " +
@@ -874,32 +567,16 @@ void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const Floa
     s.findings.push_back("In float the book's scheme stops improving at dt = " + fmt(fb.dt) +
                          " s, where its max position error is " + fmt(fb.error) + " m" +
                          (std::isnan(fb.double_error) ? "" : " (" + fmt(fb.double_error) + " m in double)") + ".");
-    const Limit* b = find_limit(ls, "smoke_wind", "book", "equilibrium");
-    const Limit* r4 = find_limit(ls, "smoke_wind", "rk4", "equilibrium");
-    const Limit* bb = find_limit(ls, "smoke_wind", "book", "bounded_from_rest");
-    s.findings.push_back("Smoke (1 g, 5 cm) in the book's 10 m/s wind: the book's scheme loses the equilibrium above dt = " +
-                         fmt(b->measured, 4) + " s (linear prediction m/(k v_eq) = " + fmt(b->predicted, 4) +
-                         " s, ratio " + fixed(b->ratio(), 4) + ") and blows up from rest above " + fmt(bb->measured, 4) +
-                         " s; RK4's limit is " + fmt(r4->measured, 4) + " s (predicted " + fmt(r4->predicted, 4) +
-                         " s, ratio " + fixed(r4->ratio(), 4) + ").");
-    double worst = 0.0;
-    std::string book_blowup;
-    for (const SmokeRun& r : rs) {
-        if (r.integrator == "implicit" || r.integrator == "substep") worst = std::max(worst, r.max_speed_ratio);
-        if (r.integrator == "book" && r.scene == "smoke_wind" && r.dt < 0.5 && !r.stable)
-            book_blowup = " while the book's scheme at dt = 0.1 s diverges at t = " + fmt(r.unstable_t) + " s";
-    }
-    s.findings.push_back("Implicit drag and drag-limited substeps stay bounded at dt = 0.1 s and 1 s on both smoke scenes "
-                         "(largest speed " + fixed(worst, 4) + " x the physical bound)" + book_blowup + ".");
+}
+
+void add_reference_finding(StudySummary& s, double ref_max, double ref_cf) {
     s.findings.push_back("The reference's own error estimate is at most " + fmt(ref_max) +
                          " m and it matches the closed forms within " + fmt(ref_cf) + " m.");
 }
 
-std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Limit>& ls, const FloatFloor& fb,
-                        double dt_min) {
+std::string explanation(const std::vector<OrderFit>& fits, const FloatFloor& fb, double dt_min, double smoke_limit) {
     const OrderFit* rk4 = find_fit(fits, "drag", "rk4");
     const OrderFit* book = find_fit(fits, "drag", "book");
-    const Limit* b = find_limit(ls, "smoke_wind", "book", "equilibrium");
     return "We dropped one particle with and without air drag and onto the ground, and ran every integrator with time "
            "steps from 0.1 s down to " + fmt(dt_min) + " s, measuring how far it ends up from a very accurate reference solution. "
            "Halving the step halves the error of the book's Euler-type scheme (order " +
@@ -909,9 +586,10 @@ std::string explanation(const std::vector<OrderFit>& fits, const std::vector<Lim
            "first order there, because the contact is noticed at the start of a step, not when it happens. In float "
            "the book's scheme cannot get better than about " + fmt(fb.error, 2) + " m however small the step (" +
            fmt(fb.dt, 2) + " s is the best step). Light particles in strong drag, like smoke in wind, need "
-           "dt below m/(k v) (" + fmt(b->predicted, 3) + " s for the book's smoke): above it the book's scheme "
-           "explodes, so for such particles choose the implicit drag update or drag-limited substeps, which stay "
-           "stable at any step.";
+           "dt below m/(k v) (k = ½ρCdA the drag constant, v the speed at which drag balances the other forces: " +
+           fmt(smoke_limit, 3) + " s for the smoke in the book's constant-force wind). Above it the book's scheme "
+           "first swings around the right speed and soon leaves every bound, so for such particles choose the "
+           "implicit drag update or drag-limited substeps, which stay stable at any step.";
 }
 
 // ------------------------------------------------------------------------ plots
@@ -928,10 +606,6 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor)
     study_files::plot(ctx, s, "stability-adaptive.gp", "stability-adaptive", {{"data", csv("stability-errors.csv")}});
     study_files::plot(ctx, s, "stability-float.gp", "stability-float",
                       {{"data", csv("stability-errors.csv")}, {"floor_dt", num(floor.dt)}, {"floor_error", num(floor.error)}});
-    study_files::plot(ctx, s, "stability-limit.gp", "stability-limit", {{"data", csv("stability-limits.csv")}});
-    for (const char* scene : {"smoke_wind", "smoke_thrown"})
-        study_files::plot(ctx, s, "stability-smoke.gp", std::string("stability-") + scene,
-                          {{"data", csv("stability-smoke-series.csv")}, {"scene", gp_string(scene)}});
 }
 
 }  // namespace
@@ -939,7 +613,8 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor)
 StudySummary run_stability_study(const StudyContext& ctx) {
     const Sizes z = sizes_for(ctx.quick);
     StudySummary s;
-    Progress progress("stability", 8 + 8 * long(all_integrators.size()) + 2 + 2 * long(limit_integrators.size()) + 2);
+    const stability_smoke::Sizes smoke_sizes = stability_smoke::sizes_for(ctx.quick);
+    Progress progress("stability", 8 + 8 * long(all_integrators.size()) + 2 + stability_smoke::ticks());
 
     const std::vector<Case> cases = {drag_case(z.t_drag),
                                      free_case(z.t_free),
@@ -984,12 +659,6 @@ StudySummary run_stability_study(const StudyContext& ctx) {
         fits.push_back(o);
     }
 
-    const std::vector<Smoke> smokes = {make_smoke("smoke_wind", true, {0.0, 0.0}),
-                                       make_smoke("smoke_fall", false, {0.0, 0.0}),
-                                       make_smoke("smoke_thrown", false, {20.0, 0.0})};
-    const std::vector<Limit> limits = stability_limits(smokes, z, progress);
-    const std::vector<SmokeRun> smoke_runs = stable_option_runs(smokes, z, progress);
-
     std::vector<Point> all = pts;
     all.insert(all.end(), fpts.begin(), fpts.end());
     {
@@ -998,9 +667,6 @@ StudySummary run_stability_study(const StudyContext& ctx) {
         write_fits(open_table(ctx, s, "stability-fits.csv").get(), fits);
         write_fit_lines(open_table(ctx, s, "stability-fit-lines.csv").get(), fits);
         write_references(open_table(ctx, s, "stability-reference.csv").get(), cases, refs);
-        write_limits(open_table(ctx, s, "stability-limits.csv").get(), limits, smokes);
-        write_smoke(open_table(ctx, s, "stability-smoke.csv").get(),
-                    open_table(ctx, s, "stability-smoke-series.csv").get(), smoke_runs);
     }
 
     add_order_figures(s, fits);
@@ -1014,32 +680,22 @@ StudySummary run_stability_study(const StudyContext& ctx) {
     s.add("float_floor_dt_book", fb.dt, "s", "the dt at which the book's float error is smallest (it stops improving)");
     s.add("float_floor_dt_symplectic", fs.dt, "s", "the same for the symplectic scheme");
     s.add("float_floor_double_error_book", fb.double_error, "m", "the book's scheme in double at that dt (NaN: not swept)");
-    add_limit_figures(s, limits);
-    s.add("rk4_real_axis_stability_bound", rk4_real_axis_bound(), "1",
-          "|z| where RK4's stability polynomial returns to 1 on the negative real axis");
-    add_smoke_figures(s, smoke_runs);
 
     double ref_max = 0.0, ref_cf = 0.0;
     for (const ReferenceRun& r : refs) { ref_max = std::max(ref_max, r.estimate); ref_cf = std::max(ref_cf, r.closed_form); }
-    add_findings(s, fits, fb, limits, smoke_runs, ref_max, ref_cf);
-    s.explanation = explanation(fits, limits, fb, sample_dt / z.ks.back());
+    add_findings(s, fits, fb);
+    plot_all(ctx, s, fb);
+    const double smoke_limit = stability_smoke::run(ctx, s, smoke_sizes, progress);
+    add_reference_finding(s, ref_max, ref_cf);
+    s.explanation = explanation(fits, fb, sample_dt / z.ks.back(), smoke_limit);
     s.extra["asymptotic_range_rule"] =
         "candidates: stable, max error >= 10x the reference estimate and >= the round-off bound u N (Y + V T); local "
         "slopes between neighbouring candidates from the smallest dt up; the range starts at the first two successive "
         "local slopes agreeing within 0.1 and grows to larger dt while each next local slope is within 0.1 of the mean "
         "of those in the range; order = least-squares slope over the range (>= 3 points), uncertainty "
         "sqrt(SSR/(n-2)/Sxx)";
-    s.extra["stability_limit_derivation"] =
-        "drag a = -(k/m)|v|v, Jacobian eigenvalues -2k|v|/m (along v) and -k|v|/m (across); at v_eq: lambda = "
-        "-2 k v_eq/m. Euler, semi-implicit Euler (book) and Heun are stable on the real axis for dt|lambda| <= 2: "
-        "dt* = m/(k v_eq); RK4 for dt|lambda| <= 2.7853: dt* = 1.3926 m/(k v_eq)";
     s.extra["setup"] = "one particle m = 1 kg, r = 0.1 m at (512, 743) m; reference CVODE Adams rtol = atol = 1e-12 "
                        "sampled every 0.1 s; impact: 10 m drop on y = 100 m, e = 0.6; smoke m = 1 g, r = 5 cm";
-    for (const SmokeRun& r : smoke_runs)
-        if (r.integrator == "book" && !r.stable)
-            s.extra["book_smoke_instability_" + r.scene + "_dt_" + fmt(r.dt)] =
-                "t = " + fmt(r.unstable_t) + " s: " + r.cause;
-    plot_all(ctx, s, fb);
     return s;
 }
 
