@@ -68,10 +68,24 @@ const std::map<std::string, Caption>& captions() {
          {"The book's scheme and semi-implicit Euler in float and double on the drag fall: error against dt, with "
           "the float round-off bound dashed.",
           "Float stops improving where the truncation error meets the round-off bound; double goes on."}},
+        {"stability/stability-bifurcation.png",
+         {"Bifurcation diagram of the book's scheme on the smoke in the book's wind, from rest: the velocity along "
+          "the equilibrium direction over v_eq after the transient, for every dt of the scan; crosses at the top "
+          "mark runs that diverged.",
+          "One branch up to the linear limit m/(k v_eq) (dashed), then period doubling and a bounded chaotic band, "
+          "divergence from rest (dotted), a narrow window where runs are bounded again (shaded), and divergence "
+          "at the book's dt = 0.1 s."}},
+        {"stability/stability-function.png",
+         {"Real-axis stability functions |R(z)| of explicit Euler (the book's semi-implicit Euler has the same "
+          "velocity update), Heun and RK4, with the smoke's z = -2 k v_eq dt/m marked at the book's dt.",
+          "A perturbation grows where |R| > 1 (above the dashed line): the smoke in the book's wind sits far left "
+          "of every scheme's interval, while in still air or the relative wind it sits inside them."}},
         {"stability/stability-limit.png",
-         {"Smoke stability limits: measured limit dt over the linear prediction, per integrator, for the smoke in "
-          "wind, the smoke falling, and the bounded-from-rest limit.",
-          "Bars at 1 mean the linear stability analysis predicts the limit exactly."}},
+         {"Smoke stability limits from the scan over dt, over the linear prediction dt* = m/(k v_eq), per "
+          "integrator: where the equilibrium stops decaying in the book's wind and in still air, and the first dt "
+          "at which a run from rest diverges.",
+          "The equilibrium bars sit at 1: the linear analysis predicts the limit exactly. Divergence from rest "
+          "comes later (the third bar): between the two the speed swings without diverging."}},
         {"stability/stability-smoke_wind.png",
          {"Smoke (1 g, 5 cm) in the book's 10 m/s wind from rest: speed over the equilibrium speed against time, "
           "per integrator at dt = 0.1 s and 1 s.",
