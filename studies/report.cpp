@@ -1,5 +1,6 @@
 #include "studies/report.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -248,6 +249,38 @@ void study_section(Page& p, const StudyInfo& info, const StudySummary& s, bool q
 
 const char* page_style();
 
+// GitHub's anchor of a Markdown heading: lower case, spaces to '-', other punctuation dropped.
+std::string markdown_anchor(const std::string& heading) {
+    std::string out;
+    for (unsigned char ch : heading) {
+        if (std::isalnum(ch)) out += char(std::tolower(ch));
+        else if (ch == ' ' || ch == '-') out += '-';
+        else if (ch >= 0x80) out += char(ch);  // UTF-8 letters are kept
+    }
+    return out;
+}
+
+// A list of the page's sections, so that a reader can go straight to one study.
+void contents(Page& p, const std::vector<std::pair<const StudyInfo*, StudySummary>>& done) {
+    struct Item {
+        std::string id, label, heading;
+    };
+    std::vector<Item> items{{"findings", "Findings", "Findings"},
+                            {"frames", "The chapter's simulation", "The chapter's simulation"},
+                            {"compare", "Book against reference", "The book's simulator against the reference"},
+                            {"budget", "Error budget", "Error budget: which of the book's choices the error comes from"}};
+    for (const auto& [info, s] : done) items.push_back({info->name, info->title, info->title});
+    p.html << "<p><b>Contents:</b> ";
+    p.md << "**Contents:** ";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const char* sep = i + 1 < items.size() ? " · " : "";
+        p.html << "<a href=\"#" << items[i].id << "\">" << html_escape(items[i].label) << "</a>" << sep;
+        p.md << "[" << items[i].label << "](#" << markdown_anchor(items[i].heading) << ")" << sep;
+    }
+    p.html << "</p>\n";
+    p.md << "\n\n";
+}
+
 void write_pages(const std::string& stem, const std::string& title, const Page& p) {
     std::ofstream html(stem + ".html");
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
@@ -309,6 +342,7 @@ void write_report(const ReportOptions& opt) {
     paragraph(p, "Verification and accuracy studies of the particle simulator of Bourg & Bywalec, Physics for Game "
                  "Developers, chapter 8, against reference solutions of the same model. Written by `eulerlab report" +
                      std::string(opt.quick ? " --quick" : "") + "`; every number below comes from that run.");
+    contents(p, done);
     heading(p, 2, "Findings", "findings");
     p.html << "<ul>\n";
     for (const auto& [info, s] : done) {
