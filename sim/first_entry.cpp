@@ -53,6 +53,10 @@ int roots_inside(const double* c, int n, double a, double b, double* out) {
 
 }  // namespace
 
+int poly_roots(const double* c, int degree, double a, double b, double* out) {
+    return roots_inside(c, degree, a, b, out);
+}
+
 double poly_eval(const double* c, int degree, double s) {
     double v = c[degree];
     for (int k = degree - 1; k >= 0; --k) v = v * s + c[k];

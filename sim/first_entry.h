@@ -22,4 +22,8 @@ PolyEntry first_entry(const double* c, int degree, double s_max);
 
 double poly_eval(const double* c, int degree, double s);
 
+// The sign changes of the polynomial strictly inside (a, b), ascending, each to adjacent
+// doubles; returns how many (at most degree).
+int poly_roots(const double* c, int degree, double a, double b, double* out);
+
 }  // namespace eulerlab

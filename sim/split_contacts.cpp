@@ -18,6 +18,12 @@ namespace {
 constexpr int kGround = -1;
 constexpr int kNone = -2;
 constexpr int kSecantIterations = 100;
+// The corner's impulse passes and projections, and the normal speed below which a surface
+// is not approached (rounding of a velocity already made tangent): the reference's
+// (reference/contact_resolution.cpp).
+constexpr int kCornerPasses = 1000;
+constexpr int kProjectionPasses = 64;
+constexpr double kApproach = 1e-12;  // m/s
 
 // Touching within this gap (m): the reference's 1e-9 m in double; in float the surface
 // point c + n·rho itself is only known to a few ulp of the coordinates.
@@ -40,23 +46,39 @@ T contact_reach(const Particle<T>& q, int target) {
     return q.p.props.radius[q.i] + q.p.obstacles.radius[std::size_t(target)];
 }
 
+// The contact shell's thickness (m): an obstacle's overlap tolerance; the ground has none.
 template <class T>
-double gap_of(const Particle<T>& q, int target, const Kinematics<T>& s) {
-    if (target == kGround) return double(s.y - (q.p.ground->y + q.p.props.radius[q.i]));
+double shell_of(const Particle<T>& q, int target) {
+    return target == kGround ? 0.0 : double(q.p.obstacles.tolerance[std::size_t(target)]);
+}
+
+// Gap to the surface (shell = 0) or to the contact shell (shell = its thickness).
+template <class T>
+double gap_of(const Particle<T>& q, int target, const Kinematics<T>& s, double shell = 0.0) {
+    if (target == kGround) return double(s.y - (q.p.ground->y + q.p.props.radius[q.i])) - shell;
     const std::size_t k = std::size_t(target);
     const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
-    return std::sqrt(dx * dx + dy * dy) - double(contact_reach(q, target));
+    return std::sqrt(dx * dx + dy * dy) - (double(contact_reach(q, target)) + shell);
 }
 
 // Is the gap surely above `limit`? A test on the squared distance, without the root,
 // because most surfaces are far from most particles.
 template <class T>
-bool gap_above(const Particle<T>& q, int target, const Kinematics<T>& s, double limit) {
-    if (target == kGround) return gap_of(q, target, s) > limit;
+bool gap_above(const Particle<T>& q, int target, const Kinematics<T>& s, double limit, double shell = 0.0) {
+    if (target == kGround) return gap_of(q, target, s, shell) > limit;
     const std::size_t k = std::size_t(target);
     const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
-    const double far = double(contact_reach(q, target)) + limit;
+    const double far = double(contact_reach(q, target)) + shell + limit;
     return far > 0.0 && dx * dx + dy * dy > 1.0000001 * far * far;
+}
+
+// d|p - c|/dt times |p - c|: the sign of the particle's normal velocity towards obstacle
+// `target` (> 0 moving away).
+template <class T>
+double radial_rate(const Particle<T>& q, int target, const Kinematics<T>& s) {
+    const std::size_t k = std::size_t(target);
+    const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
+    return dx * double(s.vx) + dy * double(s.vy);
 }
 
 template <class T>
@@ -92,17 +114,17 @@ void place_on(const Particle<T>& q, int target, Kinematics<T>& s) {
 // just put on has gap 0 exactly (its computed gap is round-off).
 template <class T>
 int gap_polynomial(const Particle<T>& q, int target, const Kinematics<T>& s, const PositionPolynomial& pp,
-                   bool on_surface, double* c) {
+                   bool on_surface, double* c, double shell = 0.0) {
     const double vx = double(s.vx), vy = double(s.vy);
     if (target == kGround) {
-        c[0] = on_surface ? 0.0 : gap_of(q, target, s);
+        c[0] = on_surface ? 0.0 : gap_of(q, target, s, shell);
         c[1] = vy;
         c[2] = pp.c2y;
         return 2;
     }
     const std::size_t k = std::size_t(target);
     const double dx = double(s.x) - double(q.p.obstacles.cx[k]), dy = double(s.y) - double(q.p.obstacles.cy[k]);
-    const double rho = double(contact_reach(q, target));
+    const double rho = double(contact_reach(q, target)) + shell;
     const double d = std::sqrt(dx * dx + dy * dy);
     c[0] = on_surface ? 0.0 : (d - rho) * (d + rho);
     c[1] = 2.0 * (dx * vx + dy * vy);
@@ -137,25 +159,37 @@ double secant_entry(G gap, double lo, double glo, double hi, double ghi) {
     return hi;
 }
 
-// Earliest entry into `target` within (0, left]; NaN when none.
-// `end` caches the state after the whole sub-step, which every surface may ask for.
+// The state after a sub-step of length u; `end` caches the one after the whole sub-step
+// (u = left), which every surface may ask for.
+template <class T>
+Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Slide<T>& sl, double u, double left,
+                          std::optional<Kinematics<T>>& end) {
+    if (u != left) return advance_particle(q.p, q.i, q.kind, s, T(u), sl);
+    if (!end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl);
+    return *end;
+}
+
+// Earliest entry into `target`'s surface (shell = 0) or contact shell (shell > 0) within
+// (0, left]; NaN when none. A particle that starts inside the shell can only enter it
+// after leaving it, which the polynomial shows (its turning inside is return_time's).
 template <class T>
 double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
                   const PositionPolynomial& pp, bool on_surface, double left, double reach,
-                  std::optional<Kinematics<T>>& end) {
-    if (!on_surface && gap_above(q, target, s, reach)) return NAN;
-    const double g0 = on_surface ? 0.0 : gap_of(q, target, s);
+                  std::optional<Kinematics<T>>& end, double shell = 0.0) {
+    if (!on_surface && gap_above(q, target, s, reach, shell)) return NAN;
+    const double g0 = on_surface ? 0.0 : gap_of(q, target, s, shell);
     double c[5];
-    const int n = gap_polynomial(q, target, s, pp, on_surface, c);
+    const int n = gap_polynomial(q, target, s, pp, on_surface, c, shell);
     const PolyEntry e = first_entry(c, n, left);
-    if (pp.exact) return e.found ? e.time : NAN;
+    if (pp.exact || (shell > 0.0 && g0 < 0.0 && !e.found)) return e.found ? e.time : NAN;
     // The step itself: gap after one integrator step of length u.
-    auto gap = [&](double u) { return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl)); };
+    auto gap = [&](double u) {
+        return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl), shell);
+    };
     double hi = NAN, ghi = NAN;
     for (double u : {e.found ? e.time : NAN, left}) {
         if (std::isnan(u)) continue;
-        if (u == left && !end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl);
-        const double g = u == left ? gap_of(q, target, *end) : gap(u);
+        const double g = gap_of(q, target, state_after(q, s, sl, u, left, end), shell);
         if (!(g > 0.0)) { hi = u; ghi = g; break; }
     }
     if (std::isnan(hi)) return NAN;
@@ -170,9 +204,59 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
     return secant_entry(gap, lo, glo, hi, ghi);
 }
 
+// The book's test s <= tol with v·n < 0 inside obstacle `target`'s contact shell: for a
+// particle that starts the sub-step inside the shell (0 < |p - c| - r - R < tol) moving
+// out, the first time in (0, left] at which it turns towards the obstacle (v·n from > 0
+// to <= 0 on the integrator's own state) while still inside; NaN when it leaves the shell
+// first or does not turn. The reference's re-approach root (reference/particle_problem.h).
+// The path's distance is monotone between the critical points of its squared-distance
+// quartic, so v·n is sampled at the middle and the end of each such piece; the first
+// sample that turned brackets the turn with the one before, narrowed on the step itself.
+template <class T>
+double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
+                   const PositionPolynomial& pp, double shell, double left, std::optional<Kinematics<T>>& end) {
+    double c[5];
+    gap_polynomial(q, target, s, pp, false, c, shell);
+    const double slope[4] = {c[1], 2.0 * c[2], 3.0 * c[3], 4.0 * c[4]};
+    double cuts[4];
+    const int n = poly_roots(slope, 3, 0.0, left, cuts);
+    cuts[n] = left;
+    double lo = 0.0, rlo = radial_rate(q, target, s), hi = NAN, rhi = NAN;
+    double from = 0.0;
+    for (int k = 0; k <= n && std::isnan(hi); ++k) {
+        for (double u : {0.5 * (from + cuts[k]), cuts[k]}) {
+            const Kinematics<T> x = state_after(q, s, sl, u, left, end);
+            if (!(gap_of(q, target, x, shell) < 0.0)) return NAN;  // out of the shell first
+            const double r = radial_rate(q, target, x);
+            if (!(r > 0.0)) {
+                hi = u;
+                rhi = r;
+                break;
+            }
+            lo = u;
+            rlo = r;
+        }
+        from = cuts[k];
+    }
+    if (std::isnan(hi)) return NAN;
+    if (!(rlo > 0.0)) return lo;  // not moving out at the start (a zero normal speed's rounding)
+    auto rate = [&](double u) { return radial_rate(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl)); };
+    return secant_entry(rate, lo, rlo, hi, rhi);
+}
+
+// The velocity change along the normal of an impact at normal speed vn < 0: J/m.
+template <class T>
+T impulse_per_mass(const Particle<T>& q, int target, T vn) {
+    const Plan<T>& p = q.p;
+    const T inv_m = p.props.inv_mass[q.i];
+    const T J = target == kGround ? -vn * (p.ground->restitution + T(1)) * p.props.mass[q.i]
+                                  : contact_impulse(vn, p.obstacles.restitution[std::size_t(target)], inv_m,
+                                                    p.obstacles.inv_mass[std::size_t(target)]);
+    return J * inv_m;
+}
+
 template <class T>
 void respond(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, double t) {
-    const Plan<T>& p = q.p;
     T nx, ny;
     normal_of(q, target, s, nx, ny);
     const T vn = s.vx * nx + s.vy * ny;
@@ -182,12 +266,9 @@ void respond(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, do
         s.vy -= vn * ny;
         return;
     }
-    const T inv_m = p.props.inv_mass[q.i];
-    const T J = target == kGround ? -vn * (p.ground->restitution + T(1)) * p.props.mass[q.i]
-                                  : contact_impulse(vn, p.obstacles.restitution[std::size_t(target)], inv_m,
-                                                    p.obstacles.inv_mass[std::size_t(target)]);
-    s.vx += nx * J * inv_m;
-    s.vy += ny * J * inv_m;
+    const T dv = impulse_per_mass(q, target, vn);
+    s.vx += nx * dv;
+    s.vy += ny * dv;
     T out = s.vx * nx + s.vy * ny;
     if (std::fabs(double(out)) < kRestSpeed) {  // the rest rule: the bouncing ends
         s.vx -= out * nx;
@@ -199,14 +280,129 @@ void respond(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, do
                             double(out)});
 }
 
+
+// The point nearest s where the surfaces of a and b meet (a, b: obstacles or the ground);
+// false when they do not meet.
+template <class T>
+bool corner_of(const Particle<T>& q, int a, int b, const Kinematics<T>& s, double& x, double& y) {
+    if (b == kGround) std::swap(a, b);
+    const std::size_t kb = std::size_t(b);
+    const double cbx = double(q.p.obstacles.cx[kb]), cby = double(q.p.obstacles.cy[kb]);
+    const double rb = double(contact_reach(q, b));
+    if (a == kGround) {  // the line y = G + r against circle b
+        y = double(q.p.ground->y) + double(q.p.props.radius[q.i]);
+        const double h2 = rb * rb - (y - cby) * (y - cby);
+        if (!(h2 >= 0.0)) return false;
+        x = cbx + std::copysign(std::sqrt(h2), double(s.x) - cbx);
+        return true;
+    }
+    const std::size_t ka = std::size_t(a);
+    const double cax = double(q.p.obstacles.cx[ka]), cay = double(q.p.obstacles.cy[ka]);
+    const double ra = double(contact_reach(q, a));
+    const double ux = cbx - cax, uy = cby - cay, d = std::sqrt(ux * ux + uy * uy);
+    if (!(d > 0.0)) return false;
+    const double along = (ra * ra - rb * rb + d * d) / (2.0 * d), h2 = ra * ra - along * along;
+    if (!(h2 >= 0.0)) return false;
+    // The side of the line of centres the particle is on.
+    const double side = (double(s.x) - cax) * -uy + (double(s.y) - cay) * ux;
+    const double h = std::copysign(std::sqrt(h2), side) / d;
+    x = cax + along * ux / d - h * uy;
+    y = cay + along * uy / d + h * ux;
+    return true;
+}
+
+// A contact on `target` that leaves the particle in the contact shell of another surface
+// that it approaches, before target's impulse or after it (a notch between two obstacles,
+// or an obstacle and the ground), is a contact on both at once, as the reference
+// resolves simultaneous contacts: the particle is put on the
+// corner where the two surfaces meet, and the impulses of every approaching surface are
+// computed from the same velocity, added, and repeated until neither approaches (at most
+// kCornerPasses times, then the approaching parts are projected away); a surface left
+// with a normal speed below kRestSpeed gets zero normal velocity. Returns false (nothing
+// done) when there is no such second surface.
+template <class T>
+bool corner_contact(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, double t) {
+    const int first = q.p.ground ? kGround : 0;
+    // The velocity after target's impulse alone: a second surface approached before or
+    // after it is hit at the same instant.
+    T tx, ty;
+    normal_of(q, target, s, tx, ty);
+    const T tvn = s.vx * tx + s.vy * ty;
+    const T tdv = double(tvn) < -kRestSpeed ? impulse_per_mass(q, target, tvn) : tvn < T(0) ? -tvn : T(0);
+    const T wx = s.vx + tx * tdv, wy = s.vy + ty * tdv;
+    int other = kNone;
+    for (int j = first; j < int(q.p.obstacles.size()) && other == kNone; ++j) {
+        if (j == target || gap_of(q, j, s, shell_of(q, j)) > 0.0) continue;
+        T nx, ny;
+        normal_of(q, j, s, nx, ny);
+        if (s.vx * nx + s.vy * ny < T(0) || wx * nx + wy * ny < T(0)) other = j;
+    }
+    double x, y;
+    if (other == kNone || !corner_of(q, target, other, s, x, y)) return false;
+    s.x = T(x);
+    s.y = T(y);
+    const int pair[2] = {target, other};
+    T nx[2], ny[2];
+    double vn_in[2] = {0.0, 0.0};
+    for (int c = 0; c < 2; ++c) normal_of(q, pair[c], s, nx[c], ny[c]);
+    auto vn = [&](int c) { return s.vx * nx[c] + s.vy * ny[c]; };
+    for (int pass = 0; pass < kCornerPasses; ++pass) {
+        T dvx = T(0), dvy = T(0);
+        bool any = false;
+        for (int c = 0; c < 2; ++c) {
+            const T v = vn(c);
+            if (!(double(v) < -kApproach)) continue;
+            if (vn_in[c] == 0.0) vn_in[c] = double(v);
+            const T dv = impulse_per_mass(q, pair[c], v);
+            dvx += nx[c] * dv;
+            dvy += ny[c] * dv;
+            any = true;
+        }
+        if (!any) break;
+        s.vx += dvx;
+        s.vy += dvy;
+    }
+    for (int pass = 0; pass < kProjectionPasses; ++pass)
+        for (int c = 0; c < 2; ++c)
+            if (const T v = vn(c); v < T(0)) {
+                s.vx -= v * nx[c];
+                s.vy -= v * ny[c];
+            }
+    if (vn(0) < T(0) || vn(1) < T(0)) s.vx = s.vy = T(0);
+    for (int c = 0; c < 2; ++c)  // the rest rule
+        if (const T v = vn(c); std::fabs(double(v)) < kRestSpeed) {
+            s.vx -= v * nx[c];
+            s.vy -= v * ny[c];
+        }
+    if (w.record_events)
+        for (int c = 0; c < 2; ++c)
+            if (vn_in[c] < -kRestSpeed)  // slower approaches are touches, as in respond
+                w.events.push_back({t, q.i, pair[c] == kGround ? EventKind::ground : EventKind::obstacle, pair[c],
+                                    vn_in[c], double(vn(c))});
+    return true;
+}
+
+// A contact on `target` at time t: the particle is moved onto its surface (in from the
+// shell), then the impulse, or the corner's impulses when it is in another shell too.
+template <class T>
+void make_contact(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& s, double t) {
+    place_on(q, target, s);
+    if (!corner_contact(w, q, target, s, t)) respond(w, q, target, s, t);
+}
+
 // Which surface the particle slides on (or whether it is held) at the start of a sub-step.
-// Returns false when it is held (two pushing surfaces with independent normals).
+// Returns false when it is held: two pushing surfaces with independent normals, or one
+// pushing surface along which the particle would slide into a second one it touches (a
+// notch: the reference's consistent set of reactions is then the pair).
 template <class T>
 bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& slid_on) {
     const Plan<T>& p = q.p;
     const double touch = touch_distance<T>(q.scale);
     int pushing = 0;
     T n1x = T(0), n1y = T(0);
+    constexpr int kLeaning = 4;
+    T lean_x[kLeaning], lean_y[kLeaning];  // touched, slow, not pushed into
+    int leaning = 0;
     const int first = p.ground ? kGround : 0;
     for (int j = first; j < int(p.obstacles.size()); ++j) {
         if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
@@ -219,7 +415,13 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
         // Normal acceleration of the gap: a·n, plus |v_t|²/rho on the outside of a circle.
         double an = double(f.x * nx + f.y * ny) / double(p.props.mass[q.i]);
         if (j != kGround) an += double(tx * tx + ty * ty) / double(contact_reach(q, j));
-        if (!(an < 0.0)) continue;
+        if (!(an < 0.0)) {
+            if (leaning < kLeaning) {
+                lean_x[leaning] = nx;
+                lean_y[leaning++] = ny;
+            }
+            continue;
+        }
         if (pushing == 1 && std::fabs(double(n1x * ny - n1y * nx)) > 1e-9) {
             s.vx = s.vy = T(0);
             return false;
@@ -234,6 +436,21 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
             slid_on = j;
         }
         pushing = pushing == 0 ? 1 : pushing;
+    }
+    if (pushing == 1 && leaning > 0) {
+        // The force left once the slid-on surface takes its inward part.
+        ForceXY<T> f = particle_force(p, q.i, s.vx, s.vy);
+        const T fn = f.x * n1x + f.y * n1y;
+        f.x -= fn * n1x;
+        f.y -= fn * n1y;
+        for (int k = 0; k < leaning; ++k) {
+            if (!(std::fabs(double(n1x * lean_y[k] - n1y * lean_x[k])) > 1e-9)) continue;
+            const T vn = s.vx * lean_x[k] + s.vy * lean_y[k];
+            if (double(f.x * lean_x[k] + f.y * lean_y[k]) < 0.0 || double(vn) < 0.0) {
+                s.vx = s.vy = T(0);
+                return false;
+            }
+        }
     }
     return true;
 }
@@ -252,15 +469,14 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         int slid_on = kNone;
         if (!resting_state(q, s, sl, slid_on)) return s;  // held in a corner
         if (slid_on != kNone) on = slid_on;
-        // Contacts already at the start of the sub-step (spawned inside, wrapped in): put
-        // back on the surface and given the impulse.
+        // Contacts already at the start of the sub-step (spawned inside the surface or its
+        // shell, wrapped in): put on the surface and given the impulse.
         for (int j = first; j < last && contacts < kMaxSplitContacts; ++j) {
-            if (j == on || j == slid_on || gap_of(q, j, s) > 0.0) continue;
+            if (j == on || j == slid_on || gap_of(q, j, s, shell_of(q, j)) > 0.0) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
             if (!(s.vx * nx + s.vy * ny < T(0))) continue;
-            place_on(q, j, s);  // back onto the surface, as the discrete and swept tests do
-            respond(w, q, j, s, t + done);
+            make_contact(w, q, j, s, t + done);  // onto the surface, as the discrete and swept tests do
             on = j;
             ++contacts;
         }
@@ -278,7 +494,15 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
                              1e-12;
         for (int j = first; j < last; ++j) {
             if (j == slid_on) continue;  // held on it: it cannot be entered
-            const double u = entry_time(q, j, s, sl, pp, j == on, ls, reach, end);
+            const double shell = shell_of(q, j);
+            double u = entry_time(q, j, s, sl, pp, j == on && shell == 0.0, ls, reach, end, shell);
+            if (shell > 0.0 && !gap_above(q, j, s, 0.0, shell) && gap_of(q, j, s, shell) < 0.0) {
+                // Inside the shell: the turn towards the obstacle, and (should the sampled
+                // turn be missed) the surface itself.
+                for (const double v : {return_time(q, j, s, sl, pp, shell, ls, end),
+                                       entry_time(q, j, s, sl, pp, j == on, ls, reach, end)})
+                    if (!std::isnan(v) && !(v >= u)) u = v;
+            }
             if (!std::isnan(u) && !(u >= best)) {
                 best = u;
                 target = j;
@@ -300,8 +524,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         s = advance_particle(p, q.i, q.kind, s, u, sl);
         left -= u;
         done += double(u);
-        place_on(q, target, s);
-        respond(w, q, target, s, t + done);
+        make_contact(w, q, target, s, t + done);
         on = target;
         if (++contacts >= kMaxSplitContacts) {
             // The cascade is cut: the particle rests on this surface for the rest of the step.
