@@ -6,6 +6,7 @@ add_library(eulerlab_sim STATIC
   scene_toml.cpp
   force_stages.cpp
   world.cpp
+  obstacle_grid.cpp
   contacts.cpp
   integrators.cpp
   drag_scale.cpp

@@ -1,6 +1,8 @@
 #include "sim/contacts.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 #include "sim/forces.h"
@@ -76,25 +78,38 @@ void ground_contacts(World<T>& w, T h, double h_wide, bool book_quirks) {
     }
 }
 
+// The first entry of cell c whose obstacle comes after obstacle k (the lists ascend).
+template <class T>
+std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_t k) {
+    const std::uint32_t* b = g.id.data() + g.start[std::size_t(c)];
+    const std::uint32_t* e = g.id.data() + g.start[std::size_t(c) + 1];
+    return static_cast<std::uint32_t>(std::upper_bound(b, e, k) - g.id.data());
+}
+
+// Each particle tests the obstacles its grid cell lists (sim/obstacle_grid.h), in
+// obstacle order, with the all-pairs loop's expressions: the same contacts, the same bits.
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
-    const Obstacles<T>& ob = w.plan->obstacles;
+    const ObstacleGrid<T>& g = w.grid;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
-    const std::size_t n = s.size(), m = ob.size();
+    const std::size_t n = s.size();
     for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t k = 0; k < m; ++k) {
-            const T reach = pr.radius[i] + ob.radius[k];
-            const T dx = s.x[i] - ob.cx[k], dy = s.y[i] - ob.cy[k];
+        std::int64_t c = grid_cell(g, s.x[i], s.y[i]);
+        if (c < 0) continue;
+        std::uint32_t e = g.start[std::size_t(c)], end = g.start[std::size_t(c) + 1];
+        while (e < end) {
+            const T reach = pr.radius[i] + g.radius[e];
+            const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
             const T d = std::sqrt(dx * dx + dy * dy);
             const T sep = d - reach;
-            if (!(sep <= ob.tolerance[k])) continue;
+            if (!(sep <= g.tolerance[e])) { ++e; continue; }
             T nx, ny;
             obstacle_normal(w, dx, dy, d, nx, ny);
             const T vn = s.vx[i] * nx + s.vy[i] * ny;
-            if (!(vn < T(0))) continue;
-            const T J = contact_impulse(vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
+            if (!(vn < T(0))) { ++e; continue; }
+            const T J = contact_impulse(vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
             if constexpr (R == ResponseMode::force) {
                 const T f = impact_force(w, J, h, h_wide);
                 sc.ix[i] += nx * f;
@@ -108,7 +123,13 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
             // a positive s pulls the particle in to touching).
             s.x[i] -= nx * sep;
             s.y[i] -= ny * sep;
+            const std::uint32_t k = g.id[e];
             note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
+            // The move may have left the cell: go on after obstacle k in the new one.
+            c = grid_cell(g, s.x[i], s.y[i]);
+            if (c < 0) break;
+            e = entry_after(g, c, k);
+            end = g.start[std::size_t(c) + 1];
         }
     }
 }

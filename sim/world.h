@@ -9,6 +9,7 @@
 
 #include "sim/events.h"
 #include "sim/force_stages.h"
+#include "sim/obstacle_grid.h"
 #include "sim/plan.h"
 
 namespace eulerlab {
@@ -47,6 +48,7 @@ struct World {
     StepScratch<T> scratch;
     ForcePipeline<T> forces;           // every present force
     ForcePipeline<T> explicit_forces;  // without the aerodynamic drag (implicit integrator)
+    ObstacleGrid<T> grid;              // broadphase of the discrete obstacle test
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken

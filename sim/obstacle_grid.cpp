@@ -1,0 +1,132 @@
+#include "sim/obstacle_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace eulerlab {
+
+namespace {
+
+// The float test s = |p - c| - (r + R) <= tol passes only within R + r + tol of the
+// centre up to a few roundings of the coordinates, the length and the difference, each
+// at most 2^-24 relative; 1e-4 of the shell radius covers them with a wide margin.
+constexpr double shell_margin = 1e-4;
+
+// A grid of more cells than this (per obstacle, and in all) costs more memory than it saves
+// in tests; the cell then grows until the grid fits.
+constexpr double cells_per_obstacle = 16.0;
+constexpr double min_cells = 1024.0;
+constexpr double max_cells = double(1 << 22);
+
+// Distance from (px, py) to the rectangle [x0, x1] x [y0, y1] (0 inside).
+double distance_to_rect(double px, double py, double x0, double y0, double x1, double y1) {
+    const double dx = std::max({x0 - px, 0.0, px - x1});
+    const double dy = std::max({y0 - py, 0.0, py - y1});
+    return std::hypot(dx, dy);
+}
+
+template <class T>
+T round_down(double v) {
+    const T t = static_cast<T>(v);
+    return double(t) <= v ? t : std::nextafter(t, -std::numeric_limits<T>::infinity());
+}
+
+template <class T>
+T round_up(double v) {
+    const T t = static_cast<T>(v);
+    return double(t) >= v ? t : std::nextafter(t, std::numeric_limits<T>::infinity());
+}
+
+// One cell holding every obstacle, with an unbounded box: the all-pairs test, for the
+// layouts whose shells a grid cannot bound (a non-finite radius or tolerance).
+template <class T>
+void single_cell(ObstacleGrid<T>& g, std::size_t m) {
+    const T inf = std::numeric_limits<T>::infinity();
+    g.nx = g.ny = 1;
+    g.x0 = g.y0 = 0.0;
+    g.inv_cell = 0.0;
+    g.box_x0 = g.box_y0 = -inf;
+    g.box_x1 = g.box_y1 = inf;
+    g.start = {0, static_cast<std::uint32_t>(m)};
+    g.id.resize(m);
+    for (std::size_t k = 0; k < m; ++k) g.id[k] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace
+
+template <class T>
+ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
+    ObstacleGrid<T> g;
+    const Obstacles<T>& ob = plan.obstacles;
+    const std::size_t m = ob.size();
+    if (m == 0) return g;
+    double r_max = 0.0;
+    for (T r : plan.props.radius) r_max = std::max(r_max, double(r));
+    // Shell of each obstacle: the farthest centre distance at which its test can pass.
+    std::vector<double> shell(m);
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0, cell = 0.0;
+    bool bounded = true;
+    for (std::size_t k = 0; k < m; ++k) {
+        shell[k] = (double(ob.radius[k]) + r_max + std::max(double(ob.tolerance[k]), 0.0)) * (1.0 + shell_margin);
+        bounded = bounded && std::isfinite(shell[k]) && std::isfinite(double(ob.cx[k])) && std::isfinite(double(ob.cy[k]));
+        x0 = std::min(x0, double(ob.cx[k]) - shell[k]);
+        y0 = std::min(y0, double(ob.cy[k]) - shell[k]);
+        x1 = std::max(x1, double(ob.cx[k]) + shell[k]);
+        y1 = std::max(y1, double(ob.cy[k]) + shell[k]);
+        cell = std::max(cell, shell[k]);
+    }
+    if (!bounded) {
+        single_cell(g, m);
+    } else {
+        // Cells as wide as the largest shell: a shell then reaches into at most 3 x 3 cells.
+        const double w = x1 - x0, h = y1 - y0;
+        const double budget = std::min(max_cells, std::max(min_cells, cells_per_obstacle * double(m)));
+        cell = std::max({cell, std::sqrt(w * h / budget), w / budget, h / budget, 1e-300});
+        g.nx = static_cast<std::int32_t>(std::max(1.0, std::ceil(w / cell)));
+        g.ny = static_cast<std::int32_t>(std::max(1.0, std::ceil(h / cell)));
+        g.x0 = x0;
+        g.y0 = y0;
+        g.inv_cell = 1.0 / cell;
+        g.box_x0 = round_down<T>(x0);
+        g.box_y0 = round_down<T>(y0);
+        g.box_x1 = round_up<T>(x0 + double(g.nx) * cell);
+        g.box_y1 = round_up<T>(y0 + double(g.ny) * cell);
+        // Counting pass, then filling: each cell's list in ascending obstacle order.
+        const std::size_t cells = std::size_t(g.nx) * std::size_t(g.ny);
+        std::vector<std::vector<std::uint32_t>> lists(cells);
+        const double slack = shell_margin * cell;  // the cell coordinate's own rounding
+        for (std::size_t k = 0; k < m; ++k) {
+            const double cx = double(ob.cx[k]), cy = double(ob.cy[k]), reach = shell[k] + slack;
+            const auto lo = [&](double v, double o, std::int32_t n) {
+                return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((v - o) / cell)), 0, n - 1);
+            };
+            for (std::int64_t j = lo(cy - reach, y0, g.ny); j <= lo(cy + reach, y0, g.ny); ++j) {
+                for (std::int64_t i = lo(cx - reach, x0, g.nx); i <= lo(cx + reach, x0, g.nx); ++i) {
+                    const double rx0 = x0 + double(i) * cell, ry0 = y0 + double(j) * cell;
+                    if (distance_to_rect(cx, cy, rx0, ry0, rx0 + cell, ry0 + cell) <= reach)
+                        lists[std::size_t(j) * std::size_t(g.nx) + std::size_t(i)].push_back(std::uint32_t(k));
+                }
+            }
+        }
+        g.start.assign(cells + 1, 0);
+        for (std::size_t c = 0; c < cells; ++c) {
+            g.start[c + 1] = g.start[c] + static_cast<std::uint32_t>(lists[c].size());
+            g.id.insert(g.id.end(), lists[c].begin(), lists[c].end());
+        }
+    }
+    for (std::uint32_t k : g.id) {
+        g.cx.push_back(ob.cx[k]);
+        g.cy.push_back(ob.cy[k]);
+        g.radius.push_back(ob.radius[k]);
+        g.tolerance.push_back(ob.tolerance[k]);
+        g.restitution.push_back(ob.restitution[k]);
+        g.inv_mass.push_back(ob.inv_mass[k]);
+    }
+    return g;
+}
+
+template ObstacleGrid<float> build_obstacle_grid(const Plan<float>&);
+template ObstacleGrid<double> build_obstacle_grid(const Plan<double>&);
+
+}  // namespace eulerlab

@@ -1,0 +1,63 @@
+// Broadphase of the discrete obstacle test: a uniform grid over the static obstacles,
+// built once per world (obstacles never move), so that a particle tests only the
+// obstacles listed in its own cell instead of all of them.
+//
+// Why the result has the same bits as the all-pairs loop: a cell lists every obstacle
+// whose contact shell (R + r_max + max(tol, 0), widened by a rounding margin) reaches
+// into the cell, in ascending obstacle order. An obstacle not listed is farther from
+// the particle than its shell, so the exact test (the same float expressions as the
+// all-pairs loop) would fail for it; the listed ones are tested in the all-pairs order.
+// A contact moves the particle (p -= n·s), possibly into another cell: the test then
+// goes on in the new cell's list from the first obstacle after the one just met, which
+// is what the all-pairs loop does from the new position. A particle outside the grid's
+// box meets no obstacle at all (the bounding-box early-out).
+//
+// The cell of a position is computed in double from the float or double position, so
+// that no rounding of the cell coordinate can put a particle in a cell its shell test
+// did not account for beyond the margin.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sim/plan.h"
+
+namespace eulerlab {
+
+// Obstacle data copied per cell entry (structure of arrays, in the order the cells list
+// them), so that a particle's candidates are contiguous in memory.
+template <class T>
+struct ObstacleGrid {
+    double x0 = 0.0, y0 = 0.0;       // m: lower-left corner of cell (0, 0)
+    double inv_cell = 0.0;           // 1/m
+    T box_x0 = T(0), box_y0 = T(0), box_x1 = T(0), box_y1 = T(0);  // m: the grid's box
+    std::int32_t nx = 0, ny = 0;     // cells along x and y (0: no obstacles)
+    std::vector<std::uint32_t> start;   // nx·ny + 1 offsets into the entries
+    std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
+    std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
+    bool empty() const { return nx == 0; }
+};
+
+// Grid over plan.obstacles for particles of radius at most the plan's largest.
+template <class T>
+ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan);
+
+// The cell of (x, y), or -1 outside the grid (also for a non-finite position).
+template <class T>
+inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
+    if (!(x >= g.box_x0 && x <= g.box_x1 && y >= g.box_y0 && y <= g.box_y1)) return -1;
+    // Clamped in double before the conversion, which a NaN or a coordinate beyond the
+    // last cell (an infinite box) must never reach.
+    double fx = (double(x) - g.x0) * g.inv_cell, fy = (double(y) - g.y0) * g.inv_cell;
+    fx = fx > 0.0 ? fx : 0.0;
+    fy = fy > 0.0 ? fy : 0.0;
+    fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
+    fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
+    return static_cast<std::int64_t>(fy) * g.nx + static_cast<std::int64_t>(fx);
+}
+
+extern template ObstacleGrid<float> build_obstacle_grid(const Plan<float>&);
+extern template ObstacleGrid<double> build_obstacle_grid(const Plan<double>&);
+
+}  // namespace eulerlab
