@@ -17,6 +17,7 @@
 #include "sim/plan.h"
 #include "sim/run.h"
 #include "studies/budget.h"
+#include "studies/perturbed_ensemble.h"
 #include "sim/worker_pool.h"
 #include "studies/comparison.h"
 
@@ -45,6 +46,9 @@ struct CompareArgs {
     int plot_particles = 4;
     bool budget = false;
     std::string budget_csv;
+    bool growth = false;
+    double perturbation = 1e-6;
+    std::string dist_plot;
 };
 
 void add_solver_options(CLI::App& cmd, SolverArgs& a) {
@@ -177,11 +181,69 @@ nlohmann::json resolved_or_null(double err, double ref_err, std::vector<std::str
     return nullptr;
 }
 
+nlohmann::json horizon_json(const Horizon& h) {
+    return {{"threshold", h.threshold}, {"p10", h.p10}, {"median", h.median}, {"p90", h.p90},
+            {"never_exceeded", h.never_exceeded}, {"particles", h.particles}};
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json ks_json(const KsResult& r) {
+    return {{"ks_distance", r.distance}, {"p_value", r.p_value}, {"critical_5", r.critical_5}};
+}
+
+double mean(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+}
+
+void print_ks(const char* what, const KsResult& r) {
+    std::printf("  %s, book against reference: KS distance %.4g (%s at 5 %%: critical %.4g, p = %.3g)\n", what,
+                r.distance, r.distance > r.critical_5 ? "differ" : "agree", r.critical_5, r.p_value);
+}
+
+void print_growth(const PerturbedEnsemble& e, const Horizon& book) {
+    const GrowthFit& g = e.fit;
+    std::printf("  perturbed reference (every start moved %g m): horizon 10th percentile %s s, median %s s, 90th %s s; "
+                "median separation at most %.3g times the perturbation (at %g s)\n",
+                e.perturbation, horizon_text(e.horizon, 0.1).c_str(), horizon_text(e.horizon, 0.5).c_str(),
+                horizon_text(e.horizon, 0.9).c_str(), e.growth_factor, e.growth_factor_time);
+    if (!std::isfinite(g.rate)) {
+        std::printf("  growth rate: no exponential range (the median separation does not grow from 1.25 times the "
+                    "perturbation to half its largest value over 3 samples or more)\n");
+        return;
+    }
+    std::printf("  growth rate %.4g +- %.2g 1/s (median separation, %zu samples %g-%g s); ln(%g m / %g m)/rate = "
+                "%.4g s, book's median horizon %s s\n",
+                g.rate, g.rate_se, g.points, g.t_begin, g.t_end, book.threshold, e.perturbation, g.horizon,
+                horizon_text(book, 0.5).c_str());
+}
+
+nlohmann::json growth_json(const PerturbedEnsemble& e) {
+    const GrowthFit& g = e.fit;
+    return {{"perturbation", e.perturbation},
+            {"rate", finite_or_null(g.rate)},
+            {"rate_se", finite_or_null(g.rate_se)},
+            {"fit_t_begin", finite_or_null(g.t_begin)},
+            {"fit_t_end", finite_or_null(g.t_end)},
+            {"fit_points", g.points},
+            {"growth_factor", e.growth_factor},
+            {"growth_factor_time", e.growth_factor_time},
+            {"lyapunov_horizon", finite_or_null(g.horizon)},
+            {"horizon", horizon_json(e.horizon)},
+            {"reference_rhs_evals", e.stats.rhs_evals}};
+}
+
 void run_compare(const CompareArgs& a) {
     Scene scene = load_scene(a.scene);
     const long long every = steps_per_sample(scene, a.scene.sample_dt);
     const ReferenceOptions opt = reference_options(a.solver, scene);
     if (a.plot_particles < 1) throw CommandError(exit_usage, "--plot-particles must be >= 1");
+    // Smaller than 1e-9 m the perturbation drowns in the reference's own error; from 0.1 m
+    // on it is no longer small against the 1 m of the horizon.
+    if (!(a.perturbation >= 1e-9 && a.perturbation <= 0.1))
+        throw CommandError(exit_usage, "--perturbation " + format_number(a.perturbation) + ": must be in [1e-09, 0.1] m");
     OutputSet outputs;
     std::FILE* out = outputs.add("-o", a.output);
     std::FILE* ev = outputs.add("--events", a.events);
@@ -193,8 +255,14 @@ void run_compare(const CompareArgs& a) {
     if (!a.plot.empty())
         for (const char* suffix : {"-compare.csv", ".png", ".svg"})
             outputs.adopt("--plot", a.plot + suffix, plot_tmp + suffix);
+    const std::string dist_tmp = a.dist_plot.empty() ? "" : a.dist_plot + ".tmp." + std::to_string(::getpid());
+    if (!a.dist_plot.empty())
+        for (const char* suffix : {"-distribution.csv", "-distribution.png", "-distribution.svg"})
+            outputs.adopt("--dist-plot", a.dist_plot + suffix, dist_tmp + suffix);
     // The error budget simulates its variants one at a time: one trajectory more.
-    check_resources(memory_estimate(scene, every, Command::compare, a.budget || !a.budget_csv.empty() ? 1 : 0),
+    // The perturbed ensemble integrates the reference once more (held twice while it is assembled).
+    const int extra = (a.budget || !a.budget_csv.empty() ? 1 : 0) + (a.growth ? 2 : 0);
+    check_resources(memory_estimate(scene, every, Command::compare, extra),
                     {{out, csv_bytes(scene, every, error_row_bytes), a.output}}, outputs, a.scene.force);
     const Comparison c = guard_reference(scene, [&] { return compare_scene(scene, every, opt); });
     if (c.sim_run.instability) throw unstable_run(scene, *c.sim_run.instability);
@@ -268,6 +336,35 @@ void run_compare(const CompareArgs& a) {
                 so.cpu_seconds, ref.stats.cpu_seconds, ref.stats.rhs_evals,
                 j["reference"]["rhs_evals_per_particle_second"].get<double>());
 
+    const Horizon& h = c.horizon;
+    std::printf("  horizon (error > %g m): 10th percentile %s s, median %s s, 90th %s s over particles (%zu of %zu "
+                "never exceed it)\n",
+                h.threshold, horizon_text(h, 0.1).c_str(), horizon_text(h, 0.5).c_str(), horizon_text(h, 0.9).c_str(),
+                h.never_exceeded, h.particles);
+    j["horizon"] = horizon_json(h);
+    const DistributionAgreement& d = c.distributions;
+    print_ks("final x", d.final_x);
+    print_ks("impacts per particle", d.impacts);
+    char fast[64];
+    std::snprintf(fast, sizeof fast, "impacts at >= %.3g m/s (2 g dt)", d.min_speed);
+    print_ks(fast, d.fast_impacts);
+    j["distributions"] = {{"final_x", ks_json(d.final_x)},
+                          {"impacts", ks_json(d.impacts)},
+                          {"fast_impacts", ks_json(d.fast_impacts)},
+                          {"fast_impact_speed", d.min_speed},
+                          {"mean_impacts_sim", mean(d.impacts_a)},
+                          {"mean_impacts_reference", mean(d.impacts_b)},
+                          {"mean_fast_impacts_sim", mean(d.fast_impacts_a)},
+                          {"mean_fast_impacts_reference", mean(d.fast_impacts_b)}};
+    if (a.growth) {
+        EnsembleOptions eo;
+        eo.perturbation = a.perturbation;
+        eo.seed = scene.run.seed;
+        const Plan<double> plan = compile_plan<double>(scene);
+        const PerturbedEnsemble e = guard_reference(scene, [&] { return perturbed_ensemble(plan, ref.trajectory, opt, eo); });
+        print_growth(e, h);
+        j["growth"] = growth_json(e);
+    }
     if (a.budget || bcsv) {
         // Every row against the reference computed above: one integration for the table.
         const ErrorBudget b = error_budget(scene, every, ref.trajectory, &sim, {1.0, ref_err});
@@ -279,6 +376,9 @@ void run_compare(const CompareArgs& a) {
     if (ev) write_events(ev, sim.events, scene.run.scalar);
     if (rev) write_events(rev, ref.trajectory.events, ScalarKind::f64);
     if (!a.plot.empty()) plot_comparison(plot_tmp, c, scene, to_string(opt.solver), a.plot_particles);
+    if (!a.dist_plot.empty())
+        plot_distributions(dist_tmp, d, scene.source + ": " + to_string(scene.run.integrator) + ", dt " +
+                                            format_number(scene.run.dt) + " s, against " + to_string(opt.solver));
     if (sum) std::fputs((j.dump(2) + "\n").c_str(), sum);
     outputs.commit();
 }
@@ -312,6 +412,12 @@ void register_reference_commands(CLI::App& app, int& exit_code) {
                   "error budget: switch one choice at a time against the same reference, print the table "
                   "(and add it to --summary as \"budget\")");
     cmp->add_option("--budget-csv", ca->budget_csv, "write the error budget table as CSV (implies --budget)");
+    cmp->add_flag("--growth", ca->growth,
+                  "perturbed ensemble: the reference again from starts moved by --perturbation, the separation's "
+                  "growth rate and the horizon it predicts (\"growth\" in --summary)");
+    cmp->add_option("--perturbation", ca->perturbation, "m, of --growth (default 1e-6)");
+    cmp->add_option("--dist-plot", ca->dist_plot,
+                    "draw PREFIX-distribution.png/.svg: final x and impacts per particle, book and reference CDFs");
     cmp->callback([ca, &exit_code] {
         run_compare(*ca);
         exit_code = exit_ok;

@@ -10,7 +10,7 @@ namespace eulerlab::cli {
 
 namespace {
 
-// A command writes at most a handful of files (compare: four); room for a few more.
+// A command writes at most a handful of files (compare: eleven, with both plots); room for a few more.
 constexpr int slots = 16;
 char temp_paths[slots][PATH_MAX];
 volatile std::sig_atomic_t in_use[slots];

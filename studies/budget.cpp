@@ -9,6 +9,7 @@
 #include "sim/csv.h"
 #include "sim/run.h"
 #include "studies/comparison.h"
+#include "studies/quantile.h"
 
 namespace eulerlab {
 
@@ -16,15 +17,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kFineFactor = 100;  // the fine-dt row: dt / 100 (the book's 0.1 s -> 1 ms)
-
-// The q-quantile of v by linear interpolation between order statistics (v non-empty).
-double quantile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 double removed(double row, double base) { return base > 0.0 ? 1.0 - row / base : kNaN; }
 
@@ -68,8 +60,11 @@ BudgetRow measure(const char* name, const std::string& change, const Trajectory&
     row.max_error = *std::max_element(pe.max_error.begin(), pe.max_error.end());
     row.median_error = quantile(pe.max_error, 0.5);
     row.p90_error = quantile(pe.max_error, 0.9);
-    row.horizon_median = quantile(pe.first_exceed, 0.5);
-    for (double m : pe.max_error) row.never_exceeded += m <= threshold;
+    const Horizon h = horizon_of(pe, run.t.back(), threshold);
+    row.horizon_median = h.median;
+    row.horizon_p10 = h.p10;
+    row.horizon_p90 = h.p90;
+    row.never_exceeded = h.never_exceeded;
     return row;
 }
 
@@ -80,6 +75,7 @@ BudgetRow unstable_row(const char* name, const std::string& change, const Instab
     row.unstable = true;
     row.instability = "particle " + std::to_string(in.id) + " at t = " + format_number(in.t) + " s: " + in.cause;
     row.max_error = row.median_error = row.p90_error = row.horizon_median = kNaN;
+    row.horizon_p10 = row.horizon_p90 = kNaN;
     row.removed_median = row.removed_p90 = row.removed_max = kNaN;
     return row;
 }
@@ -90,28 +86,6 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 double resolved(double err, const ErrorBudget& b) { return err >= 10.0 * b.reference_error ? err : kNaN; }
 
 }  // namespace
-
-ParticleErrors particle_errors(const Trajectory& run, const Trajectory& reference, const WorldDef& world,
-                               double threshold) {
-    compare_trajectories(run, reference, world);  // throws unless the samples correspond
-    ParticleErrors pe;
-    if (run.t.empty()) return pe;
-    const std::size_t n = run.samples[0].size();
-    pe.max_error.assign(n, 0.0);
-    pe.first_exceed.assign(n, run.t.back());
-    std::vector<char> exceeded(n, 0);
-    for (std::size_t k = 0; k < run.t.size(); ++k) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const double d = position_difference(run.samples[k], reference.samples[k], i, world);
-            pe.max_error[i] = std::max(pe.max_error[i], d);
-            if (!exceeded[i] && d > threshold) {
-                exceeded[i] = 1;
-                pe.first_exceed[i] = run.t[k];
-            }
-        }
-    }
-    return pe;
-}
 
 ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& reference, const Trajectory* baseline,
                          const BudgetOptions& opt) {
@@ -149,18 +123,24 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
     std::fprintf(f,
                  "error budget over %zu particles, %g s: each row switches one choice of the scene, against the same "
                  "reference\n  (errors: each particle's largest position error, m, resolved above 10x the reference's "
-                 "estimate %.3g m; horizon: median time to exceed %g m, s; removed: share of the baseline's error)\n",
+                 "estimate %.3g m; horizon: time to exceed %g m over particles, 10th percentile, median, 90th, s; "
+                 "removed: share of the baseline's error)\n",
                  b.particles, b.t_end, b.reference_error, b.threshold);
-    std::fprintf(f, "  %-11s %-50s %10s %10s %10s %9s %9s %9s\n", "row", "change", "max", "median", "p90", "horizon",
-                 "removed", "(max)");
+    std::fprintf(f, "  %-11s %-50s %10s %10s %10s %20s %9s %9s\n", "row", "change", "max", "median", "p90",
+                 "horizon 10/50/90 %", "removed", "(max)");
     for (const BudgetRow& r : b.rows) {
         if (r.unstable) {
             std::fprintf(f, "  %-11s %-50s unstable: %s\n", r.name.c_str(), r.change.c_str(), r.instability.c_str());
             continue;
         }
-        char horizon[32];
-        const bool censored = 2 * r.never_exceeded > b.particles;  // the median never exceeds it
-        std::snprintf(horizon, sizeof horizon, censored ? ">%.4g" : "%.4g", censored ? b.t_end : r.horizon_median);
+        Horizon h;
+        h.t_end = b.t_end;
+        h.p10 = r.horizon_p10;
+        h.median = r.horizon_median;
+        h.p90 = r.horizon_p90;
+        h.never_exceeded = r.never_exceeded;
+        h.particles = b.particles;
+        const std::string horizon = horizon_text(h, 0.1) + " " + horizon_text(h, 0.5) + " " + horizon_text(h, 0.9);
         char share[32] = "", share_max[32] = "";
         if (r.name != "baseline") {
             // +0.0: a share that rounds to zero prints as 0%, not -0%.
@@ -173,22 +153,22 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
             else std::snprintf(s, sizeof s, "unresolved");
             return std::string(s);
         };
-        std::fprintf(f, "  %-11s %-50s %10s %10s %10s %9s %9s %9s\n", r.name.c_str(), r.change.c_str(),
-                     err(r.max_error).c_str(), err(r.median_error).c_str(), err(r.p90_error).c_str(), horizon, share,
-                     share_max);
+        std::fprintf(f, "  %-11s %-50s %10s %10s %10s %20s %9s %9s\n", r.name.c_str(), r.change.c_str(),
+                     err(r.max_error).c_str(), err(r.median_error).c_str(), err(r.p90_error).c_str(),
+                     horizon.c_str(), share, share_max);
     }
 }
 
 void write_budget_csv(std::FILE* f, const ErrorBudget& b) {
-    std::fputs("name,change,max_error,median_error,p90_error,horizon_median,never_exceeded,removed_median,"
-               "removed_p90,removed_max\n",
+    std::fputs("name,change,max_error,median_error,p90_error,horizon_median,horizon_p10,horizon_p90,never_exceeded,"
+               "removed_median,removed_p90,removed_max\n",
                f);
     auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
     for (const BudgetRow& r : b.rows) {
-        std::fprintf(f, "%s,\"%s\",%s,%s,%s,%s,%zu,%s,%s,%s\n", r.name.c_str(), r.change.c_str(),
+        std::fprintf(f, "%s,\"%s\",%s,%s,%s,%s,%s,%s,%zu,%s,%s,%s\n", r.name.c_str(), r.change.c_str(),
                      num(resolved(r.max_error, b)).c_str(), num(resolved(r.median_error, b)).c_str(),
-                     num(resolved(r.p90_error, b)).c_str(),
-                     num(r.horizon_median).c_str(), r.never_exceeded, num(r.removed_median).c_str(),
+                     num(resolved(r.p90_error, b)).c_str(), num(r.horizon_median).c_str(),
+                     num(r.horizon_p10).c_str(), num(r.horizon_p90).c_str(), r.never_exceeded, num(r.removed_median).c_str(),
                      num(r.removed_p90).c_str(), num(r.removed_max).c_str());
     }
 }
@@ -202,6 +182,8 @@ nlohmann::json budget_json(const ErrorBudget& b) {
                          {"median_error", number_or_null(resolved(r.median_error, b))},
                          {"p90_error", number_or_null(resolved(r.p90_error, b))},
                          {"horizon_median", number_or_null(r.horizon_median)},
+                         {"horizon_p10", number_or_null(r.horizon_p10)},
+                         {"horizon_p90", number_or_null(r.horizon_p90)},
                          {"never_exceeded", r.never_exceeded},
                          {"removed_median", number_or_null(r.removed_median)},
                          {"removed_p90", number_or_null(r.removed_p90)},

@@ -7,7 +7,8 @@
 // 30-s maximum is set by a few unlucky particles; every row therefore also gives
 // ensemble figures over particles: the median and 90th percentile of each particle's
 // largest position error, and the predictability horizon, the median over particles of
-// the time its error first exceeds a threshold (1 m).
+// the time its error first exceeds a threshold (1 m), with its 10th and 90th percentiles
+// (studies/horizon.h).
 #pragma once
 
 #include <cstddef>
@@ -19,6 +20,7 @@
 
 #include "sim/scene.h"
 #include "sim/trajectory.h"
+#include "studies/horizon.h"
 
 namespace eulerlab {
 
@@ -32,6 +34,7 @@ struct BudgetRow {
     double p90_error = 0.0;      // m: 90th percentile of the same
     double horizon_median = 0.0; // s: median over particles of the first time its error > threshold
                                  // (a particle that never exceeds it counts as t_end)
+    double horizon_p10 = 0.0, horizon_p90 = 0.0;  // s: the 10th and 90th percentiles of the same
     std::size_t never_exceeded = 0;  // particles whose error stays within the threshold to t_end
     // 1 - row/baseline of the median, p90 and max errors: the share of the baseline's
     // error that the switch removed (negative: the switch made it worse).
@@ -54,14 +57,6 @@ struct ErrorBudget {
     std::size_t particles = 0;
 };
 
-// Per-particle figures of one run against the reference at the same samples.
-struct ParticleErrors {
-    std::vector<double> max_error;    // m, per particle
-    std::vector<double> first_exceed; // s, per particle: first sample time with error > threshold; t_end if none
-};
-ParticleErrors particle_errors(const Trajectory& run, const Trajectory& reference, const WorldDef& world,
-                               double threshold);
-
 // The budget of `scene` sampled every `every` steps against `reference` (sampled at the
 // scene's sample times, run_sample_times). `baseline`, when given, is the scene's own
 // run at those samples (compare already has it); otherwise it is run here. The fine-dt
@@ -70,7 +65,8 @@ ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& 
                          const Trajectory* baseline = nullptr, const BudgetOptions& opt = {});
 
 void print_budget(std::FILE* f, const ErrorBudget& b);
-// name,change,max_error,median_error,p90_error,horizon_median,never_exceeded,removed_median,removed_p90,removed_max
+// name,change,max_error,median_error,p90_error,horizon_median,horizon_p10,horizon_p90,never_exceeded,
+// removed_median,removed_p90,removed_max
 void write_budget_csv(std::FILE* f, const ErrorBudget& b);
 nlohmann::json budget_json(const ErrorBudget& b);
 

@@ -46,6 +46,10 @@ Comparison compare_scene(const Scene& scene, long long every, const ReferenceOpt
     c.estimate = reference_error_estimate(plan, c.sim.t, opt, c.reference);
     c.error = compare_trajectories(c.sim, c.reference.trajectory, scene.world);
     c.events = match_events(c.sim, c.reference.trajectory, plan.particle_count());
+    c.horizon = horizon_of(particle_errors(c.sim, c.reference.trajectory, scene.world, 1.0), scene.run.t_end, 1.0);
+    const double g = plan.gravity ? std::hypot(plan.gravity->gx, plan.gravity->gy) : 0.0;
+    c.distributions =
+        distribution_agreement(c.sim, c.reference.trajectory, c.particles, visible_impact_speed(g, scene.run.dt));
     return c;
 }
 

@@ -11,6 +11,8 @@
 #include "sim/run.h"
 #include "sim/scene.h"
 #include "sim/trajectory.h"
+#include "studies/distributions.h"
+#include "studies/horizon.h"
 
 namespace eulerlab {
 
@@ -22,6 +24,8 @@ struct Comparison {
     TrajectoryError error;
     EventMatch events;
     std::size_t particles = 0;
+    Horizon horizon;                     // of the simulator against the reference, 1 m
+    DistributionAgreement distributions; // final x and impacts per particle, simulator against reference
 };
 
 // Runs the simulator in the scene's arithmetic, sampled every `every` steps, into `out`

@@ -15,6 +15,7 @@
 #include "studies/comparison.h"
 #include "studies/frames.h"
 #include "studies/gnuplot.h"
+#include "studies/perturbed_ensemble.h"
 #include "studies/progress.h"
 #include "studies/study.h"
 
@@ -25,9 +26,11 @@ namespace {
 struct PresetComparison {
     std::string preset;
     std::string plot;            // relative to the report folder
+    std::string distribution_plot;
     Comparison c;
     Scene scene;
     ErrorBudget budget;
+    PerturbedEnsemble ensemble;  // the reference against itself from starts moved 1e-6 m
 };
 
 std::string html_escape(const std::string& s) {
@@ -72,6 +75,13 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     const std::string prefix = opt.out + "/figures/compare-" + preset;
     plot_comparison(prefix, p.c, p.scene, to_string(ro.solver), 4);
     p.plot = "figures/compare-" + preset + ".png";
+    plot_distributions(prefix, p.c.distributions,
+                       preset + ": book (dt " + format_number(p.scene.run.dt) + " s) against the reference, " +
+                           std::to_string(p.c.particles) + " particles");
+    p.distribution_plot = "figures/compare-" + preset + "-distribution.png";
+    EnsembleOptions eo;
+    eo.seed = p.scene.run.seed;
+    p.ensemble = perturbed_ensemble(compile_plan<double>(p.scene), p.c.reference.trajectory, ro, eo);
     BudgetOptions bo;
     bo.reference_error = p.c.estimate.max_position_error;
     p.budget = error_budget(p.scene, 1, p.c.reference.trajectory, &p.c.sim, bo);
@@ -161,6 +171,56 @@ void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
     }
 }
 
+std::string ks_cell(const KsResult& r) {
+    return fmt_value(r.distance) + " (critical " + fmt_value(r.critical_5) + ", p = " + fmt_value(r.p_value) + ")";
+}
+
+// What can be compared when single trajectories part: how fast the scene itself
+// amplifies a difference, and whether the crowd of particles agrees as a distribution.
+void chaos_section(Page& p, const std::vector<PresetComparison>& presets) {
+    heading(p, 3, "Chaos: the predictability horizon and distribution-level agreement", "chaos");
+    paragraph(p, "The horizon is, per particle, the first time its position error exceeds 1 m; the table gives its "
+                 "10th percentile, median and 90th percentile over particles ('>30' where particles that never "
+                 "exceed it decide the quantile). To see how much of it the scene's chaos allows, the reference was "
+                 "integrated again from every start moved by 1e-6 m (directions from the scene's seeded generator): "
+                 "the growth rate is the least-squares slope of the log of the median separation over particles "
+                 "against time, from the first sample at 1.25 times the perturbation to the first at half its largest "
+                 "value (or 1 m, whichever comes first), and ln(1 m / 1e-6 m) divided by it is the horizon that "
+                 "growth alone would give. The distributions compare each particle's final x and its number of "
+                 "impacts, book against reference, by the two-sample Kolmogorov-Smirnov distance D (the samples "
+                 "differ at 5 % when D exceeds the critical value; for the integer impact counts the p-value is "
+                 "conservative). Impacts are counted twice: all of them, and only those approaching at 2 g dt or "
+                 "faster (a bounce lasting at least 4 of the book's steps): below that the book's one-step force "
+                 "leaves a resting particle jittering at about g dt, and the reference's exact impulses run the "
+                 "Zeno sequence of ever smaller bounces down to 1e-4 m/s. Redraw with `eulerlab compare "
+                 "scenes/PRESET.toml --growth --dist-plot PREFIX`.");
+    std::vector<std::vector<std::string>> rows;
+    for (const PresetComparison& pc : presets) {
+        const Horizon& hb = pc.c.horizon;
+        const Horizon& he = pc.ensemble.horizon;
+        const GrowthFit& g = pc.ensemble.fit;
+        const DistributionAgreement& d = pc.c.distributions;
+        const std::string rate = std::isfinite(g.rate) ? fmt_value(g.rate) + " ± " + fmt_value(g.rate_se) + " (" +
+                                                             fmt_value(g.t_begin) + "-" + fmt_value(g.t_end) + " s, " +
+                                                             std::to_string(g.points) + " samples)"
+                                                       : "none (no growth range)";
+        rows.push_back({pc.preset,
+                        horizon_text(hb, 0.1) + " / " + horizon_text(hb, 0.5) + " / " + horizon_text(hb, 0.9),
+                        horizon_text(he, 0.1) + " / " + horizon_text(he, 0.5) + " / " + horizon_text(he, 0.9),
+                        fmt_value(pc.ensemble.growth_factor) + " (at " + fmt_value(pc.ensemble.growth_factor_time) +
+                            " s)",
+                        rate, fmt_value(g.horizon),
+                        ks_cell(d.final_x), ks_cell(d.impacts), ks_cell(d.fast_impacts)});
+    }
+    table(p,
+          {"preset", "book's horizon 10 % / median / 90 % (s)", "perturbed reference's horizon (s)",
+           "largest median separation / 1e-6 m", "growth rate (1/s)", "ln(1 m / 1e-6 m) / rate (s)", "final x: KS D", "impacts: KS D",
+           "impacts >= 2 g dt: KS D"},
+          rows);
+    for (const PresetComparison& pc : presets)
+        image(p, pc.distribution_plot, pc.preset + ": final x and impacts per particle, book and reference CDFs");
+}
+
 void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
     heading(p, 2, "The book's simulator against the reference", "compare");
     paragraph(p, "Each preset run with the book's own scheme (semi-implicit Euler, dt = 0.1 s, the published "
@@ -178,15 +238,19 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
                         resolved(c.error.final_position_error, ref_err), fmt_value(ref_err),
                         std::to_string(c.events.impacts_a) + " / " + std::to_string(c.events.impacts_b),
                         fmt_value(c.events.first_impact_time_error_mean),
+                        horizon_text(c.horizon, 0.1) + " / " + horizon_text(c.horizon, 0.5) + " / " +
+                            horizon_text(c.horizon, 0.9),
                         fmt_value(1e6 * c.sim_run.cpu_seconds / double(std::max<std::size_t>(1, c.particles))),
                         fmt_value(1e6 * c.reference.stats.cpu_seconds / double(std::max<std::size_t>(1, c.particles)))});
     }
     table(p,
           {"preset", "particles", "t_end (s)", "max position error (m)", "rms (m)", "final (m)",
            "reference error estimate (m)", "impacts book / reference", "mean first-impact time error (s)",
+           "horizon 10 % / median / 90 % (s)",
            "book CPU per particle (µs)", "reference CPU per particle (µs)"},
           rows);
     for (const PresetComparison& pc : presets) image(p, pc.plot, pc.preset + ": book against reference");
+    chaos_section(p, presets);
     budget_section(p, presets);
 }
 
@@ -250,7 +314,15 @@ void write_report(const ReportOptions& opt) {
         const std::string f = pc.preset + " at the book's dt: the largest position error against the reference is " +
                               resolved(pc.c.error.max_position_error, pc.c.estimate.max_position_error) +
                               " m over " + fmt_value(pc.scene.run.t_end) + " s (reference error estimate " +
-                              fmt_value(pc.c.estimate.max_position_error) + " m).";
+                              fmt_value(pc.c.estimate.max_position_error) + " m). Its error passes 1 m after " +
+                              horizon_text(pc.c.horizon, 0.5) + " s (median over particles), against " +
+                              fmt_value(pc.ensemble.fit.horizon) +
+                              " s that the scene's own growth rate gives a 1e-6 m difference; the final x "
+                              "distributions " +
+                              (pc.c.distributions.final_x.distance > pc.c.distributions.final_x.critical_5 ? "differ"
+                                                                                                          : "agree") +
+                              " (KS D " + fmt_value(pc.c.distributions.final_x.distance) + ", critical " +
+                              fmt_value(pc.c.distributions.final_x.critical_5) + ").";
         p.html << "<li><b>Book against reference:</b> " << html_escape(f) << "</li>\n";
         p.md << "- **Book against reference:** " << f << "\n";
     }

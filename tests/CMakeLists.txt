@@ -47,7 +47,7 @@ add_test(NAME cli.outputs
 # Tuning (studies/tune.h): reading a sweep at a tolerance; `eulerlab tune`: a
 # recommendation within the tolerance, exit 2 for bad input. The error budget
 # (studies/budget.h) on a small scene.
-add_executable(eulerlab_tune_tests test_tune.cpp test_budget.cpp)
+add_executable(eulerlab_tune_tests test_tune.cpp test_budget.cpp test_agreement.cpp)
 target_link_libraries(eulerlab_tune_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tune_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)

@@ -61,6 +61,24 @@ grep -q "^  fine_dt " "$work/out" && ok || { fail "compare --budget prints no fi
 [ "$(jq '.budget | length' "$work/bud.json")" = 6 ] && ok || { fail "budget rows in the summary"; }
 [ "$(jq -r '.budget[0].name' "$work/bud.json")" = baseline ] && ok || { fail "budget starts with the baseline"; }
 [ "$(wc -l <"$work/bud.csv")" = 7 ] && ok || { fail "budget CSV rows $(wc -l <"$work/bud.csv")"; }
+# compare --growth --dist-plot: the horizon quantiles, the KS distances and the perturbed
+# ensemble in the summary, the distribution figure's three files; a perturbation out of
+# range is bad input and writes nothing.
+expect 0 "compare --growth --dist-plot" -- "$exe" compare "$scenes/book-text.toml" --set particles.count=10 \
+    --t-end 12 --growth --dist-plot "$work/dist" --summary "$work/growth.json"
+for key in .horizon.median .horizon.p10 .horizon.p90 .distributions.final_x.ks_distance \
+           .distributions.impacts.critical_5 .distributions.fast_impacts.p_value .growth.perturbation \
+           .growth.growth_factor .growth.horizon.median; do
+    jq -e "$key | numbers" "$work/growth.json" >/dev/null && ok || { fail "compare summary lacks $key"; }
+done
+for f in dist-distribution.csv dist-distribution.png dist-distribution.svg; do
+    [ -s "$work/$f" ] && ok || { fail "compare --dist-plot wrote no $f"; }
+done
+grep -q "^  growth rate" "$work/out" && ok || { fail "compare --growth prints no growth rate"; }
+expect 2 "perturbation out of range" -- "$exe" compare "$scenes/drop-ground.toml" --growth --perturbation 0 \
+    --summary "$work/z.json"
+expect_stderr "--perturbation 0: must be in" "names the perturbation"
+expect_no_file "$work/z.json" "perturbation out of range"
 expect 2 "unknown solver" -- "$exe" compare "$scenes/drop-ground.toml" --solver nope --summary "$work/x.json"
 expect_no_file "$work/x.json" "unknown solver"
 expect 2 "negative rtol" -- "$exe" reference "$scenes/drop-ground.toml" --rtol -1 -o "$work/y.csv"

@@ -23,6 +23,14 @@ if awk -f "$checker" "$work/table.txt" >"$work/check.txt"; then ok; else fail "b
 # 4 reference lines + 4 point sets + 4 error lines + the estimate line
 grep -q "^13 curves, 0 broken" "$work/check.txt" && ok || { fail "curve count"; cat "$work/check.txt"; }
 
+# The distribution figure (reports/compare-distribution.gp): six CDF step curves, each connected.
+expect 0 "compare --dist-plot" -- "$exe" compare "$scenes/book-text.toml" --set particles.count=8 --t-end 12 \
+    --dist-plot "$work/cmp"
+gnuplot -e "data='$work/cmp-distribution.csv'; title=''; ks_x=''; ks_impacts=''; ks_fast=''; min_speed=1.96; \
+    out=''; fmt='png'; table='$work/dist-table.txt'" "$reports/compare-distribution.gp" && ok || fail "gnuplot table (distribution)"
+if awk -f "$checker" "$work/dist-table.txt" >"$work/dist-check.txt"; then ok; else fail "broken distribution series"; cat "$work/dist-check.txt"; fi
+grep -q "^6 curves, 0 broken" "$work/dist-check.txt" && ok || { fail "distribution curve count"; cat "$work/dist-check.txt"; }
+
 # Positive control: one particle's samples interleaved with another's and filtered out
 # (the old layout) leave isolated points, which the checker must flag.
 awk -F, 'NR > 1 && !/^#/ && NF > 1 { print; print "" }' "$work/cmp-compare.csv" >"$work/isolated.csv"
