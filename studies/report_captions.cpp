@@ -33,6 +33,16 @@ const std::map<std::string, Caption>& captions() {
           "first contacts it jumps up or down, and a particle resting on the ground oscillates about the "
           "reference."}},
 
+        {"figures/compare-book-text-distribution.png",
+         {"Book against reference as distributions over the particles (text preset): empirical CDFs of the final x, "
+          "of the impacts per particle, and of the impacts approaching at 2 g dt or faster, each with its "
+          "two-sample Kolmogorov-Smirnov distance.",
+          "Where single trajectories part after a few seconds, the crowd can still agree: compare the distance D "
+          "with its 5 % critical value in each panel title."}},
+        {"figures/compare-book-code-distribution.png",
+         {"The same distributions for the code preset.",
+          "The count of all impacts differs most: the book's resting particles keep touching at about g dt; the "
+          "count of fast impacts shows whether the bounces themselves agree."}},
         {"stability/stability-error-drag.png",
          {"Largest position error against dt for every integrator on the drag fall (log-log), with the asymptotic "
           "points circled and the fitted lines drawn thick.",
@@ -181,8 +191,11 @@ std::string redraw_command(const std::string& plot, bool quick) {
     const std::string study = study_of(plot);
     if (study == "figures") {
         if (plot.find("/compare-") != std::string::npos) {
-            const std::string preset = plot.substr(plot.find("compare-") + 8, plot.size() - plot.find("compare-") - 12);
-            return "eulerlab report" + q + " (the comparison of scenes/" + preset + ".toml)";
+            std::string preset = plot.substr(plot.find("compare-") + 8);
+            preset = preset.substr(0, preset.find_first_of("-.", 5));  // book-text, book-code
+            const bool dist = plot.find("-distribution") != std::string::npos;
+            return "eulerlab compare scenes/" + preset + ".toml" +
+                   (dist ? " --growth --dist-plot PREFIX" : " --plot PREFIX") + " (or eulerlab report" + q + ")";
         }
         return "eulerlab report" + q + " (the frames)";
     }
