@@ -18,6 +18,7 @@ add_library(eulerlab_studies STATIC
   junit.cpp
   stability.cpp
   stability_smoke.cpp
+  drag_fall_error.cpp
   cost.cpp
   cost_bounce.cpp
   tunnelling.cpp

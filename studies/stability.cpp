@@ -15,11 +15,19 @@
 // the bound beside it) and never enters a fit. The reference itself is checked against
 // the closed forms of all three scenes (reference/closed_forms.h).
 //
+// Yardstick: where a closed form exists for the whole run (the drag fall and the free
+// fall) the errors of the fits are taken against it, so that they are limited by the
+// simulator's own rounding only, not by the reference's tolerance; elsewhere against the
+// reference.
+//
 // Observed order, the asymptotic-range rule (stated in the summary too):
-//   1. candidates: stable runs whose max error is resolved (>= 10x the reference estimate)
-//      and above the round-off bound u N (Y + V T) (u the unit round-off, N the steps,
-//      Y the largest |coordinate|, V the largest speed, T the duration: every step's
-//      rounding of the position and of the velocity adding up in one direction);
+//   1. candidates: stable runs whose max error is resolved. Against a closed form:
+//      >= 100x the random-walk round-off estimate u sqrt(N) (Y + V T) (u the unit
+//      round-off, N the steps, Y the largest |coordinate|, V the largest speed, T the
+//      duration: one rounding of the position and one of the velocity per step, of
+//      random sign; it lies above RK4's measured plateau on the drag fall). Against the
+//      reference: >= 10x its error estimate and >= the worst-case round-off bound
+//      u N (Y + V T) (every rounding in one direction);
 //   2. local slopes d log(err) / d log(dt) between neighbouring candidates, from the
 //      smallest dt up;
 //   3. the range starts at the first pair of successive local slopes that agree within
@@ -56,6 +64,7 @@
 #include "sim/stability.h"
 #include "sim/step.h"
 #include "sim/world.h"
+#include "studies/drag_fall_error.h"
 #include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
@@ -73,6 +82,7 @@ using text::fmt;
 using text::plus_minus;
 
 constexpr double sample_dt = 0.1;      // s: every dt of the sweep divides it
+constexpr double closed_sample_dt = 0.2;  // s: the same for the scenes with a closed form (see Sizes)
 constexpr double g_abs = 9.8;          // m/s²
 constexpr double x_start = 512.0;      // m
 constexpr double y_start = 743.0;      // m: the middle of the book code's spawn band
@@ -81,6 +91,7 @@ constexpr double drop = 10.0;          // m above the contact line (impact scene
 constexpr double impact_e = 0.6;
 constexpr double reference_rtol = 1e-12;
 constexpr double resolution_factor = 10.0;  // errors below 10x the reference estimate are not reported
+constexpr double roundoff_factor = 100.0;   // closed-form yardstick: errors below 100x the round-off estimate
 constexpr double slope_agreement = 0.1;
 const double nan_v = std::numeric_limits<double>::quiet_NaN();
 
@@ -90,15 +101,23 @@ const std::vector<IntegratorKind> all_integrators = {
 
 struct Sizes {
     std::vector<int> ks;           // dt = 0.1/k, every integrator but adaptive
+    std::vector<int> closed_ks;    // dt = 0.2/k on the scenes with a closed form
     std::vector<int> float_ks;     // float sweep
     std::vector<double> tolerances;  // adaptive, m/s per step
     double t_drag, t_free, t_impact;  // s
 };
 
+// The scenes with a closed form (drag and free fall) are sampled every 0.2 s and swept at
+// dt = 0.2/k with every k from 1 to 16: RK4's error on the drag fall falls below 100x the
+// round-off estimate near dt = 0.012 s, so its asymptotic range lies above that, and only
+// a dense grid of large steps resolves it.
+
+
 Sizes sizes_for(bool quick) {
     Sizes z;
     if (quick) {
         z.ks = {1, 2, 4, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000};
+        z.closed_ks = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 20, 25, 40, 50, 100, 200, 400, 500, 1000, 2000};
         z.float_ks = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000};
         z.tolerances = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6};
         z.t_drag = 10.0;
@@ -106,6 +125,9 @@ Sizes sizes_for(bool quick) {
         z.t_impact = 4.5;
     } else {
         z.ks = {1, 2, 4, 5, 8, 10, 16, 20, 25, 40, 50, 80, 100, 125, 200, 250, 400, 500, 1000, 2000, 5000, 10000};
+        z.closed_ks = {1,   2,   3,   4,   5,    6,    7,    8,    9,    10,   11,    12,    13,    14,   15, 16,
+                       20,  25,  32,  40,  50,   80,   100,  125,  160,  200,  250,   400,   500,   800,  1000,
+                       2000, 4000, 5000, 10000, 20000};
         z.float_ks = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
         z.tolerances = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8};
         z.t_drag = 30.0;
@@ -128,15 +150,18 @@ struct Case {
     std::string name;
     Scene scene;
     double t_end;
+    double spacing = sample_dt;  // s: between samples
 };
 
 Case drag_case(double t_end) {
-    Case c{"drag", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end};
+    Case c{"drag", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end, closed_sample_dt};
     c.scene.drag = DragDef{};
     return c;
 }
 
-Case free_case(double t_end) { return {"free", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end}; }
+Case free_case(double t_end) {
+    return {"free", one_particle(1.0, 0.1, {x_start, y_start}, {0.0, 0.0}), t_end, closed_sample_dt};
+}
 
 std::string mode_suffix(CollisionMode m) {
     return m == CollisionMode::discrete ? "" : std::string("_") + to_string(m);
@@ -203,7 +228,7 @@ ReferenceRun reference_for(const Case& c) {
     Scene s = c.scene;
     s.run.t_end = c.t_end;
     const Plan<double> plan = compile_plan<double>(s);
-    const std::vector<double> times = uniform_sample_times(c.t_end, sample_dt);
+    const std::vector<double> times = uniform_sample_times(c.t_end, c.spacing);
     ReferenceOptions o;
     o.rtol = reference_rtol;
     o.atol = 1e-12;
@@ -241,7 +266,14 @@ struct Point {
     double floor = nan_v;        // m: 10x the reference estimate
     double roundoff = nan_v;     // m: the round-off bound u N (Y + V T)
     bool resolved = false, above_roundoff = false, in_fit = false;
+    // The error the fits use: against the closed form where the scene has one, else the
+    // reference; its resolution floor, and whether it is above it.
+    bool closed_yard = false;
+    double yard_error = nan_v, yard_floor = nan_v;
+    bool yard_ok = false;
 };
+
+bool has_closed_yardstick(const std::string& scene) { return scene == "drag" || scene == "free"; }
 
 double unit_roundoff(ScalarKind s) {
     return stored_as_float(s) ? 0.5 * std::numeric_limits<float>::epsilon()
@@ -279,14 +311,27 @@ Point run_point(const Case& c, const ReferenceRun& ref, IntegratorKind kind, dou
     p.roundoff = unit_roundoff(p.scalar) * n * (ref.y_scale + ref.v_scale * c.t_end);
     p.resolved = p.err.max_position_error >= p.floor;
     p.above_roundoff = p.err.max_position_error >= p.roundoff;
+    p.closed_yard = has_closed_yardstick(c.name);
+    if (p.closed_yard) {
+        p.yard_error = p.closed_form;
+        p.yard_floor = roundoff_factor * unit_roundoff(p.scalar) * std::sqrt(n) * (ref.y_scale + ref.v_scale * c.t_end);
+        p.yard_ok = p.yard_error >= p.yard_floor;
+    } else {
+        p.yard_error = p.err.max_position_error;
+        p.yard_floor = std::max(p.floor, p.roundoff);
+        p.yard_ok = p.resolved && p.above_roundoff;
+    }
     return p;
 }
 
 // ------------------------------------------------------------------------ fits
 
 struct OrderFit {
-    std::string scene, integrator, scalar, axis;  // axis: "dt" or "tolerance"
-    fit::Line line;
+    std::string scene, integrator, scalar, axis;  // axis: "dt", "tolerance" or "all" (every resolved point)
+    std::string yardstick = "reference";          // or "closed_form"
+    fit::Line line;                               // log(err) = log C + p log(x)
+    double c() const { return std::exp(line.intercept); }
+    double se_c() const { return c() * line.se_intercept; }
     int points = 0;
     double x_min = nan_v, x_max = nan_v;
     std::string note;
@@ -298,7 +343,7 @@ OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(c
     OrderFit f;
     std::vector<Point*> all;
     for (Point* p : series)
-        if (p->stable && p->resolved && p->above_roundoff) all.push_back(p);
+        if (p->stable && p->yard_ok) all.push_back(p);
     std::stable_sort(all.begin(), all.end(), [&](const Point* a, const Point* b) { return x(*a) < x(*b); });
     // Points at the same x (adaptive tolerances loose enough that the step is capped at
     // dt) are one measurement: keep the first.
@@ -306,13 +351,13 @@ OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(c
     for (Point* p : all)
         if (c.empty() || x(*p) > x(*c.back()) * (1.0 + 1e-9)) c.push_back(p);
     if (c.size() < 3) {
-        f.note = "fewer than 3 points resolved and above the round-off bound";
+        f.note = "fewer than 3 points resolved and above the round-off floor";
         return f;
     }
     std::vector<double> lx, ly, s;
     for (const Point* p : c) {
         lx.push_back(std::log(x(*p)));
-        ly.push_back(std::log(p->err.max_position_error));
+        ly.push_back(std::log(p->yard_error));
     }
     for (std::size_t i = 0; i + 1 < c.size(); ++i) s.push_back((ly[i + 1] - ly[i]) / (lx[i + 1] - lx[i]));
     std::size_t first = 0;
@@ -329,6 +374,7 @@ OrderFit asymptotic_fit(std::vector<Point*> series, const std::function<double(c
     std::vector<double> fy(ly.begin() + long(first), ly.begin() + long(last) + 2);
     f.line = fit::line(fx, fy);
     f.points = int(fx.size());
+    f.yardstick = c.front()->closed_yard ? "closed_form" : "reference";
     f.x_min = std::exp(fx.front());
     f.x_max = std::exp(fx.back());
     if (mark)
@@ -378,9 +424,13 @@ std::vector<Point> convergence_sweep(const std::vector<Case>& cases, const std::
                 continue;
             }
             if (kind == IntegratorKind::adaptive) {
-                for (double tol : z.tolerances) pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, 1));
+                const long long every = std::llround(cases[i].spacing / sample_dt);
+                for (double tol : z.tolerances)
+                    pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, every));
             } else {
-                for (int k : z.ks) pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt / k, nan_v, k));
+                const bool closed = has_closed_yardstick(cases[i].name);
+                for (int k : closed ? z.closed_ks : z.ks)
+                    pts.push_back(run_point<double>(cases[i], refs[i], kind, cases[i].spacing / k, nan_v, k));
             }
             progress.tick();
         }
@@ -391,7 +441,8 @@ std::vector<Point> convergence_sweep(const std::vector<Case>& cases, const std::
 std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const Sizes& z, Progress& progress) {
     std::vector<Point> pts;
     for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::symplectic}) {
-        for (int k : z.float_ks) pts.push_back(run_point<float>(drag, ref, kind, sample_dt / k, nan_v, k));
+        for (int k : z.float_ks)
+            pts.push_back(run_point<float>(drag, ref, kind, sample_dt / k, nan_v, std::llround(drag.spacing * k / sample_dt)));
         progress.tick();
     }
     return pts;
@@ -401,27 +452,87 @@ std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const 
 
 void write_errors(std::FILE* f, const std::vector<Point>& pts) {
     std::fputs("scene,integrator,scalar,dt,tolerance,h,steps,substeps,stable,max_error,rms_error,final_error,bound,"
-               "closed_form_max_error,reference_floor,roundoff_bound,resolved,above_roundoff,in_fit\n", f);
+               "closed_form_max_error,reference_floor,roundoff_bound,resolved,above_roundoff,in_fit,yardstick,"
+               "yard_error,yard_floor,yard_ok\n", f);
     // An error below the floor is refused: NaN, with the floor as its upper bound.
     auto shown = [](const Point& p, double e) { return p.stable && e >= p.floor ? e : nan_v; };
     for (const Point& p : pts) {
         const bool refused = p.stable && !p.resolved;
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%lld,%lld,%d,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d\n", p.scene.c_str(),
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%lld,%lld,%d,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d,%s,%s,%s,%d\n", p.scene.c_str(),
                      to_string(p.kind), to_string(p.scalar), num(p.dt).c_str(), num(p.tolerance).c_str(),
                      num(p.h).c_str(), p.steps, p.substeps, int(p.stable),
                      num(shown(p, p.err.max_position_error)).c_str(), num(shown(p, p.err.rms_position_error)).c_str(),
                      num(shown(p, p.err.final_position_error)).c_str(), num(refused ? p.floor : nan_v).c_str(),
                      num(p.closed_form).c_str(), num(p.floor).c_str(), num(p.roundoff).c_str(), int(p.resolved),
-                     int(p.above_roundoff), int(p.in_fit));
+                     int(p.above_roundoff), int(p.in_fit), p.closed_yard ? "closed_form" : "reference",
+                     num(p.yard_error).c_str(), num(p.yard_floor).c_str(), int(p.stable && p.yard_ok));
     }
 }
 
 void write_fits(std::FILE* f, const std::vector<OrderFit>& fits) {
-    std::fputs("scene,integrator,scalar,axis,order,uncertainty,intercept,points,x_min,x_max,note\n", f);
+    std::fputs("scene,integrator,scalar,axis,yardstick,order,uncertainty,intercept,intercept_uncertainty,points,x_min,"
+               "x_max,note\n", f);
     for (const OrderFit& o : fits)
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s\n", o.scene.c_str(), o.integrator.c_str(), o.scalar.c_str(),
-                     o.axis.c_str(), num(o.line.slope).c_str(), num(o.line.se_slope).c_str(), num(o.line.intercept).c_str(),
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s\n", o.scene.c_str(), o.integrator.c_str(),
+                     o.scalar.c_str(), o.axis.c_str(), o.yardstick.c_str(), num(o.line.slope).c_str(),
+                     num(o.line.se_slope).c_str(), num(o.line.intercept).c_str(), num(o.line.se_intercept).c_str(),
                      o.points, num(o.x_min).c_str(), num(o.x_max).c_str(), o.note.c_str());
+}
+
+// Slopes between neighbouring resolved points of each double series (its x the geometric
+// mean of the two steps), one block per series for gnuplot.
+void write_local_slopes(std::FILE* f, std::vector<Point>& pts, const std::vector<std::string>& scenes) {
+    std::fputs("scene,integrator,scalar,h,slope,in_fit\n", f);
+    for (const std::string& scene : scenes)
+        for (IntegratorKind kind : all_integrators) {
+            std::vector<Point*> ser;
+            for (Point& p : pts)
+                if (p.scene == scene && p.kind == kind && p.scalar == ScalarKind::f64 && p.stable && p.yard_ok)
+                    ser.push_back(&p);
+            std::stable_sort(ser.begin(), ser.end(), [](const Point* a, const Point* b) { return a->h < b->h; });
+            std::vector<double> h, e;
+            std::vector<int> fitted;
+            for (const Point* p : ser)
+                if (h.empty() || p->h > h.back() * (1.0 + 1e-9)) {
+                    h.push_back(p->h);
+                    e.push_back(p->yard_error);
+                    fitted.push_back(int(p->in_fit));
+                }
+            if (h.size() < 2) continue;
+            const std::vector<double> sl = fit::local_slopes(h, e);
+            for (std::size_t i = 0; i < sl.size(); ++i)
+                std::fprintf(f, "%s,%s,double,%s,%s,%d\n", scene.c_str(), to_string(kind),
+                             num(std::sqrt(h[i] * h[i + 1])).c_str(), num(sl[i]).c_str(), fitted[i] && fitted[i + 1]);
+            std::fputs("\n", f);
+        }
+}
+
+std::string collisions_of(const std::string& scene) {
+    if (!is_bounce(scene)) return "none";
+    if (scene.find("_swept") != std::string::npos) return "swept";
+    if (scene.find("_split") != std::string::npos) return "split";
+    return "discrete";
+}
+
+// The error constant C of err = C dt^p per fit, and the dt each tolerance needs,
+// (tol / C)^(1/p): the table a developer reads a step size from.
+void write_error_constants(std::FILE* f, const std::vector<OrderFit>& fits, const std::vector<Case>& cases) {
+    std::fputs("scene,collisions,integrator,axis,yardstick,t_end,order,order_uncertainty,C,C_uncertainty,C_unit,points,"
+               "dt_min,dt_max,dt_for_1m,dt_for_1cm,dt_for_1mm\n", f);
+    for (const OrderFit& o : fits) {
+        if (o.scalar != "double" || o.axis == "tolerance" || std::isnan(o.line.slope)) continue;
+        if (o.integrator == "adaptive") continue;  // its x axis is not the dt a developer sets
+        double t_end = nan_v;
+        for (const Case& c : cases)
+            if (c.name == o.scene) t_end = c.t_end;
+        const double p = o.line.slope;
+        auto dt_for = [&](double tol) { return std::pow(tol / o.c(), 1.0 / p); };
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,m/s^%s,%d,%s,%s,%s,%s,%s\n", o.scene.c_str(),
+                     collisions_of(o.scene).c_str(), o.integrator.c_str(), o.axis.c_str(), o.yardstick.c_str(),
+                     num(t_end).c_str(), num(p).c_str(), num(o.line.se_slope).c_str(), num(o.c()).c_str(),
+                     num(o.se_c()).c_str(), fixed(p, 2).c_str(), o.points, num(o.x_min).c_str(), num(o.x_max).c_str(),
+                     num(dt_for(1.0)).c_str(), num(dt_for(0.01)).c_str(), num(dt_for(0.001)).c_str());
+    }
 }
 
 // Two rows per fit (its line at both ends of its range), blank-line separated, for gnuplot.
@@ -470,6 +581,13 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
             s.add("observed_order_uncertainty_" + n + "_" + scene, o->line.se_slope, "1",
                   "standard uncertainty of that slope, sqrt(SSR/(n-2)/Sxx)");
             s.add("observed_order_points_" + n + "_" + scene, o->points, "1", "points in that asymptotic range");
+            s.add("observed_order_dt_min_" + n + "_" + scene, o->x_min, "s", "smallest step of that range");
+            s.add("observed_order_dt_max_" + n + "_" + scene, o->x_max, "s", "largest step of that range");
+            if (kind == IntegratorKind::adaptive) continue;
+            s.add("error_constant_" + n + "_" + scene, o->c(), "m/s^p",
+                  "C of max position error = C dt^p over that range (p the observed order), " + n + ", " + what);
+            s.add("error_constant_uncertainty_" + n + "_" + scene, o->se_c(), "m/s^p",
+                  "standard uncertainty of C, C se(log C)");
         }
         const OrderFit* im = find_fit(fits, "impact", n, "all");
         s.add("impact_error_slope_" + n, im->line.slope, "1",
@@ -499,6 +617,11 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
             s.add("drag_bounce_slope_" + n + "_" + mode, dp->line.slope, "1",
                   "least-squares slope of log(max position error) on log(dt) over every resolved point of the drop "
                   "with drag and 2 m/s sideways (10 m, e = 0.6, 4.5 s), " + mode + " contacts");
+            // Split keeps the integrator's order: its C is that of the asymptotic fit.
+            const OrderFit* cf = m == CollisionMode::split ? find_fit(fits, "drag_bounce" + sfx, n) : dp;
+            s.add("error_constant_" + n + "_drag_bounce_" + mode, cf->c(), "m/s^p",
+                  "C of max position error = C dt^p through the impacts of that drop, " + mode + " contacts (p: " +
+                      (m == CollisionMode::split ? "the observed order" : "the slope over every resolved point") + ")");
         }
     }
     const OrderFit* tol = find_fit(fits, "drag", "adaptive", "tolerance");
@@ -506,6 +629,57 @@ void add_order_figures(StudySummary& s, const std::vector<OrderFit>& fits) {
           "slope of log(max position error) on log(tolerance), adaptive on the drag fall, asymptotic-range rule "
           "(expected 1/2: the step-doubling step is h ~ sqrt(tol) and the error ~ h)");
     s.add("observed_tolerance_exponent_uncertainty_adaptive_drag", tol->line.se_slope, "1", "its standard uncertainty");
+}
+
+// The drag fall's scales and the leading error coefficients of the two Euler schemes.
+struct DragFall {
+    double t_end = nan_v, vt = nan_v;  // s, m/s
+    drag_fall_error::Coefficients coef;
+};
+
+DragFall drag_fall_analysis(const Case& drag) {
+    const Plan<double> plan = compile_plan<double>(drag.scene);
+    DragFall d;
+    d.t_end = drag.t_end;
+    const double k = drag_constant(plan.drag->half_rho, plan.props.area[0], plan.drag->cd);
+    d.vt = closed_form::terminal_speed(plan.props.mass[0], g_abs, k);
+    d.coef = drag_fall_error::leading_coefficients(d.vt, g_abs, uniform_sample_times(drag.t_end, drag.spacing));
+    return d;
+}
+
+// The book's and explicit Euler's drag-fall errors at the smallest dt both resolve
+// against the closed form, or at the given dt.
+struct ErrorPair {
+    double dt = nan_v, book = nan_v, euler = nan_v;
+};
+
+ErrorPair error_pair(std::vector<Point>& pts, double at = nan_v) {
+    ErrorPair e;
+    for (const Point* b : series_of(pts, "drag", IntegratorKind::book, ScalarKind::f64))
+        for (const Point* x : series_of(pts, "drag", IntegratorKind::euler, ScalarKind::f64))
+            if (b->dt == x->dt && b->yard_ok && x->yard_ok && b->stable && x->stable &&
+                (std::isnan(at) ? std::isnan(e.dt) || b->dt < e.dt : std::fabs(b->dt - at) < 1e-12))
+                e = {b->dt, b->yard_error, x->yard_error};
+    return e;
+}
+
+void add_drag_fall_figures(StudySummary& s, const std::vector<OrderFit>& fits, const DragFall& df,
+                           std::vector<Point>& pts) {
+    s.add("drag_fall_terminal_speed", df.vt, "m/s", "vt = sqrt(m g / k) of the drag fall (k = ½ρCdA)");
+    s.add("euler_leading_coefficient_predicted", df.coef.explicit_euler, "m/s",
+          "explicit Euler on the drag fall: max over the samples of |h vt (tanh(s)/2 - G(s))| / h (studies/drag_fall_error.h)");
+    s.add("symplectic_leading_coefficient_predicted", df.coef.semi_implicit, "m/s",
+          "semi-implicit Euler (the book's): max over the samples of |h vt (tanh(s)/2 + G(s))| / h");
+    s.add("symplectic_over_euler_predicted", df.coef.ratio(), "1", "their ratio");
+    const OrderFit* be = find_fit(fits, "drag", "book");
+    const OrderFit* ee = find_fit(fits, "drag", "euler");
+    s.add("symplectic_over_euler_fitted", be->c() / ee->c(), "1",
+          "fitted error constants C (book over explicit Euler) on the drag fall, closed-form yardstick (their fitted "
+          "orders differ slightly, so this mixes in the higher-order terms)");
+    const ErrorPair small = error_pair(pts);
+    s.add("symplectic_over_euler_measured", small.book / small.euler, "1",
+          "book over explicit Euler max position error at the smallest dt of the drag-fall sweep (" + fmt(small.dt) +
+              " s), where the leading term dominates");
 }
 
 void add_reference_figures(StudySummary& s, const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs) {
@@ -548,11 +722,78 @@ std::string order_text(const OrderFit* o) {
            std::to_string(o->points) + " points)";
 }
 
-void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb) {
-    s.findings.push_back("Observed orders on the drag fall: RK4 " + order_text(find_fit(fits, "drag", "rk4")) +
-                         ", Heun " + order_text(find_fit(fits, "drag", "heun")) + ", the book's scheme " +
+// Largest relative difference between two integrators' errors on a scene, over the dt
+// both resolved (NaN when they share none).
+double largest_difference(std::vector<Point>& pts, const std::string& scene, IntegratorKind a, IntegratorKind b) {
+    double worst = nan_v;
+    for (const Point* p : series_of(pts, scene, a, ScalarKind::f64))
+        for (const Point* q : series_of(pts, scene, b, ScalarKind::f64))
+            if (p->dt == q->dt && p->stable && q->stable && p->yard_ok && q->yard_ok) {
+                const double d = std::fabs(p->yard_error / q->yard_error - 1.0);
+                worst = std::isnan(worst) ? d : std::max(worst, d);
+            }
+    return worst;
+}
+
+std::string range_rule_text() {
+    return "the asymptotic range: errors against the closed form at least 100x the random-walk round-off estimate "
+           "u sqrt(N) (Y + V T), then the longest run of neighbouring points whose local slopes stay within 0.1 of "
+           "their mean";
+}
+
+std::string constant_text(const OrderFit* o, const char* unit) {
+    if (!o || std::isnan(o->line.slope)) return "none";
+    return fmt(o->c(), 3) + " " + unit + " (p = " + fixed(o->line.slope, 3) + ", dt for 1 cm " +
+           fmt(std::pow(0.01 / o->c(), 1.0 / o->line.slope), 2) + " s)";
+}
+
+void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb, std::vector<Point>& pts,
+                  const DragFall& df) {
+    s.findings.push_back("Observed orders on the drag fall (m = 1 kg, r = 0.1 m, from rest, " + fmt(df.t_end, 3) +
+                         " s), measured against its closed form y = y0 - (vt²/g) ln cosh(g t/vt) over " +
+                         range_rule_text() + ": RK4 " + order_text(find_fit(fits, "drag", "rk4")) + ", Heun " +
+                         order_text(find_fit(fits, "drag", "heun")) + ", the book's scheme " +
                          order_text(find_fit(fits, "drag", "book")) + ", explicit Euler " +
                          order_text(find_fit(fits, "drag", "euler")) + ".");
+    s.findings.push_back("Error constants of err = C dt^p (max position error over the " + fmt(df.t_end, 3) +
+                         " s drag fall; dt for a tolerance tol is (tol/C)^(1/p), table stability-error-constants.csv): "
+                         "book " + constant_text(find_fit(fits, "drag", "book"), "m/s") + ", explicit Euler " +
+                         constant_text(find_fit(fits, "drag", "euler"), "m/s") + ", Heun " +
+                         constant_text(find_fit(fits, "drag", "heun"), "m/s²") + ", RK4 " +
+                         constant_text(find_fit(fits, "drag", "rk4"), "m/s⁴") + ". Through the impacts of the drop "
+                         "with drag: RK4 discrete " + constant_text(find_fit(fits, "drag_bounce", "rk4", "all"), "m/s^p") +
+                         ", swept " + constant_text(find_fit(fits, "drag_bounce_swept", "rk4", "all"), "m/s^p") +
+                         ", split " + constant_text(find_fit(fits, "drag_bounce_split", "rk4"), "m/s⁴") +
+                         "; Heun split " + constant_text(find_fit(fits, "drag_bounce_split", "heun"), "m/s²") +
+                         "; the book's scheme (discrete) " +
+                         constant_text(find_fit(fits, "drag_bounce", "book", "all"), "m/s^p") + ".");
+    const ErrorPair small = error_pair(pts), large = error_pair(pts, 0.1);
+    const double measured = large.book / large.euler;
+    s.findings.push_back(
+        "Why explicit Euler is " + fixed(measured, 2) + "x closer than the book's semi-implicit Euler on the drag fall: "
+        "both take the same velocity step, which overshoots the speed while drag builds up and puts the particle "
+        "ahead (lower) by h vt G(s), G(s) = tanh(s) ln cosh(s) - s + tanh(s) -> 1 - ln 2, s = g t/vt, vt = " +
+        fmt(df.vt, 4) + " m/s. The position steps differ: explicit Euler moves by the start-of-step velocity (a left "
+        "Riemann sum, behind by h v/2), semi-implicit Euler by the end-of-step velocity (a right sum, ahead by h v/2). "
+        "So e_y = h vt (tanh(s)/2 - G(s)) for explicit Euler, where the two parts cancel in part, and -h vt (tanh(s)/2 + "
+        "G(s)) for semi-implicit Euler, where they add: over the samples the largest are " +
+        fmt(df.coef.explicit_euler, 3) + " m/s x dt (at t = " + fmt(df.coef.t_explicit, 2) + " s) and " +
+        fmt(df.coef.semi_implicit, 3) + " m/s x dt (at t = " + fmt(df.coef.t_semi_implicit, 2) +
+        " s), a predicted ratio of " + fixed(df.coef.ratio(), 3) + ". Measured err/dt at dt = " + fmt(small.dt, 2) +
+        " s: " + fmt(small.euler / small.dt, 4) + " and " + fmt(small.book / small.dt, 4) + " m/s (ratio " +
+        fixed(small.book / small.euler, 3) + "); at dt = " + fmt(large.dt, 2) + " s, where higher-order terms still "
+        "count, the ratio is " + fixed(measured, 3) + ". Implicit drag (backward Euler on the velocity, then the right sum) has the mirror image of explicit "
+        "Euler's error, -h vt (tanh(s)/2 - G(s)): the same size.");
+    const double same = largest_difference(pts, "drag", IntegratorKind::book, IntegratorKind::symplectic);
+    const double sub = largest_difference(pts, "drag", IntegratorKind::book, IntegratorKind::substep);
+    const double imp = largest_difference(pts, "drag", IntegratorKind::euler, IntegratorKind::implicit);
+    const double top = std::max(same, sub);
+    s.findings.push_back("On the drag fall five methods lie on two lines of the error plot: the book's scheme, "
+                         "semi-implicit Euler and drag-limited substeps give " +
+                         (top == 0.0 ? std::string("identical errors") : "errors within " + fmt(top, 2) + " (relative)") +
+                         " (semi-implicit Euler is the book's update, and the substeps take one step while dt is below "
+                         "their drag limit), and explicit Euler and implicit drag differ by at most " +
+                         fixed(100.0 * imp, 1) + " % (at the largest dt; equal to first order, see above).");
     s.findings.push_back("Through impacts (10 m drop with drag, e = 0.6, three bounces) discrete and swept contacts make "
                          "every integrator first order: slope " + s.text("drag_bounce_slope_rk4_discrete") +
                          " for RK4 discrete, " + s.text("drag_bounce_slope_rk4_swept") + " swept, " +
@@ -594,7 +835,7 @@ std::string explanation(const std::vector<OrderFit>& fits, const FloatFloor& fb,
 
 // ------------------------------------------------------------------------ plots
 
-void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor) {
+void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor, const std::string& coincide) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
     for (const char* scene : {"drag", "free", "impact", "impact_swept", "impact_split", "drag_bounce",
@@ -602,7 +843,9 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor)
         study_files::plot(ctx, s, "stability-error.gp", std::string("stability-error-") + scene,
                           {{"data", csv("stability-errors.csv")},
                            {"fits", csv("stability-fit-lines.csv")},
-                           {"scene", gp_string(scene)}});
+                           {"slopes", csv("stability-local-slopes.csv")},
+                           {"scene", gp_string(scene)},
+                           {"note", gp_string(std::string(scene) == "drag" ? coincide : "")}});
     study_files::plot(ctx, s, "stability-adaptive.gp", "stability-adaptive", {{"data", csv("stability-errors.csv")}});
     study_files::plot(ctx, s, "stability-float.gp", "stability-float",
                       {{"data", csv("stability-errors.csv")}, {"floor_dt", num(floor.dt)}, {"floor_error", num(floor.error)}});
@@ -667,6 +910,10 @@ StudySummary run_stability_study(const StudyContext& ctx) {
         write_fits(open_table(ctx, s, "stability-fits.csv").get(), fits);
         write_fit_lines(open_table(ctx, s, "stability-fit-lines.csv").get(), fits);
         write_references(open_table(ctx, s, "stability-reference.csv").get(), cases, refs);
+        std::vector<std::string> names;
+        for (const Case& c : cases) names.push_back(c.name);
+        write_local_slopes(open_table(ctx, s, "stability-local-slopes.csv").get(), pts, names);
+        write_error_constants(open_table(ctx, s, "stability-error-constants.csv").get(), fits, cases);
     }
 
     add_order_figures(s, fits);
@@ -683,13 +930,20 @@ StudySummary run_stability_study(const StudyContext& ctx) {
 
     double ref_max = 0.0, ref_cf = 0.0;
     for (const ReferenceRun& r : refs) { ref_max = std::max(ref_max, r.estimate); ref_cf = std::max(ref_cf, r.closed_form); }
-    add_findings(s, fits, fb);
-    plot_all(ctx, s, fb);
+    const DragFall df = drag_fall_analysis(cases[0]);
+    add_drag_fall_figures(s, fits, df, pts);
+    add_findings(s, fits, fb, pts, df);
+    plot_all(ctx, s, fb,
+             "five methods on two lines: book = symplectic = substep (identical), euler and implicit within " +
+                 fixed(100.0 * largest_difference(pts, "drag", IntegratorKind::euler, IntegratorKind::implicit), 0) +
+                 " %");
     const double smoke_limit = stability_smoke::run(ctx, s, smoke_sizes, progress);
     add_reference_finding(s, ref_max, ref_cf);
     s.explanation = explanation(fits, fb, sample_dt / z.ks.back(), smoke_limit);
     s.extra["asymptotic_range_rule"] =
-        "candidates: stable, max error >= 10x the reference estimate and >= the round-off bound u N (Y + V T); local "
+        "candidates: stable, and against the closed form (drag and free fall) max error >= 100x the random-walk "
+        "round-off estimate u sqrt(N) (Y + V T), against the reference (other scenes) max error >= 10x the "
+        "reference estimate and >= the round-off bound u N (Y + V T); local "
         "slopes between neighbouring candidates from the smallest dt up; the range starts at the first two successive "
         "local slopes agreeing within 0.1 and grows to larger dt while each next local slope is within 0.1 of the mean "
         "of those in the range; order = least-squares slope over the range (>= 3 points), uncertainty "

@@ -29,9 +29,10 @@ target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerl
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
-# The least-squares fits of the studies (studies/fit.h).
-add_executable(eulerlab_fit_tests test_fit.cpp)
-target_link_libraries(eulerlab_fit_tests PRIVATE eulerlab_fit eulerlab_flags GTest::gtest_main)
+# The least-squares fits of the studies (studies/fit.h) and the drag fall's leading error
+# terms (studies/drag_fall_error.h).
+add_executable(eulerlab_fit_tests test_fit.cpp test_drag_fall_error.cpp)
+target_link_libraries(eulerlab_fit_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
 gtest_discover_tests(eulerlab_fit_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.bench
