@@ -13,7 +13,8 @@ set yrange [0:*]
 set xtics ("book" 1, "euler" 2, "heun" 3, "rk4" 4)
 unset xlabel
 set ylabel "measured limit dt / predicted limit dt*"
-set key below horizontal maxrows 2 box font ",10" spacing 1.1 width 1
+set bmargin 8
+set key at screen 0.5, screen 0.02 center bottom horizontal maxrows 2 box font ",10" spacing 1.1 width 1
 set title "Smoke: measured limits (scan over dt) over the linear prediction\n(dt* = m/(k v_{eq}); rk4: 1.3926 m/(k v_{eq}))"
 set style fill solid 0.8 border -1
 set boxwidth 0.22
