@@ -65,7 +65,7 @@ set logscale x
 unset logscale y
 set format y "%g"
 set format x "%g"
-set yrange [-0.5:5.5]
+set yrange [-2:5.5]
 set ytics 0, 1, 5
 set xlabel "time step dt (s)   [adaptive: mean time per step-doubling attempt]"
 set ylabel "local slope d log(err) / d log(dt)"

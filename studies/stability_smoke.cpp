@@ -581,9 +581,11 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const std::vector<Smoke>
 
 Sizes sizes_for(bool quick) {
     Sizes z;
-    z.scan_points = quick ? 241 : 1001;
-    z.probe_steps = quick ? 2000 : 20000;
-    z.from_rest_steps = quick ? 2000 : 10000;
+    // Full: a finer grid for the diagram and longer probes (about 60 million one-particle
+    // steps over the nine scans); quick: about 9 million.
+    z.scan_points = quick ? 241 : 601;
+    z.probe_steps = quick ? 2000 : 8000;
+    z.from_rest_steps = quick ? 2000 : 4000;
     z.attractor_samples = 64;
     z.t_run = quick ? 10.0 : 30.0;
     return z;
