@@ -723,14 +723,18 @@ std::string order_text(const OrderFit* o) {
 }
 
 // Largest relative difference between two integrators' errors on a scene, over the dt
-// both resolved (NaN when they share none).
-double largest_difference(std::vector<Point>& pts, const std::string& scene, IntegratorKind a, IntegratorKind b) {
+// both resolved (NaN when they share none), and the dt where it is.
+double largest_difference(std::vector<Point>& pts, const std::string& scene, IntegratorKind a, IntegratorKind b,
+                          double* at = nullptr) {
     double worst = nan_v;
     for (const Point* p : series_of(pts, scene, a, ScalarKind::f64))
         for (const Point* q : series_of(pts, scene, b, ScalarKind::f64))
             if (p->dt == q->dt && p->stable && q->stable && p->yard_ok && q->yard_ok) {
                 const double d = std::fabs(p->yard_error / q->yard_error - 1.0);
-                worst = std::isnan(worst) ? d : std::max(worst, d);
+                if (std::isnan(worst) || d > worst) {
+                    worst = d;
+                    if (at) *at = p->dt;
+                }
             }
     return worst;
 }
@@ -786,14 +790,15 @@ void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const Floa
         "Euler's error, -h vt (tanh(s)/2 - G(s)): the same size.");
     const double same = largest_difference(pts, "drag", IntegratorKind::book, IntegratorKind::symplectic);
     const double sub = largest_difference(pts, "drag", IntegratorKind::book, IntegratorKind::substep);
-    const double imp = largest_difference(pts, "drag", IntegratorKind::euler, IntegratorKind::implicit);
+    double imp_dt = nan_v;
+    const double imp = largest_difference(pts, "drag", IntegratorKind::euler, IntegratorKind::implicit, &imp_dt);
     const double top = std::max(same, sub);
     s.findings.push_back("On the drag fall five methods lie on two lines of the error plot: the book's scheme, "
                          "semi-implicit Euler and drag-limited substeps give " +
                          (top == 0.0 ? std::string("identical errors") : "errors within " + fmt(top, 2) + " (relative)") +
                          " (semi-implicit Euler is the book's update, and the substeps take one step while dt is below "
                          "their drag limit), and explicit Euler and implicit drag differ by at most " +
-                         fixed(100.0 * imp, 1) + " % (at the largest dt; equal to first order, see above).");
+                         fixed(100.0 * imp, 1) + " % (at dt = " + fmt(imp_dt) + " s; equal to first order, see above).");
     s.findings.push_back("Through impacts (10 m drop with drag, e = 0.6, three bounces) discrete and swept contacts make "
                          "every integrator first order: slope " + s.text("drag_bounce_slope_rk4_discrete") +
                          " for RK4 discrete, " + s.text("drag_bounce_slope_rk4_swept") + " swept, " +
