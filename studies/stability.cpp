@@ -843,6 +843,10 @@ std::string explanation(const std::vector<OrderFit>& fits, const FloatFloor& fb,
 void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor, const std::string& coincide) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
+    // Free fall: |error| = g t dt/2 for every Euler-type scheme (explicit Euler falls short by
+    // as much as semi-implicit Euler overshoots); Heun and RK4 integrate a quadratic exactly.
+    const std::string free_note = "book, euler, symplectic, implicit and substep coincide (|error| = g t dt/2); "
+                                  "heun and rk4 are exact (all at the floor)";
     for (const char* scene : {"drag", "free", "impact", "impact_swept", "impact_split", "drag_bounce",
                               "drag_bounce_swept", "drag_bounce_split"})
         study_files::plot(ctx, s, "stability-error.gp", std::string("stability-error-") + scene,
@@ -850,7 +854,9 @@ void plot_all(const StudyContext& ctx, StudySummary& s, const FloatFloor& floor,
                            {"fits", csv("stability-fit-lines.csv")},
                            {"slopes", csv("stability-local-slopes.csv")},
                            {"scene", gp_string(scene)},
-                           {"note", gp_string(std::string(scene) == "drag" ? coincide : "")}});
+                           {"note", gp_string(std::string(scene) == "drag"   ? coincide
+                                              : std::string(scene) == "free" ? free_note
+                                                                            : "")}});
     study_files::plot(ctx, s, "stability-adaptive.gp", "stability-adaptive", {{"data", csv("stability-errors.csv")}});
     study_files::plot(ctx, s, "stability-float.gp", "stability-float",
                       {{"data", csv("stability-errors.csv")}, {"floor_dt", num(floor.dt)}, {"floor_error", num(floor.error)}});
