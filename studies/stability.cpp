@@ -518,20 +518,31 @@ std::string collisions_of(const std::string& scene) {
 // (tol / C)^(1/p): the table a developer reads a step size from.
 void write_error_constants(std::FILE* f, const std::vector<OrderFit>& fits, const std::vector<Case>& cases) {
     std::fputs("scene,collisions,integrator,axis,yardstick,t_end,order,order_uncertainty,C,C_uncertainty,C_unit,points,"
-               "dt_min,dt_max,dt_for_1m,dt_for_1cm,dt_for_1mm\n", f);
+               "dt_min,dt_max,dt_for_1m,dt_for_1cm,dt_for_1mm,outside_fitted_range\n", f);
     for (const OrderFit& o : fits) {
         if (o.scalar != "double" || o.axis == "tolerance" || std::isnan(o.line.slope)) continue;
         if (o.integrator == "adaptive") continue;  // its x axis is not the dt a developer sets
+        // Discrete and swept bounces move in plateaus (the contact's place in the step), on
+        // which the asymptotic rule can find a spurious flat range: their C is the fit over
+        // every point; split contacts and the falls keep an asymptotic range.
+        const std::string mode = collisions_of(o.scene);
+        if ((mode == "discrete" || mode == "swept") != (o.axis == "all")) continue;
+        if (!(o.line.slope > 0.0)) continue;
         double t_end = nan_v;
         for (const Case& c : cases)
             if (c.name == o.scene) t_end = c.t_end;
         const double p = o.line.slope;
         auto dt_for = [&](double tol) { return std::pow(tol / o.c(), 1.0 / p); };
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,m/s^%s,%d,%s,%s,%s,%s,%s\n", o.scene.c_str(),
+        // The tolerances whose dt lies beyond the fitted range: extrapolations of the power law.
+        std::string outside;
+        for (const auto& [tol, name] : {std::pair{1.0, "1m"}, {0.01, "1cm"}, {0.001, "1mm"}})
+            if (dt_for(tol) > o.x_max * (1 + 1e-9) || dt_for(tol) < o.x_min * (1 - 1e-9))
+                outside += (outside.empty() ? "" : " ") + std::string(name);
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,m/s^%s,%d,%s,%s,%s,%s,%s,%s\n", o.scene.c_str(),
                      collisions_of(o.scene).c_str(), o.integrator.c_str(), o.axis.c_str(), o.yardstick.c_str(),
                      num(t_end).c_str(), num(p).c_str(), num(o.line.se_slope).c_str(), num(o.c()).c_str(),
                      num(o.se_c()).c_str(), fixed(p, 2).c_str(), o.points, num(o.x_min).c_str(), num(o.x_max).c_str(),
-                     num(dt_for(1.0)).c_str(), num(dt_for(0.01)).c_str(), num(dt_for(0.001)).c_str());
+                     num(dt_for(1.0)).c_str(), num(dt_for(0.01)).c_str(), num(dt_for(0.001)).c_str(), outside.c_str());
     }
 }
 
@@ -747,8 +758,11 @@ std::string range_rule_text() {
 
 std::string constant_text(const OrderFit* o, const char* unit) {
     if (!o || std::isnan(o->line.slope)) return "none";
-    return fmt(o->c(), 3) + " " + unit + " (p = " + fixed(o->line.slope, 3) + ", dt for 1 cm " +
-           fmt(std::pow(0.01 / o->c(), 1.0 / o->line.slope), 2) + " s)";
+    const double dt = std::pow(0.01 / o->c(), 1.0 / o->line.slope);
+    const bool beyond = dt > o->x_max * (1 + 1e-9) || dt < o->x_min * (1 - 1e-9);
+    return fmt(o->c(), 3) + " " + unit + " (p = " + fixed(o->line.slope, 3) + ", dt for 1 cm " + fmt(dt, 2) + " s" +
+           (beyond ? ", beyond the fitted dt " + fmt(o->x_min, 2) + "-" + fmt(o->x_max, 2) + " s: an extrapolation" : "") +
+           ")";
 }
 
 void add_findings(StudySummary& s, const std::vector<OrderFit>& fits, const FloatFloor& fb, std::vector<Point>& pts,
