@@ -210,8 +210,8 @@ void print_growth(const PerturbedEnsemble& e, const Horizon& book) {
                 e.perturbation, horizon_text(e.horizon, 0.1).c_str(), horizon_text(e.horizon, 0.5).c_str(),
                 horizon_text(e.horizon, 0.9).c_str(), e.growth_factor, e.growth_factor_time);
     if (!std::isfinite(g.rate)) {
-        std::printf("  growth rate: no exponential range (the median separation does not grow from 1.25 times the "
-                    "perturbation to half its largest value over 3 samples or more)\n");
+        std::printf("  growth rate: no exponential range (the median separation grows less than 2.5x, or over fewer "
+                    "than 3 samples)\n");
         return;
     }
     std::printf("  growth rate %.4g +- %.2g 1/s (median separation, %zu samples %g-%g s); ln(%g m / %g m)/rate = "

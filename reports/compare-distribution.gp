@@ -22,6 +22,9 @@ set title "final x\n".ks_x font ",10"
 set xlabel "x at t_end (m)"
 plot data index 0 using 1:2 with steps lw 2 lc rgb "#c0392b" title "book", \
      data index 1 using 1:2 with steps lw 2 dt 2 lc rgb "#2c3e50" title "reference"
+# From half a count below zero, so that counts all zero (no impact yet) still get an axis.
+set xrange [-0.5:*]
+set offsets 0, 0.5, 0, 0
 set title "impacts per particle, all\n".ks_impacts font ",10"
 set xlabel "ground and obstacle impacts"
 plot data index 2 using 1:2 with steps lw 2 lc rgb "#c0392b" title "book", \

@@ -119,6 +119,18 @@ ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& 
     return b;
 }
 
+Horizon row_horizon(const ErrorBudget& b, const BudgetRow& r) {
+    Horizon h;
+    h.threshold = b.threshold;
+    h.t_end = b.t_end;
+    h.p10 = r.horizon_p10;
+    h.median = r.horizon_median;
+    h.p90 = r.horizon_p90;
+    h.never_exceeded = r.never_exceeded;
+    h.particles = b.particles;
+    return h;
+}
+
 void print_budget(std::FILE* f, const ErrorBudget& b) {
     std::fprintf(f,
                  "error budget over %zu particles, %g s: each row switches one choice of the scene, against the same "
@@ -133,13 +145,7 @@ void print_budget(std::FILE* f, const ErrorBudget& b) {
             std::fprintf(f, "  %-11s %-50s unstable: %s\n", r.name.c_str(), r.change.c_str(), r.instability.c_str());
             continue;
         }
-        Horizon h;
-        h.t_end = b.t_end;
-        h.p10 = r.horizon_p10;
-        h.median = r.horizon_median;
-        h.p90 = r.horizon_p90;
-        h.never_exceeded = r.never_exceeded;
-        h.particles = b.particles;
+        const Horizon h = row_horizon(b, r);
         const std::string horizon = horizon_text(h, 0.1) + " " + horizon_text(h, 0.5) + " " + horizon_text(h, 0.9);
         char share[32] = "", share_max[32] = "";
         if (r.name != "baseline") {

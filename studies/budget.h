@@ -64,6 +64,9 @@ struct ErrorBudget {
 ErrorBudget error_budget(const Scene& scene, long long every, const Trajectory& reference,
                          const Trajectory* baseline = nullptr, const BudgetOptions& opt = {});
 
+// A row's horizon quantiles as a Horizon (for horizon_text: ">T" where censored).
+Horizon row_horizon(const ErrorBudget& b, const BudgetRow& r);
+
 void print_budget(std::FILE* f, const ErrorBudget& b);
 // name,change,max_error,median_error,p90_error,horizon_median,horizon_p10,horizon_p90,never_exceeded,
 // removed_median,removed_p90,removed_max

@@ -15,15 +15,17 @@ GrowthFit fit_growth_rate(const std::vector<double>& t, const std::vector<double
     GrowthFit g;
     g.rate = g.rate_se = g.t_begin = g.t_end = g.horizon = nan;
     if (separation.empty()) return g;
-    const double top = *std::max_element(separation.begin(), separation.end());
-    const double stop = std::min(0.5 * top, threshold);
+    // Still growing at the last sample: the run ended the growth, not saturation, so the
+    // range runs to the end (or the threshold).
+    const auto top = std::max_element(separation.begin(), separation.end());
+    const double stop = top + 1 == separation.end() ? threshold : std::min(0.5 * *top, threshold);
     std::size_t begin = 0;
     while (begin < t.size() && separation[begin] < kStart * delta0) ++begin;
     std::size_t end = begin;  // one past the last sample fitted
     while (end < t.size() && separation[end] < stop) ++end;
     if (end < t.size()) ++end;  // the sample that reached it closes the range
     const std::size_t n = end - begin;
-    if (n < 3 || !(stop > kStart * delta0)) return g;
+    if (n < 3 || !(stop > kStart * delta0) || !(*top >= 2.5 * delta0)) return g;
     Eigen::MatrixXd a(n, 2);
     Eigen::VectorXd y(n);
     for (std::size_t k = 0; k < n; ++k) {

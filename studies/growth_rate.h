@@ -22,8 +22,10 @@ struct GrowthFit {
 // free and the separation does not grow; it grows at bounces off the convex obstacles)
 // to the first sample at half the largest separation of the run, or at `threshold` if
 // that comes first (after that the growth saturates: particles come to rest and their
-// separation freezes or shrinks, or it reaches the scene's size). Fewer than 3 samples
-// in the range, or a largest separation below 2.5·delta0: rate NaN.
+// separation freezes or shrinks, or it reaches the scene's size); when the largest is
+// the last sample the run ended still growing, and the range runs to the end (or the
+// threshold). Fewer than 3 samples in the range, or a largest separation below
+// 2.5·delta0: rate NaN.
 GrowthFit fit_growth_rate(const std::vector<double>& t, const std::vector<double>& separation, double delta0,
                           double threshold);
 

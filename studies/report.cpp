@@ -139,6 +139,10 @@ void table(Page& p, const std::vector<std::string>& head, const std::vector<std:
     p.md << "\n";
 }
 
+std::string horizon_cell(const Horizon& h) {
+    return horizon_text(h, 0.1) + " / " + horizon_text(h, 0.5) + " / " + horizon_text(h, 0.9);
+}
+
 std::string share(double removed) { return std::isnan(removed) ? "n/a" : fmt_value(100.0 * removed) + " %"; }
 
 // Where the error comes from: one of the book's choices switched per row, each row
@@ -148,7 +152,8 @@ void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
     paragraph(p, "Each row switches one choice of the preset and runs it against the same reference trajectory. "
                  "Obstacle scenes are chaotic, so besides the largest error the rows give the median and 90th "
                  "percentile over particles of each particle's largest error, and the predictability horizon: the "
-                 "median over particles of the time its error first exceeds 1 m. 'Removed' is the share of the "
+                 "time a particle's error first exceeds 1 m, as its 10th percentile, median and 90th percentile over "
+                 "particles ('>T' where particles that never exceed it decide the quantile). 'Removed' is the share of the "
                  "baseline's median (and largest) error that the switch takes away; negative means it made it worse. "
                  "Redraw with `eulerlab compare scenes/PRESET.toml --budget`.");
     for (const PresetComparison& pc : presets) {
@@ -159,16 +164,26 @@ void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
                 continue;
             }
             rows.push_back({r.name, r.change, fmt_value(r.max_error), fmt_value(r.median_error), fmt_value(r.p90_error),
-                            fmt_value(r.horizon_median), r.name == "baseline" ? "" : share(r.removed_median),
+                            horizon_cell(row_horizon(pc.budget, r)), r.name == "baseline" ? "" : share(r.removed_median),
                             r.name == "baseline" ? "" : share(r.removed_max)});
         }
         paragraph(p, pc.preset + " (" + std::to_string(pc.budget.particles) + " particles, " +
                          fmt_value(pc.budget.t_end) + " s; table: figures/compare-" + pc.preset + "-budget.csv):");
         table(p,
-              {"row", "switch", "max error (m)", "median (m)", "90th percentile (m)", "horizon, median (s)",
+              {"row", "switch", "max error (m)", "median (m)", "90th percentile (m)", "horizon 10 % / median / 90 % (s)",
                "removed (median)", "removed (max)"},
               rows);
     }
+}
+
+// The reference's own sensitivity in one clause.
+std::string growth_finding(const PerturbedEnsemble& e) {
+    std::string s = "a 1e-6 m change of every start moves the reference's particles by at most " +
+                    fmt_value(e.growth_factor) + "x that (median over particles)";
+    if (std::isfinite(e.fit.horizon))
+        s += ", a growth rate of " + fmt_value(e.fit.rate) + " 1/s that would take " + fmt_value(e.fit.horizon) +
+             " s to reach 1 m";
+    return s;
 }
 
 std::string ks_cell(const KsResult& r) {
@@ -180,12 +195,12 @@ std::string ks_cell(const KsResult& r) {
 void chaos_section(Page& p, const std::vector<PresetComparison>& presets) {
     heading(p, 3, "Chaos: the predictability horizon and distribution-level agreement", "chaos");
     paragraph(p, "The horizon is, per particle, the first time its position error exceeds 1 m; the table gives its "
-                 "10th percentile, median and 90th percentile over particles ('>30' where particles that never "
-                 "exceed it decide the quantile). To see how much of it the scene's chaos allows, the reference was "
+                 "10th percentile, median and 90th percentile over particles ('>T' where particles that never "
+                 "exceed it decide the quantile, T the run's end). To see how much of it the scene's chaos allows, the reference was "
                  "integrated again from every start moved by 1e-6 m (directions from the scene's seeded generator): "
                  "the growth rate is the least-squares slope of the log of the median separation over particles "
                  "against time, from the first sample at 1.25 times the perturbation to the first at half its largest "
-                 "value (or 1 m, whichever comes first), and ln(1 m / 1e-6 m) divided by it is the horizon that "
+                 "value (or 1 m, whichever comes first; to the end if it is still growing there), and ln(1 m / 1e-6 m) divided by it is the horizon that "
                  "growth alone would give. The distributions compare each particle's final x and its number of "
                  "impacts, book against reference, by the two-sample Kolmogorov-Smirnov distance D (the samples "
                  "differ at 5 % when D exceeds the critical value; for the integer impact counts the p-value is "
@@ -205,8 +220,7 @@ void chaos_section(Page& p, const std::vector<PresetComparison>& presets) {
                                                              std::to_string(g.points) + " samples)"
                                                        : "none (no growth range)";
         rows.push_back({pc.preset,
-                        horizon_text(hb, 0.1) + " / " + horizon_text(hb, 0.5) + " / " + horizon_text(hb, 0.9),
-                        horizon_text(he, 0.1) + " / " + horizon_text(he, 0.5) + " / " + horizon_text(he, 0.9),
+                        horizon_cell(hb), horizon_cell(he),
                         fmt_value(pc.ensemble.growth_factor) + " (at " + fmt_value(pc.ensemble.growth_factor_time) +
                             " s)",
                         rate, fmt_value(g.horizon),
@@ -238,8 +252,7 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
                         resolved(c.error.final_position_error, ref_err), fmt_value(ref_err),
                         std::to_string(c.events.impacts_a) + " / " + std::to_string(c.events.impacts_b),
                         fmt_value(c.events.first_impact_time_error_mean),
-                        horizon_text(c.horizon, 0.1) + " / " + horizon_text(c.horizon, 0.5) + " / " +
-                            horizon_text(c.horizon, 0.9),
+                        horizon_cell(c.horizon),
                         fmt_value(1e6 * c.sim_run.cpu_seconds / double(std::max<std::size_t>(1, c.particles))),
                         fmt_value(1e6 * c.reference.stats.cpu_seconds / double(std::max<std::size_t>(1, c.particles)))});
     }
@@ -315,10 +328,8 @@ void write_report(const ReportOptions& opt) {
                               resolved(pc.c.error.max_position_error, pc.c.estimate.max_position_error) +
                               " m over " + fmt_value(pc.scene.run.t_end) + " s (reference error estimate " +
                               fmt_value(pc.c.estimate.max_position_error) + " m). Its error passes 1 m after " +
-                              horizon_text(pc.c.horizon, 0.5) + " s (median over particles), against " +
-                              fmt_value(pc.ensemble.fit.horizon) +
-                              " s that the scene's own growth rate gives a 1e-6 m difference; the final x "
-                              "distributions " +
+                              horizon_text(pc.c.horizon, 0.5) + " s (median over particles); " +
+                              growth_finding(pc.ensemble) + "; the final x distributions " +
                               (pc.c.distributions.final_x.distance > pc.c.distributions.final_x.critical_5 ? "differ"
                                                                                                           : "agree") +
                               " (KS D " + fmt_value(pc.c.distributions.final_x.distance) + ", critical " +

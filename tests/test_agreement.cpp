@@ -86,6 +86,14 @@ TEST(GrowthRate, RecoversASyntheticExponential) {
     const GrowthFit capped = fit_growth_rate(t, d, delta0, 1e-4);
     EXPECT_NEAR(capped.t_end, 3.0 + std::ceil(10.0 * std::log(100.0) / rate) / 10.0, 1e-9);
     EXPECT_NEAR(capped.rate, rate, 1e-10);
+
+    // Cut off by the end of the run (still growing at 8 s): the range runs to the end.
+    t.resize(81);
+    d.resize(81);
+    const GrowthFit cut = fit_growth_rate(t, d, delta0, 1.0);
+    EXPECT_NEAR(cut.t_end, 8.0, 1e-9);
+    EXPECT_EQ(cut.points, 48u);  // 3.3 ... 8.0 s
+    EXPECT_NEAR(cut.rate, rate, 1e-10);
 }
 
 TEST(GrowthRate, NoGrowthGivesNoRate) {
