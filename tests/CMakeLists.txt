@@ -24,6 +24,7 @@ add_executable(eulerlab_reference_tests
   test_reference_events.cpp
   test_reference.cpp
   test_split_order.cpp
+  test_split_shell.cpp
 )
 target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
