@@ -14,6 +14,7 @@ add_library(eulerlab_studies STATIC
   stability.cpp
   cost.cpp
   cost_bounce.cpp
+  cost_presets.cpp
   tunnelling.cpp
   restitution.cpp
   restitution_energy.cpp

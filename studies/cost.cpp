@@ -23,6 +23,9 @@
 // Pareto front: the points that no other point beats in both error and time (an error
 // below the resolution counts as the bound: it cannot be ranked below it).
 //
+// Through impacts (studies/cost_bounce.h) and on the two presets (studies/cost_presets.h):
+// the same diagram per integrator and collision mode, split contacts included.
+//
 // Cost of each effect: the book-code preset (1000 particles, float, book integrator,
 // dt = 0.1 s) with its effects added one at a time: none, gravity, + drag, + wind,
 // + ground, + obstacles; each ratio is the time per particle-step with the effect over
@@ -49,6 +52,7 @@
 #include "sim/run.h"
 #include "sim/scene_toml.h"
 #include "studies/cost_bounce.h"
+#include "studies/cost_presets.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
@@ -624,7 +628,7 @@ std::string explanation(const std::vector<WorkPoint>& pts, const std::vector<Eff
     return s;
 }
 
-void plot_all(const StudyContext& ctx, StudySummary& s, int particles) {
+void plot_all(const StudyContext& ctx, StudySummary& s, int particles, std::size_t preset_particles) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
     study_files::plot(ctx, s, "cost-work.gp", "cost-work",
@@ -635,6 +639,8 @@ void plot_all(const StudyContext& ctx, StudySummary& s, int particles) {
                        {"target", num(target_error)}, {"particles", std::to_string(particles)}});
     study_files::plot(ctx, s, "cost-bounce.gp", "cost-bounce",
                       {{"data", csv("cost-bounce.csv")}, {"target", num(target_error)}});
+    study_files::plot(ctx, s, "cost-presets.gp", "cost-presets",
+                      {{"data", csv("cost-presets.csv")}, {"particles", std::to_string(preset_particles)}});
     study_files::plot(ctx, s, "cost-effects.gp", "cost-effects",
                       {{"effects", csv("cost-effects.csv")}, {"ratios", csv("cost-effect-ratios.csv")}});
 }
@@ -664,6 +670,7 @@ StudySummary run_cost_study(const StudyContext& ctx) {
     mark_pareto(pts);
 
     const std::vector<BouncePoint> bounce = bounce_work_precision(ctx.quick, ctx.seed);
+    const std::vector<PresetPoint> presets = preset_work_precision(ctx.quick);
 
     time_effects(effects, z, progress);
     const std::vector<EffectRatio> added = effect_ratios(effects);
@@ -676,8 +683,10 @@ StudySummary run_cost_study(const StudyContext& ctx) {
         write_effects(open_table(ctx, s, "cost-effects.csv").get(), effects);
         write_ratios(open_table(ctx, s, "cost-effect-ratios.csv").get(), added, absent);
         write_bounce_work(open_table(ctx, s, "cost-bounce.csv").get(), bounce);
+        write_preset_work(open_table(ctx, s, "cost-presets.csv").get(), presets);
     }
     add_bounce_figures(s, bounce);
+    add_preset_figures(s, presets);
     add_work_figures(s, pts, truth);
     add_effect_figures(s, added, absent);
     add_findings(s, pts, added, absent, z.particles);
@@ -688,6 +697,17 @@ StudySummary run_cost_study(const StudyContext& ctx) {
         fmt(s.extra.value("bounce_symplectic_swept_best_error_m", nan_v)) + " m), costs " +
         s.text("bounce_cost_ratio_symplectic_swept_best_vs_rk4_split") +
         "x RK4 with split contacts at least as accurate.");
+    const std::size_t preset_particles = presets.empty() ? 0 : presets.front().particles;
+    s.findings.push_back(
+        "On the presets (their first particles over 30 s, double, against the reference that solves the same "
+        "contact law): the cheapest way to 1 m on book-code is " +
+        s.extra.value("preset_cheapest_1m_book_code", std::string("none in the sweep")) + " and to 0.1 m " +
+        s.extra.value("preset_cheapest_0p1m_book_code", std::string("none in the sweep")) + "; on book-text " +
+        s.extra.value("preset_cheapest_1m_book_text", std::string("none in the sweep")) + " and " +
+        s.extra.value("preset_cheapest_0p1m_book_text", std::string("none in the sweep")) +
+        ". The smallest error with split contacts is " + s.text("preset_best_error_split_book_code") +
+        " m on book-code and " + s.text("preset_best_error_split_book_text") + " m on book-text (swept: " +
+        s.text("preset_best_error_swept_book_code") + " m and " + s.text("preset_best_error_swept_book_text") + " m).");
     s.explanation = explanation(pts, added);
     s.extra["timing"] = "CPU time (CLOCK_PROCESS_CPUTIME_ID) around the stepping loop only, each measurement the mean "
                         "of as many runs as fill " + fmt(z.min_seconds) + " s, repeated " + std::to_string(z.repeats) +
@@ -697,7 +717,7 @@ StudySummary run_cost_study(const StudyContext& ctx) {
                        "m/s (seed " + std::to_string(ctx.seed) + "), gravity + drag, t_end " + fmt(z.t_end) +
                        " s, samples every 0.1 s; reference CVODE Adams, atol = rtol; effects on the book-code preset, "
                        + std::to_string(z.effect_steps) + " steps of 0.1 s";
-    plot_all(ctx, s, z.particles);
+    plot_all(ctx, s, z.particles, preset_particles);
     return s;
 }
 

@@ -1,0 +1,148 @@
+#include "studies/cost_presets.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reference/compare.h"
+#include "reference/reference.h"
+#include "sim/plan.h"
+#include "sim/scene_toml.h"
+#include "studies/gnuplot.h"
+#include "studies/sim_runs.h"
+#include "studies/study_files.h"
+#include "studies/tune.h"
+
+namespace eulerlab {
+
+namespace {
+
+using study_files::num;
+
+constexpr double sample_dt = 0.1;  // s
+
+struct Size {
+    std::size_t particles;
+    std::vector<int> ks;
+    int repeats;
+    double min_seconds;
+};
+
+Size size_for(bool quick) {
+    if (quick) return {6, {1, 2, 5, 10, 20, 50}, 2, 0.005};
+    return {30, {1, 2, 5, 10, 20, 50, 100, 200}, 3, 0.01};
+}
+
+struct Mode {
+    IntegratorKind k;
+    CollisionMode c;
+};
+
+std::vector<Mode> modes() {
+    std::vector<Mode> out{{IntegratorKind::book, CollisionMode::discrete}};
+    for (IntegratorKind k : {IntegratorKind::symplectic, IntegratorKind::heun, IntegratorKind::rk4})
+        for (CollisionMode c : {CollisionMode::discrete, CollisionMode::swept, CollisionMode::split}) out.push_back({k, c});
+    return out;
+}
+
+std::string g3(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return b;
+}
+
+std::string figure_name(const std::string& preset) {
+    std::string s = preset;
+    std::replace(s.begin(), s.end(), '-', '_');
+    return s;
+}
+
+void sweep_preset(const std::string& name, const Size& z, std::vector<PresetPoint>& pts,
+                  std::vector<Plan<double>>& plans) {
+    Scene base = with_first_particles(load_scene_file(scenes_source_dir() + "/" + name + ".toml"), z.particles);
+    base.run.scalar = ScalarKind::f64;
+    const Plan<double> ref_plan = compile_plan<double>(base);
+    const std::vector<double> times = uniform_sample_times(base.run.t_end, sample_dt);
+    const ReferenceOptions o;
+    const ReferenceResult truth = integrate_reference(ref_plan, times, o);
+    const double floor = 10.0 * reference_error_estimate(ref_plan, times, o, truth).max_position_error;
+    for (const Mode& m : modes())
+        for (int k : z.ks) {
+            Scene s = base;
+            s.run.integrator = m.k;
+            s.run.collisions = m.c;
+            s.run.response = m.k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
+            s.run.dt = sample_dt / k;
+            plans.push_back(compile_plan<double>(s));
+            PresetPoint p;
+            p.preset = name;
+            p.particles = ref_plan.initial.size();
+            p.integrator = to_string(m.k);
+            p.collisions = to_string(m.c);
+            p.dt = s.run.dt;
+            p.floor = floor;
+            const sim_runs::Sampled r = sim_runs::sampled_run(plans.back(), k);
+            p.stable = !r.bad && r.traj.t.size() == truth.trajectory.t.size();
+            if (p.stable) {
+                const TrajectoryError e = compare_trajectories(r.traj, truth.trajectory, ref_plan.world);
+                p.error = e.max_position_error;
+                p.rms = e.rms_position_error;
+            } else {
+                p.error = p.rms = NAN;
+            }
+            p.time = INFINITY;
+            pts.push_back(p);
+        }
+}
+
+}  // namespace
+
+std::vector<PresetPoint> preset_work_precision(bool quick) {
+    const Size z = size_for(quick);
+    std::vector<PresetPoint> pts;
+    std::vector<Plan<double>> plans;
+    for (const char* name : {"book-code", "book-text"}) sweep_preset(name, z, pts, plans);
+    // Interleaved repetitions, the minimum kept: other processes only ever add time.
+    for (int rep = 0; rep < z.repeats; ++rep)
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const double per = double(plans[i].initial.size()) * plans[i].run.t_end;
+            pts[i].time = std::min(pts[i].time, sim_runs::timed_run(plans[i], z.min_seconds).seconds / per);
+        }
+    return pts;
+}
+
+void write_preset_work(std::FILE* f, const std::vector<PresetPoint>& pts) {
+    std::fputs("preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable\n", f);
+    for (const PresetPoint& p : pts) {
+        const bool resolved = p.stable && p.error >= p.floor;
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%d\n", p.preset.c_str(), p.integrator.c_str(),
+                     p.collisions.c_str(), p.label().c_str(), num(p.dt).c_str(), num(p.time).c_str(),
+                     num(resolved ? p.error : NAN).c_str(), num(p.stable ? p.rms : NAN).c_str(),
+                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable));
+    }
+}
+
+void add_preset_figures(StudySummary& s, const std::vector<PresetPoint>& pts) {
+    for (const char* preset : {"book-code", "book-text"}) {
+        const std::string p = figure_name(preset);
+        for (const char* c : {"swept", "split"}) {
+            double best = NAN;
+            for (const PresetPoint& q : pts)
+                if (q.preset == preset && q.collisions == c && q.stable && !(std::max(q.error, q.floor) >= best))
+                    best = std::max(q.error, q.floor);
+            s.add("preset_best_error_" + std::string(c) + "_" + p, best, "m",
+                  std::string(preset) + ": the smallest max position error of any integrator with " + c +
+                      " contacts in the cost study's sweep (double; not below 10x the reference's estimate)");
+        }
+        for (const double target : {1.0, 0.1}) {
+            const PresetPoint* best = nullptr;
+            for (const PresetPoint& q : pts)
+                if (q.preset == preset && q.stable && q.error <= target && (!best || q.time < best->time)) best = &q;
+            s.extra["preset_cheapest_" + std::string(target < 0.5 ? "0p1m_" : "1m_") + p] =
+                best ? best->label() + " at dt = " + g3(best->dt) + " s (" + g3(best->error) + " m, " +
+                           g3(best->time * 1e6) + " us per particle per simulated second)"
+                     : std::string("none in the sweep");
+        }
+    }
+}
+
+}  // namespace eulerlab

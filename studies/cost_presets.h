@@ -1,0 +1,38 @@
+// Cost study, part 3: work-precision on the book's two presets. Each preset's first
+// particles (6 quick, 30 full) over its own 30 s, in double: the book's scheme with its
+// one-step impact force, and semi-implicit Euler, Heun and RK4 with discrete, swept and
+// split contacts (impulse response), dt = 0.1/k. Error: max position error against the
+// reference (CVODE, rtol 1e-10, which solves the same contact law, the book code's 1 m
+// overlap shell included; below 10x its own estimate only a bound); cost: CPU seconds of
+// the stepping per particle per simulated second, the minimum of the repetitions.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "studies/study.h"
+
+namespace eulerlab {
+
+struct PresetPoint {
+    std::string preset, integrator, collisions;
+    std::size_t particles = 0;
+    double dt = 0.0;
+    double error = 0.0, rms = 0.0;  // m
+    double floor = 0.0;             // m: 10x the reference estimate
+    double time = 0.0;              // s per particle per simulated second (minimum)
+    bool stable = true;
+    std::string label() const { return integrator + "/" + collisions; }
+};
+
+std::vector<PresetPoint> preset_work_precision(bool quick);
+
+// CSV preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable
+void write_preset_work(std::FILE* f, const std::vector<PresetPoint>& pts);
+
+// Per preset: the smallest error of swept and of split contacts, and the cheapest
+// configuration within 1 m and within 0.1 m.
+void add_preset_figures(StudySummary& s, const std::vector<PresetPoint>& pts);
+
+}  // namespace eulerlab
