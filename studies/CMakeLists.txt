@@ -30,6 +30,7 @@ add_library(eulerlab_studies STATIC
   drag_fall_error.cpp
   cost.cpp
   cost_bounce.cpp
+  cost_presets.cpp
   tunnelling.cpp
   restitution.cpp
   restitution_energy.cpp
