@@ -55,13 +55,20 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     while (bw.steps < n && !out.instability) {
         const long long chunk = std::min(every - bw.steps % every, n - bw.steps);
         const double block_start = cpu_now();
-        out.instability = advance(bw, chunk, true, out.events);
+        if (!opt.keep_going) {
+            out.instability = advance(bw, chunk, true, out.events);
+        } else {
+            for (long long j = 0; j < chunk && !out.instability && !out.stopped; ++j) {
+                out.instability = advance(bw, 1, true, out.events);
+                out.stopped = !opt.keep_going(bw.steps, substeps(bw));
+            }
+        }
         cpu += cpu_now() - block_start;
         if (!opt.keep_events) {
             out.event_count += static_cast<long long>(out.events.size());
             out.events.clear();
         }
-        if (out.instability) break;
+        if (out.instability || out.stopped) break;
         gather_state(bw, sample);
         sink(step_time(bw.steps, plan.run.dt), sample);
     }

@@ -19,6 +19,11 @@ struct RunOptions {
     long long steps_per_sample = 1;   // >= 1; the last sample is at t_end whatever this is
     bool record_events = false;
     bool keep_events = true;          // false: events are counted, not kept (bounded memory)
+    // When set, asked after every outer step with the steps and inner steps so far; false
+    // stops the run there (RunOutcome::stopped). A bound on counted work (studies/tune.h)
+    // that holds inside a sample block, where one outer step of the adaptive integrator
+    // can take up to 3e5 inner steps per particle.
+    std::function<bool(long long steps, long long substeps)> keep_going = nullptr;
 };
 
 struct RunOutcome {
@@ -27,6 +32,7 @@ struct RunOutcome {
     double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks (all threads)
     std::size_t threads = 1;          // blocks the particles were stepped in (sim/blocked_world.h)
     std::optional<Instability> instability;
+    bool stopped = false;             // RunOptions::keep_going said stop (no sample after it)
     EventLog events;                  // when recorded and kept
     long long event_count = 0;        // events recorded, kept or not
 };

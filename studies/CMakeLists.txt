@@ -19,6 +19,7 @@ add_library(eulerlab_studies STATIC
   restitution_energy.cpp
   restitution_split.cpp
   tune.cpp
+  work_cost.cpp
   tuning.cpp
   bench.cpp
 )

@@ -2,16 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <ctime>
 #include <functional>
 #include <limits>
 #include <stdexcept>
-
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "reference/compare.h"
 #include "sim/plan.h"
@@ -69,7 +63,7 @@ std::size_t particles_to_tune(const Scene& scene, const TuneOptions& opt) {
 struct ReferenceRun {
     Trajectory trajectory;
     double error = 0.0;   // m
-    double cost = 0.0;    // CPU s per particle per simulated second
+    ReferenceStats stats;
     double max_speed = 0.0;
 };
 
@@ -90,7 +84,7 @@ ReferenceRun run_reference(const Scene& scene, const TuneOptions& opt) {
     const ReferenceErrorEstimate est = reference_error_estimate(plan, times, opt.reference, first);
     ReferenceRun r;
     r.error = est.max_position_error;
-    r.cost = first.stats.cpu_seconds / (double(plan.particle_count()) * scene.run.t_end);
+    r.stats = first.stats;
     r.max_speed = max_speed_of(first.trajectory);
     r.trajectory = std::move(first.trajectory);
     return r;
@@ -147,6 +141,11 @@ void judge_tunnelling(const TuneSweep& sw, const TuneConfig& c, TuneCandidate& c
 std::vector<TuneConfig> configurations(const TuneOptions& opt, const std::vector<ScalarKind>& scalars,
                                        bool contacts) {
     std::vector<TuneConfig> out;
+    // The book's scheme in its extra arithmetics first: it is then the row read as "the
+    // book's own scheme".
+    for (ScalarKind x : opt.book_scalars)
+        if (std::find(scalars.begin(), scalars.end(), x) == scalars.end())
+            out.push_back({IntegratorKind::book, CollisionMode::discrete, ResponseMode::force, x, {}, TuneStop::ladder_end});
     for (ScalarKind x : scalars) {
         for (IntegratorKind k : opt.integrators) {
             // The book's scheme is its one-step impact force; the others take the impulse
@@ -174,43 +173,22 @@ Scene candidate_scene(const Scene& base, const TuneConfig& c, double dt) {
     return s;
 }
 
-// A run that went over its CPU budget: where it stopped.
-struct OverBudget {
-    double t = 0.0;        // s, simulated
-    double seconds = 0.0;  // CPU used
-};
-
-double process_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// Checks the budget at every sample (the run loop offers no other way to stop) and keeps
-// the trajectory when asked to.
+// One run of the candidate: its trajectory at the output spacing (when asked), its
+// counted work and its measured CPU. `keep_going` bounds the work inside the run.
 template <class T>
-SampleSink<T> budgeted_sink(Trajectory* out, double budget) {
-    SampleSink<T> keep = out ? collect_into<T>(*out) : SampleSink<T>{};
-    const double start = process_cpu_seconds();
-    return [keep, start, budget](double t, const State<T>& s) {
-        const double used = process_cpu_seconds() - start;
-        if (used > budget) throw OverBudget{t, used};
-        if (keep) keep(t, s);
-    };
-}
-
-// One run of the candidate: its trajectory at the output spacing and its CPU time.
-template <class T>
-RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double budget) {
+RunOutcome simulate(const Scene& scene, long long every, Trajectory* out,
+                    const std::function<bool(long long, long long)>& keep_going) {
     const Plan<T> plan = compile_plan<T>(scene);
     RunOptions ro;
     ro.steps_per_sample = every;
-    return run_simulation<T>(plan, ro, budgeted_sink<T>(out, budget));
+    ro.keep_going = keep_going;
+    return run_simulation<T>(plan, ro, out ? collect_into<T>(*out) : SampleSink<T>([](double, const State<T>&) {}));
 }
 
-RunOutcome simulate(const Scene& scene, long long every, Trajectory* out, double budget) {
-    return stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, out, budget)
-                                               : simulate<double>(scene, every, out, budget);
+RunOutcome simulate(const Scene& scene, long long every, Trajectory* out,
+                    const std::function<bool(long long, long long)>& keep_going = {}) {
+    return stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, out, keep_going)
+                                               : simulate<double>(scene, every, out, keep_going);
 }
 
 std::string describe(const Instability& u) {
@@ -219,16 +197,21 @@ std::string describe(const Instability& u) {
     return b;
 }
 
-double cost_of(const RunOutcome& r, const Scene& s) {
-    return r.cpu_seconds / (double(particles_in(s)) * s.run.t_end);
+std::size_t surfaces_of(const Scene& s) { return s.obstacle.size() + (s.ground ? 1 : 0); }
+
+double particle_seconds(const Scene& s, double t) { return double(particles_in(s)) * t; }
+
+// Per particle per simulated second over the first t seconds.
+double cost_of(const RunWork& w, const Scene& s, double t) { return work_units(w) / particle_seconds(s, t); }
+
+RunWork work_of(const Scene& s, long long steps, long long substeps) {
+    return run_work(s.run.integrator, s.run.collisions, particles_in(s), surfaces_of(s), steps, substeps);
 }
 
-double budget_seconds(const Scene& s, const TuneOptions& opt, double max_cost) {
-    return std::max(opt.min_budget_seconds, max_cost * double(particles_in(s)) * s.run.t_end);
-}
+// The work of these integrators per outer step is fixed, so a run's work is known before it runs.
+bool fixed_work(IntegratorKind k) { return k != IntegratorKind::substep && k != IntegratorKind::adaptive; }
 
-TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref,
-                           const TuneSweep& sw, const TuneOptions& opt) {
+TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref, const TuneSweep& sw) {
     TuneCandidate cand;
     cand.divisor = k;
     cand.dt = base.run.dt / double(k);
@@ -236,23 +219,46 @@ TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const 
     judge_tunnelling(sw, c, cand);
     cand.max_position_error = cand.rms_position_error = inf;
     const Scene s = candidate_scene(base, c, cand.dt);
+    const long long steps = *step_count(s.run.t_end, s.run.dt);
+    const double budget = sw.max_cost * particle_seconds(s, s.run.t_end);  // wu for the run
+    if (fixed_work(c.integrator)) {
+        const RunWork whole = work_of(s, steps, 0);
+        if (work_units(whole) > budget) {
+            // Not run: the step at which the budget would be spent.
+            cand.abandoned = true;
+            cand.work = whole;
+            cand.cost = cost_of(whole, s, s.run.t_end);
+            const double per_step = work_units(work_of(s, 1, 0));
+            cand.t_reached = step_time(static_cast<long long>(budget / per_step), s.run.dt);
+            return cand;
+        }
+    }
+    long long stopped_steps = 0, stopped_substeps = 0;
+    auto keep_going = [&](long long n, long long sub) {
+        if (work_units(work_of(s, n, sub)) <= budget) return true;
+        stopped_steps = n;
+        stopped_substeps = sub;
+        return false;
+    };
     Trajectory tr;
-    RunOutcome r;
-    try {
-        r = simulate(s, k, &tr, budget_seconds(s, opt, sw.max_cost));
-    } catch (const OverBudget& b) {
+    const RunOutcome r = fixed_work(c.integrator) ? simulate(s, k, &tr) : simulate(s, k, &tr, keep_going);
+    cand.timed_runs = 1;
+    if (r.stopped) {
         cand.abandoned = true;
-        cand.t_reached = b.t;
+        cand.t_reached = step_time(stopped_steps, s.run.dt);
+        cand.work = work_of(s, stopped_steps, stopped_substeps);
         // A lower bound: the run had not finished.
-        cand.cost = b.seconds / (double(particles_in(s)) * std::max(b.t, s.run.dt));
+        cand.cost = cost_of(cand.work, s, cand.t_reached);
+        cand.cpu_measured = r.cpu_seconds / particle_seconds(s, cand.t_reached);
         return cand;
     }
-    cand.cost = cost_of(r, s);
-    cand.t_reached = s.run.t_end;
+    cand.work = work_of(s, r.steps, r.substeps);
+    cand.t_reached = r.instability ? r.instability->t : s.run.t_end;
+    cand.cost = cost_of(cand.work, s, s.run.t_end);
+    cand.cpu_measured = r.cpu_seconds / particle_seconds(s, s.run.t_end);
     if (r.instability) {
         cand.stable = false;
         cand.instability = describe(*r.instability);
-        cand.t_reached = r.instability->t;
         return cand;
     }
     const TrajectoryError e = compare_trajectories(tr, ref.trajectory, s.world);
@@ -261,129 +267,14 @@ TuneCandidate measure_here(const Scene& base, const TuneConfig& c, int k, const 
     return cand;
 }
 
-// ------------------------------------------------------------------------------------
-// Measuring in a child process. The budget check above runs only between samples, and
-// one outer step of some integrators can take unbounded time (the adaptive step
-// doubling shrinks to 1e-6 dt at a contact it cannot resolve, a million substeps per
-// outer step). A forked child bounds every candidate: the parent watches its CPU clock
-// and kills it past the limit. (Not RLIMIT_CPU: with a CPU limit armed, Linux reads the
-// process CPU clock at tick resolution, and the run's own timing would read 0.) The
-// child inherits the reference trajectory and sends back only the candidate's numbers.
-
-std::string encode(const TuneCandidate& c) {
-    char b[256];
-    std::snprintf(b, sizeof b, "%d %d %a %a %a %a\n", int(c.stable), int(c.abandoned), c.max_position_error,
-                  c.rms_position_error, c.cost, c.t_reached);
-    return b + c.instability;
-}
-
-void decode(const std::string& text, TuneCandidate& c) {
-    int stable = 1, abandoned = 0;
-    if (std::sscanf(text.c_str(), "%d %d %la %la %la %la", &stable, &abandoned, &c.max_position_error,
-                    &c.rms_position_error, &c.cost, &c.t_reached) != 6)
-        throw std::runtime_error("tune: bad result from a measuring process: " + text.substr(0, 200));
-    c.stable = stable != 0;
-    c.abandoned = abandoned != 0;
-    const std::size_t nl = text.find('\n');
-    c.instability = nl == std::string::npos ? "" : text.substr(nl + 1);
-}
-
-[[noreturn]] void child_measure(int fd, const std::function<std::string()>& work) {
-    std::string out;
-    try {
-        out = "ok\n" + work();
-    } catch (const std::exception& e) {
-        out = std::string("error\n") + e.what();
-    }
-    for (std::size_t done = 0; done < out.size();) {
-        const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
-        if (n <= 0) break;
-        done += std::size_t(n);
-    }
-    ::_exit(0);
-}
-
-double cpu_seconds_of(pid_t pid) {
-    clockid_t clock;
-    timespec ts{};
-    if (::clock_getcpuclockid(pid, &clock) != 0 || ::clock_gettime(clock, &ts) != 0) return 0.0;  // gone
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// Reads the child's output until it closes the pipe; kills it past cpu_limit seconds.
-// Returns false when it was killed.
-bool collect_child(pid_t pid, int fd, double cpu_limit, std::string& text) {
-    char buf[4096];
-    for (;;) {
-        pollfd p{fd, POLLIN, 0};
-        if (::poll(&p, 1, 20) > 0) {
-            const ssize_t n = ::read(fd, buf, sizeof buf);
-            if (n <= 0) return true;  // end of output
-            text.append(buf, std::size_t(n));
-        }
-        if (cpu_seconds_of(pid) > cpu_limit) {
-            ::kill(pid, SIGKILL);
-            return false;
-        }
-    }
-}
-
-// Runs work in a child limited to cpu_limit CPU seconds: its text, or nothing when the
-// limit stopped it.
-std::optional<std::string> run_limited(double cpu_limit, const std::function<std::string()>& work) {
-    int fds[2];
-    if (::pipe(fds) != 0) throw std::runtime_error("tune: pipe failed");
-    std::fflush(nullptr);  // nothing buffered is written twice
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("tune: fork failed");
-    if (pid == 0) {
-        ::close(fds[0]);
-        child_measure(fds[1], work);
-    }
-    ::close(fds[1]);
-    std::string text;
-    const bool finished = collect_child(pid, fds[0], cpu_limit, text);
-    ::close(fds[0]);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!finished) return std::nullopt;
-    if (text.rfind("ok\n", 0) == 0) return text.substr(3);
-    if (text.rfind("error\n", 0) == 0) throw std::runtime_error(text.substr(6));
-    throw std::runtime_error("tune: a measuring process failed (status " + std::to_string(status) + ")");
-}
-
-TuneCandidate measure(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref, const TuneSweep& sw,
-                      const TuneOptions& opt) {
-    const Scene s = candidate_scene(base, c, base.run.dt / double(k));
-    const double budget = budget_seconds(s, opt, sw.max_cost);
-    // The child's own budget check stops it first where it can (and says when); the
-    // limit is the backstop.
-    const std::optional<std::string> text =
-        run_limited(budget * 1.2 + 1.0, [&] { return encode(measure_here(base, c, k, ref, sw, opt)); });
-    TuneCandidate cand;
-    cand.divisor = k;
-    cand.dt = s.run.dt;
-    cand.step_length = ref.max_speed * cand.dt;
-    judge_tunnelling(sw, c, cand);
-    if (text) {
-        decode(*text, cand);
-        return cand;
-    }
-    cand.abandoned = true;  // stopped inside one step: at least the budget, when is unknown
-    cand.t_reached = NAN;
-    cand.max_position_error = cand.rms_position_error = inf;
-    cand.cost = budget / (double(particles_in(s)) * s.run.t_end);
-    return cand;
-}
-
-// More timed runs of a candidate that answers some tolerance: its cost is the minimum
-// (the run least disturbed by the rest of the machine). Unbudgeted: it finished once.
+// More timed runs of a candidate that answers some tolerance, for its measured CPU: the
+// minimum (the run least disturbed by the rest of the machine). Reported, not decided on.
 void time_again(const Scene& base, const TuneConfig& c, TuneCandidate& cand, int repetitions) {
     const Scene s = candidate_scene(base, c, cand.dt);
     for (; cand.timed_runs < repetitions; ++cand.timed_runs)
-        cand.cost = std::min(cand.cost, cost_of(simulate(s, cand.divisor, nullptr, inf), s));
+        cand.cpu_measured =
+            std::min(cand.cpu_measured, simulate(s, cand.divisor, nullptr).cpu_seconds / particle_seconds(s, s.run.t_end));
 }
-
 // The rms error has stopped falling: no better than ratio x the best at span x dt or more.
 bool on_plateau(const std::vector<TuneCandidate>& cands, double ratio, double span) {
     const TuneCandidate& last = cands.back();
@@ -429,7 +320,7 @@ void sweep_config(const Scene& base, TuneConfig& c, const std::vector<double>& t
     std::sort(ks.begin(), ks.end());
     c.stop = TuneStop::ladder_end;
     for (std::size_t j = 0; j < ks.size(); ++j) {
-        c.candidates.push_back(measure(base, c, ks[j], ref, sw, opt));
+        c.candidates.push_back(measure(base, c, ks[j], ref, sw));
         c.candidates.back().smallest = j + 1 == ks.size();
         progress.tick();
         time_answers(base, c, tolerances, answered, opt);
@@ -498,7 +389,10 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
 
     const ReferenceRun ref = run_reference(base, opt);
     sw.reference_error = ref.error;
-    sw.reference_cost = ref.cost;
+    const double reference_particle_seconds = double(sw.particles) * sw.t_end;
+    sw.reference_stats = ref.stats;
+    sw.reference_cost = work_units(ref.stats) / reference_particle_seconds;
+    sw.reference_cpu_measured = ref.stats.cpu_seconds / reference_particle_seconds;
     sw.max_speed = ref.max_speed;
     sw.min_tolerance = opt.refuse_factor * ref.error;
     refuse_below_resolution(sw, *std::min_element(tolerances.begin(), tolerances.end()));
@@ -510,7 +404,7 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.confirm = opt.confirm;
     sw.plateau_ratio = opt.plateau_ratio;
     sw.plateau_span = opt.plateau_span;
-    sw.max_cost = opt.max_cost_factor * ref.cost;
+    sw.max_cost = opt.max_cost_factor * sw.reference_cost;
 
     sw.configs = configurations(opt, sw.scalars, sw.has_contacts);
     Progress progress("tune " + scene.source, static_cast<long long>(sw.configs.size() * opt.divisors.size()));
@@ -526,7 +420,7 @@ namespace {
 std::string failed_criteria(const TuneCandidate& c, double tolerance) {
     std::string s;
     auto add = [&](const char* w) { s += (s.empty() ? "" : "+") + std::string(w); };
-    if (c.abandoned) add("cost");
+    if (c.abandoned) add("work budget");
     if (!c.stable) add("stability");
     if (!c.tunnel_safe) add("tunnelling");
     if (!c.abandoned && c.stable && c.max_position_error > tolerance) add("accuracy");
@@ -538,7 +432,8 @@ std::string nothing_passes(const TuneConfig& c, double tolerance, double max_cos
     const TuneCandidate& last = c.candidates.back();
     switch (c.stop) {
         case TuneStop::plateau: return "none: error floor from dt = " + g3(last.dt) + " s";
-        case TuneStop::cost: return "none: over budget (" + g3(max_cost_factor) + "x reference) at dt = " + g3(last.dt) + " s";
+        case TuneStop::cost:
+            return "none: over the work budget (" + g3(max_cost_factor) + "x the reference) at dt = " + g3(last.dt) + " s";
         default: return "none down to dt = " + g3(last.dt) + " s (" + failed_criteria(last, tolerance) + ")";
     }
 }
@@ -565,7 +460,21 @@ const TuneCandidate& best_of(const TuneResult& r, const TuneRow& row) {
     return r.sweep.configs[row.config].candidates[row.best];
 }
 
-std::string cost_text(double c) { return g3(c * 1e6) + " us"; }
+std::string cost_text(double c) { return g3(c) + " wu"; }
+
+std::string cpu_text(double c) { return std::isfinite(c) ? g3(c * 1e6) + " us" : std::string("-"); }
+
+// Why candidate j, which has the smallest error of its configuration, does not pass.
+std::string why_not(const TuneConfig& cfg, std::size_t j, double tolerance, bool confirm) {
+    const TuneCandidate& c = cfg.candidates[j];
+    if (!c.passes(tolerance)) return "it fails on " + failed_criteria(c, tolerance);
+    if (!confirm || j + 1 >= cfg.candidates.size())
+        return "the search stopped before a smaller dt could confirm it";
+    const TuneCandidate& next = cfg.candidates[j + 1];
+    return "it is not confirmed: the next smaller dt, " + g3(next.dt) + " s, fails on " +
+           failed_criteria(next, tolerance) +
+           (next.abandoned || !next.stable ? "" : " (error " + g3(next.max_position_error) + " m)");
+}
 
 std::string configuration_text(const TuneResult& r, const TuneRow& row, const TuneCandidate& c) {
     const TuneConfig& cfg = r.sweep.configs[row.config];
@@ -578,8 +487,9 @@ std::string summary_of(const TuneResult& r) {
         const TuneRow& row = r.rows[*r.recommended];
         const TuneCandidate& c = chosen(r, row);
         std::string s = "recommended: " + configuration_text(r, row, c) + ": max error " + g3(c.max_position_error) +
-                        " m <= " + g3(r.tolerance) + " m, cost " + cost_text(c.cost) +
-                        " CPU per particle per simulated second";
+                        " m <= " + g3(r.tolerance) + " m, work " + cost_text(c.cost) +
+                        " per particle per simulated second (" + g3(c.cost / r.sweep.reference_cost) +
+                        "x the reference's)";
         if (r.sweep.confirm && c.smallest) s += " (the smallest candidate dt: no smaller one confirms it)";
         if (r.book && r.rows[*r.book].passing && *r.book != *r.recommended)
             s += ", " + g3(chosen(r, r.rows[*r.book]).cost / c.cost) + "x cheaper than the book's scheme at its own "
@@ -588,8 +498,13 @@ std::string summary_of(const TuneResult& r) {
     }
     const TuneRow& row = r.rows[r.best];
     const TuneCandidate& c = best_of(r, row);
-    return "no configuration meets " + g3(r.tolerance) + " m; the best is " + configuration_text(r, row, c) +
-           " with error " + g3(c.max_position_error) + " m (cost " + cost_text(c.cost) + ")";
+    if (!std::isfinite(c.max_position_error))
+        return "no configuration passes at " + g3(r.tolerance) + " m: none finished stable within the work budget";
+    return "no configuration passes at " + g3(r.tolerance) + " m (stable, tunnel-safe, within the work budget, "
+           "confirmed by the next smaller dt); the smallest error measured is " + g3(c.max_position_error) +
+           " m, by " + configuration_text(r, row, c) + ", and " +
+           why_not(r.sweep.configs[row.config], row.best, r.tolerance, r.sweep.confirm) + " (work " +
+           cost_text(c.cost) + " per particle per simulated second)";
 }
 
 }  // namespace
@@ -639,8 +554,10 @@ struct Cells {
     std::vector<std::string> cols;
 };
 
+// Measured columns end in "(measured)" (README, "Output files"): everything else is
+// counted and comes out the same on every run.
 const std::vector<std::string> header{"configuration", "largest passing dt", "limited by", "max error",
-                                      "cost/(particle*s)", "runs"};
+                                      "work/(particle*s)", "CPU/(particle*s) (measured)", "timed runs"};
 
 Cells cells_of(const TuneResult& r, const TuneRow& row) {
     const TuneConfig& cfg = r.sweep.configs[row.config];
@@ -650,24 +567,35 @@ Cells cells_of(const TuneResult& r, const TuneRow& row) {
         // The smallest candidate has no smaller one to confirm it.
         const std::string mark = r.sweep.confirm && c.smallest ? " *" : "";
         return {{name, g3(c.dt) + " s" + mark, row.limited_by, g3(c.max_position_error) + " m", cost_text(c.cost),
-                 std::to_string(c.timed_runs)}};
+                 cpu_text(c.cpu_measured), std::to_string(c.timed_runs)}};
     }
     const TuneCandidate& b = best_of(r, row);
     if (!std::isfinite(b.max_position_error))  // no candidate finished (unstable or over budget)
-        return {{name, "-", row.limited_by, "-", ">= " + cost_text(b.cost), std::to_string(b.timed_runs)}};
+        return {{name, "-", row.limited_by, "-", ">= " + cost_text(b.cost), cpu_text(b.cpu_measured),
+                 std::to_string(b.timed_runs)}};
     return {{name, "-", row.limited_by, "best " + g3(b.max_position_error) + " m at " + g3(b.dt) + " s",
-             cost_text(b.cost), std::to_string(b.timed_runs)}};
+             cost_text(b.cost), cpu_text(b.cpu_measured), std::to_string(b.timed_runs)}};
+}
+
+// The reference as the table's last row: its error estimate, counted work and CPU.
+Cells reference_cells(const TuneSweep& s) {
+    return {{"reference (CVODE, rtol " + g3(s.reference_rtol) + ")", "-", "-",
+             "estimate " + g3(s.reference_error) + " m", cost_text(s.reference_cost), cpu_text(s.reference_cpu_measured),
+             "1"}};
 }
 
 // What the words of the "limited by" column mean.
 std::string legend_text(const TuneSweep& s) {
     return "limited by: the criterion that the next larger dt failed (output spacing: the largest candidate "
            "passes); none: error floor = at that dt the rms error is above " + g3(s.plateau_ratio) +
-           "x the best at " + g3(s.plateau_span) + "x the dt or more, so a smaller dt does not help; over budget = the run costs more than " + g3(s.max_cost_factor) +
-           "x the reference, and smaller dt cost more still. A dt passes only when the next smaller one passes "
+           "x the best at " + g3(s.plateau_span) + "x the dt or more, so a smaller dt does not help; work budget = "
+           "the run's counted work is more than " + g3(s.max_cost_factor) +
+           "x the reference's, and smaller dt cost more still. A dt passes only when the next smaller one passes "
            "too (in a chaotic scene the max error is not monotone in dt); * marks the smallest candidate, which "
-           "has none to confirm it. Errors of failing rows: the smallest "
-           "on the ladder and its dt; costs: of that candidate.";
+           "has none to confirm it. Errors of failing rows: the smallest on the ladder and its dt; work: of that "
+           "candidate (>= : a lower bound, the run was stopped). Work is counted and priced by the fixed cost "
+           "model (wu, README), and decides; CPU is measured (the minimum of the timed runs; - : not run) and "
+           "only reported.";
 }
 
 std::string settings_text(const TuneResult& r) {
@@ -677,11 +605,18 @@ std::string settings_text(const TuneResult& r) {
     if (s.particles < s.particles_in_scene) t += " (the first " + std::to_string(s.particles) + " in scene order)";
     std::string scalars;
     for (ScalarKind x : s.scalars) scalars += (scalars.empty() ? "" : " and ") + std::string(to_string(x));
+    for (const TuneConfig& c : s.configs)
+        if (std::find(s.scalars.begin(), s.scalars.end(), c.scalar) == s.scalars.end())
+            scalars += std::string(" (and the book's scheme in ") + to_string(c.scalar) + ")";
     t += ", " + std::to_string(s.obstacles) + " obstacles, t_end " + g3(s.t_end) + " s, " + scalars +
          ", candidates dt = " + g3(s.spacing) + " s / k; tolerance " + g3(r.tolerance) + " m\n";
+    const double ps = double(s.particles) * s.t_end;
     t += "reference: CVODE at rtol " + g3(s.reference_rtol) + ", error estimate " + g3(s.reference_error) +
-         " m (against rtol/100), cost " + cost_text(s.reference_cost) + " per particle per simulated second; "
-         "smallest accepted tolerance " + g3(s.min_tolerance) + " m\n";
+         " m (against rtol/100); per particle per simulated second " + g3(double(s.reference_stats.steps) / ps) +
+         " steps, " + g3(double(s.reference_stats.rhs_evals) / ps) + " right-hand sides and " +
+         g3(double(s.reference_stats.root_evals) / ps) + " root-function evaluations, work " +
+         cost_text(s.reference_cost) + "; budget " + g3(s.max_cost_factor) + "x that, " + cost_text(s.max_cost) +
+         "; smallest accepted tolerance " + g3(s.min_tolerance) + " m\n";
     return t;
 }
 
@@ -690,6 +625,7 @@ std::string settings_text(const TuneResult& r) {
 std::string tune_table_text(const TuneResult& r) {
     std::vector<Cells> rows{{header}};
     for (const TuneRow& row : r.rows) rows.push_back(cells_of(r, row));
+    rows.push_back(reference_cells(r.sweep));
     std::vector<std::size_t> width(header.size(), 0);
     for (const Cells& c : rows)
         for (std::size_t k = 0; k < c.cols.size(); ++k) width[k] = std::max(width[k], c.cols[k].size());
@@ -705,8 +641,9 @@ std::string tune_table_text(const TuneResult& r) {
 
 std::string tune_markdown(const TuneResult& r, const std::string& title) {
     std::string t = "## " + title + "\n\n" + settings_text(r) + "\n**Criteria.** " + criterion_text(r.sweep) +
-                    ". Cost: CPU seconds of the stepping per particle per simulated second, the minimum of the timed "
-                    "runs.\n\n";
+                    ". Cost: counted work (particle-steps, force evaluations, contact tests; the reference's steps, "
+                    "right-hand sides and root evaluations) priced by the fixed cost model in work units (wu) per "
+                    "particle per simulated second; the CPU seconds beside it are measured and decide nothing.\n\n";
     auto line = [](const std::vector<std::string>& c) {
         std::string l = "|";
         for (const std::string& x : c) l += " " + x + " |";
@@ -714,6 +651,7 @@ std::string tune_markdown(const TuneResult& r, const std::string& title) {
     };
     t += line(header) + line(std::vector<std::string>(header.size(), "---"));
     for (const TuneRow& row : r.rows) t += line(cells_of(r, row).cols);
+    t += line(reference_cells(r.sweep).cols);
     t += "\n" + legend_text(r.sweep) + "\n\n**" + r.summary + ".**\n";
     return t;
 }
@@ -735,7 +673,11 @@ nlohmann::json candidate_json(const TuneCandidate& c) {
     j["tunnel_safe"] = c.tunnel_safe;
     j["max_position_error"] = num_or_null(c.max_position_error);
     j["rms_position_error"] = num_or_null(c.rms_position_error);
+    j["particle_steps"] = c.work.particle_steps;
+    j["rhs_evals"] = c.work.rhs_evals;
+    j["contact_tests"] = c.work.contact_tests;
     j["cost"] = c.cost;
+    j["cpu_measured_s"] = num_or_null(c.cpu_measured);
     j["timed_runs"] = c.timed_runs;
     return j;
 }
@@ -745,7 +687,7 @@ nlohmann::json choice_json(const TuneResult& r, const TuneRow& row, const TuneCa
     return {{"integrator", to_string(cfg.integrator)}, {"collisions", to_string(cfg.collisions)},
             {"response", to_string(cfg.response)},     {"scalar", to_string(cfg.scalar)}, {"dt", c.dt},
             {"max_position_error", num_or_null(c.max_position_error)}, {"cost", c.cost},
-            {"confirmed", !(r.sweep.confirm && c.smallest)}};
+            {"cpu_measured_s", num_or_null(c.cpu_measured)}, {"confirmed", !(r.sweep.confirm && c.smallest)}};
 }
 
 }  // namespace
@@ -763,9 +705,17 @@ nlohmann::json to_json(const TuneResult& r) {
     for (ScalarKind x : s.scalars) j["scalars"].push_back(to_string(x));
     j["max_cost_factor"] = s.max_cost_factor;
     j["confirm"] = s.confirm;
-    j["cost_unit"] = "CPU seconds per particle per simulated second";
-    j["reference"] = {{"solver", "cvode_adams"}, {"rtol", s.reference_rtol}, {"error_estimate", s.reference_error},
-                      {"cost", s.reference_cost}, {"min_tolerance", s.min_tolerance}};
+    j["cost_unit"] = "work units (wu, the fixed cost model of README) per particle per simulated second";
+    j["cpu_measured_unit"] = "measured CPU seconds per particle per simulated second (reported, not decided on)";
+    j["reference"] = {{"solver", "cvode_adams"},
+                      {"rtol", s.reference_rtol},
+                      {"error_estimate", s.reference_error},
+                      {"steps", s.reference_stats.steps},
+                      {"rhs_evals", s.reference_stats.rhs_evals},
+                      {"root_evals", s.reference_stats.root_evals},
+                      {"cost", s.reference_cost},
+                      {"cpu_measured_s", s.reference_cpu_measured},
+                      {"min_tolerance", s.min_tolerance}};
     j["criteria"] = {{"text", criterion_text(s)},
                      {"max_speed", s.max_speed},
                      {"detection_length", num_or_null(s.detection_length)},

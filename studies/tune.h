@@ -22,17 +22,22 @@
 //      (c) the max position error over all particles and samples against the reference
 //          is <= the tolerance;
 //    and the next smaller candidate passes too (TuneOptions::confirm);
-//  - a run that costs more than max_cost_factor x the reference is abandoned, with the
-//    smaller dt of that configuration (the search would only get dearer); each run is
-//    measured in a child process that is killed past the budget, because one step of an
-//    integrator can take unbounded time;
-//  - its cost is the CPU time of the stepping per particle per simulated second, the
-//    minimum of a few repetitions (the first run only for candidates that fail).
+//  - costs are counted work priced by the fixed cost model of studies/work_cost.h (work
+//    units, wu, per particle per simulated second), so every decision is the same on any
+//    machine under any load; the CPU time of the stepping is measured beside it and
+//    reported (the minimum of a few repetitions for the candidates that answer a
+//    tolerance), never decided on;
+//  - a run whose work exceeds max_cost_factor x the reference's (in the same units) is
+//    abandoned, with the smaller dt of that configuration (they would cost more still).
+//    Integrators with a fixed work per step are abandoned before they run (their work is
+//    known); substep and adaptive are stopped in the run loop at the first outer step past
+//    the budget (RunOptions::keep_going), deterministically.
 // The reference is CVODE at rtol 1e-10 with its own error estimate (the same run at a
 // 100x tighter tolerance); a tolerance below 10x that estimate is refused, because the
 // reference could not tell a passing run from a failing one.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
@@ -43,6 +48,7 @@
 
 #include "reference/reference.h"
 #include "sim/scene.h"
+#include "studies/work_cost.h"
 
 namespace eulerlab {
 
@@ -76,12 +82,13 @@ struct TuneOptions {
     int repetitions = 3;                       // timed runs of a passing candidate; the cost is their minimum
     double refuse_factor = 10.0;               // tolerance must be >= this x the reference's error estimate
     double miss = 0.01;                        // criterion (b): share of a uniform beam discrete collisions may miss
-    // A candidate whose run costs more than this many times the reference is abandoned,
-    // and so are the smaller dt of its configuration (they cost more still): the
-    // reference itself would then be the cheaper way to that accuracy. The budget is at
-    // least min_budget_seconds of CPU per run, so that a tiny scene is not cut by timer noise.
+    // A candidate whose counted work is more than this many times the reference's is
+    // abandoned, and so are the smaller dt of its configuration (they cost more still):
+    // the reference itself would then be the cheaper way to that accuracy.
     double max_cost_factor = 10.0;
-    double min_budget_seconds = 0.5;
+    // The book's scheme (integrator book, force response) also in these arithmetics, beside
+    // `scalars` (the tuning study: the book's own arithmetic, listing).
+    std::vector<ScalarKind> book_scalars;
     ReferenceOptions reference;                // rtol 1e-10, CVODE Adams
 };
 
@@ -100,12 +107,15 @@ struct TuneCandidate {
     double step_length = 0.0;                  // m: v_max·dt
     double missed_share = 0.0;                 // of a uniform beam at v_max, worst obstacle (0: swept or none)
     bool tunnel_safe = true;                   // criterion (b)
-    bool abandoned = false;                    // cost over the budget: stopped at t_reached, error unknown
+    bool abandoned = false;                    // work over the budget: stopped at t_reached, error unknown
     double t_reached = 0.0;                    // s
     double max_position_error = 0.0;           // m, over all particles and samples (inf when unstable)
     double rms_position_error = 0.0;           // m
-    double cost = 0.0;                         // CPU s per particle per simulated second
-    int timed_runs = 1;                        // runs the cost is the minimum of
+    RunWork work;                              // counted (of the whole run; up to t_reached when abandoned)
+    double cost = 0.0;                         // wu per particle per simulated second (work_cost.h; a lower
+                                               // bound when stopped in the run)
+    double cpu_measured = NAN;                 // measured CPU s per particle per simulated second (NaN: not run)
+    int timed_runs = 0;                        // runs cpu_measured is the minimum of
     bool passes(double tolerance) const {
         return !abandoned && stable && tunnel_safe && max_position_error <= tolerance;
     }
@@ -139,7 +149,9 @@ struct TuneSweep {
     bool has_contacts = false;
     double reference_rtol = 0.0;
     double reference_error = 0.0;              // m: the reference against itself at rtol/100
-    double reference_cost = 0.0;               // CPU s per particle per simulated second
+    ReferenceStats reference_stats;            // the reference run's counters (and its measured CPU)
+    double reference_cost = 0.0;               // wu per particle per simulated second
+    double reference_cpu_measured = 0.0;       // measured CPU s per particle per simulated second
     double max_speed = 0.0;                    // m/s: v_max of the reference run
     double detection_length = 0.0;             // m: min over particles and obstacles of R + r + tol (inf: none)
     double miss = 0.0;                         // criterion (b)'s share
@@ -147,7 +159,7 @@ struct TuneSweep {
     std::vector<std::pair<double, double>> reaches;  // (R + r, R + r + tol) per obstacle, r the smallest particle
     double min_tolerance = 0.0;                // m: refuse_factor x reference_error
     double max_cost_factor = 0.0;              // the budget in reference costs
-    double max_cost = 0.0;                     // CPU s per particle per simulated second: the budget
+    double max_cost = 0.0;                     // wu per particle per simulated second: the budget
     std::vector<TuneConfig> configs;
 };
 

@@ -1,9 +1,11 @@
 // Study 5: tuning (DESIGN.md §4). For each book preset, at the tolerances 1 m and 0.1 m,
 // the cheapest configuration (integrator, dt, collisions, arithmetic) that stays stable,
-// cannot miss a head-on obstacle pass and meets the tolerance against the reference,
-// found by studies/tune.h, with its cost and the table of every integrator.
+// misses at most 1 % of uniformly spread obstacle passes and meets the tolerance against
+// the reference, found by studies/tune.h, with its counted work (the decision) and its
+// measured CPU (reported), and the table of every integrator.
 //
-// Both arithmetics are tried: the presets compute in float as the book does, and the
+// Float and double are tried for every integrator, and the book's own scheme also in the
+// published program's arithmetic (listing): the presets compute as the book does, and the
 // study shows what float costs in accuracy. One sweep per preset serves both tolerances
 // (it runs down to the first confirmed pass of the tighter one).
 //
@@ -47,6 +49,7 @@ std::string tol_text(double t) { return t >= 1.0 ? "1 m" : "0.1 m"; }
 TuneOptions options_for(bool quick) {
     TuneOptions o;
     o.scalars = {ScalarKind::f32, ScalarKind::f64};
+    o.book_scalars = {ScalarKind::listing};  // the book's own scheme in the published program's arithmetic
     if (quick) {
         // Fewer particles and candidates: the same 30 s, because the errors of these
         // scenes grow with every bounce and a shorter run would hide that.
@@ -79,15 +82,17 @@ struct PresetRun {
 void write_candidates(const StudyContext& ctx, StudySummary& s, const PresetRun& run) {
     study_files::File f = study_files::open_table(ctx, s, "tuning-" + run.preset.name + ".csv");
     std::fputs("scalar,integrator,collisions,response,divisor,dt,stable,tunnel_safe,abandoned,max_error,rms_error,"
-               "cost,timed_runs\n", f.get());
+               "particle_steps,rhs_evals,contact_tests,cost_wu,cpu_measured_s,timed_runs\n", f.get());
     for (const TuneConfig& c : run.results.front().sweep.configs) {
         for (const TuneCandidate& k : c.candidates) {
             const double err = k.stable && !k.abandoned ? k.max_position_error : NAN;
             const double rms = k.stable && !k.abandoned ? k.rms_position_error : NAN;
-            std::fprintf(f.get(), "%s,%s,%s,%s,%d,%s,%d,%d,%d,%s,%s,%s,%d\n", to_string(c.scalar),
+            std::fprintf(f.get(), "%s,%s,%s,%s,%d,%s,%d,%d,%d,%s,%s,%s,%s,%s,%s,%s,%d\n", to_string(c.scalar),
                          to_string(c.integrator), to_string(c.collisions), to_string(c.response), k.divisor,
                          num(k.dt).c_str(), int(k.stable), int(k.tunnel_safe), int(k.abandoned), num(err).c_str(),
-                         num(rms).c_str(), num(k.cost).c_str(), k.timed_runs);
+                         num(rms).c_str(), num(k.work.particle_steps).c_str(), num(k.work.rhs_evals).c_str(),
+                         num(k.work.contact_tests).c_str(), num(k.cost).c_str(), num(k.cpu_measured).c_str(),
+                         k.timed_runs);
         }
     }
 }
@@ -184,10 +189,31 @@ double rk4_over_symplectic(const TuneSweep& sw, double TuneCandidate::*field, Co
     return n > 0 ? std::exp(sum / n) : NAN;
 }
 
-// The book's scheme as shipped (float, force response) at the scene's own dt: stable?
+// The book's scheme as published (listing arithmetic, force response).
+const TuneConfig* book_config(const TuneSweep& sw) {
+    return config_of(sw, IntegratorKind::book, CollisionMode::discrete, ScalarKind::listing);
+}
+
+// ... at the scene's own dt: stable?
 double book_stable_at_spacing(const TuneSweep& sw) {
-    const TuneConfig* c = config_of(sw, IntegratorKind::book, CollisionMode::discrete, ScalarKind::f32);
+    const TuneConfig* c = book_config(sw);
     return c && !c->candidates.empty() && c->candidates.front().divisor == 1 && c->candidates.front().stable ? 1.0 : 0.0;
+}
+
+double book_error_at_spacing(const TuneSweep& sw) {
+    const TuneConfig* c = book_config(sw);
+    return c && !c->candidates.empty() && c->candidates.front().divisor == 1 ? c->candidates.front().max_position_error
+                                                                             : NAN;
+}
+
+// The dt of its smallest error on the ladder.
+double book_best_dt(const TuneSweep& sw) {
+    const TuneConfig* c = book_config(sw);
+    if (!c || c->candidates.empty()) return NAN;
+    const TuneCandidate* best = &c->candidates.front();
+    for (const TuneCandidate& k : c->candidates)
+        if (k.max_position_error < best->max_position_error) best = &k;
+    return best->dt;
 }
 
 std::size_t meeting(const TuneResult& r) {
@@ -278,15 +304,18 @@ void add_result_figures(StudySummary& s, const PresetRun& run, const TuneResult&
     const TuneCandidate* c = recommended(r);
     if (!c) return;  // the recommendation's figures exist only when one passes
     s.add("recommended_dt_" + sfx, c->dt, "s", at + "dt of the cheapest passing configuration");
-    s.add("recommended_cost_" + sfx, c->cost, "s",
-          at + "its CPU seconds per particle per simulated second (minimum of the timed runs)");
+    s.add("recommended_cost_" + sfx, c->cost, "wu",
+          at + "its counted work per particle per simulated second, priced by the cost model (README)");
+    s.add("recommended_cpu_" + sfx + "_measured_s", c->cpu_measured, "s",
+          at + "its measured CPU seconds per particle per simulated second (minimum of the timed runs; reported, "
+          "not decided on)");
     s.add("recommended_error_ratio_" + sfx, c->max_position_error / r.tolerance, "1",
           at + "its max position error over the tolerance (<= 1 by the criterion)");
     s.add("recommended_cost_over_reference_" + sfx, c->cost / r.sweep.reference_cost, "1",
-          at + "its cost over the reference's (CVODE, rtol 1e-10) on the same particles");
-    if (const TuneCandidate* b = book_pass(r, ScalarKind::f32))
+          at + "its counted work over the reference's (CVODE, rtol 1e-10) on the same particles, in the same units");
+    if (const TuneCandidate* b = book_pass(r, ScalarKind::listing))
         s.add("speedup_vs_book_" + sfx, b->cost / c->cost, "1",
-              at + "cost of the book's scheme (float) at its own passing dt over the recommendation's");
+              at + "counted work of the book's scheme (listing) at its own passing dt over the recommendation's");
 }
 
 void add_preset_figures(StudySummary& s, const PresetRun& run) {
@@ -294,8 +323,10 @@ void add_preset_figures(StudySummary& s, const PresetRun& run) {
     const std::string& p = run.preset.tag;
     s.add("reference_error_estimate_" + p, sw.reference_error, "m",
           run.preset.name + ": max position error of the reference against itself at rtol/100");
-    s.add("reference_cost_" + p, sw.reference_cost, "s",
-          run.preset.name + ": the reference's CPU seconds per particle per simulated second");
+    s.add("reference_cost_" + p, sw.reference_cost, "wu",
+          run.preset.name + ": the reference's counted work per particle per simulated second (cost model)");
+    s.add("reference_cpu_" + p + "_measured_s", sw.reference_cpu_measured, "s",
+          run.preset.name + ": the reference's measured CPU seconds per particle per simulated second (reported)");
     // Configurations of one arithmetic, optionally of one integrator and one collision mode.
     auto is = [](std::optional<IntegratorKind> k, std::optional<CollisionMode> m, ScalarKind x) {
         return [=](const TuneConfig& c) {
@@ -311,10 +342,15 @@ void add_preset_figures(StudySummary& s, const PresetRun& run) {
           run.preset.name + ": the same over discrete collisions in double");
     s.add("best_error_swept_double_" + p, best_error(sw, is(any, CollisionMode::swept, ScalarKind::f64)), "m",
           run.preset.name + ": the same over swept collisions in double");
-    s.add("book_best_error_" + p, best_error(sw, is(IntegratorKind::book, std::nullopt, ScalarKind::f32)), "m",
-          run.preset.name + ": smallest max position error of the book's own scheme (float, force response) at any dt");
+    s.add("book_best_error_" + p, best_error(sw, is(IntegratorKind::book, std::nullopt, ScalarKind::listing)), "m",
+          run.preset.name + ": smallest max position error of the book's own scheme (listing arithmetic, force "
+          "response) at any dt of the ladder");
+    s.add("book_best_dt_" + p, book_best_dt(sw), "s",
+          run.preset.name + ": the dt at which the book's own scheme (listing) has that smallest error");
+    s.add("book_error_at_spacing_" + p, book_error_at_spacing(sw), "m",
+          run.preset.name + ": max position error of the book's own scheme (listing) at the scene's dt, 0.1 s");
     s.add("rk4_over_symplectic_cost_" + p, rk4_over_symplectic(sw, &TuneCandidate::cost), "1",
-          run.preset.name + ": the same mean of cost(rk4) / cost(symplectic) (timing ratio within one run)");
+          run.preset.name + ": the same mean of counted work(rk4) / work(symplectic) (cost model)");
     s.add("rk4_over_symplectic_rms_" + p, rk4_over_symplectic(sw, &TuneCandidate::rms_position_error), "1",
           run.preset.name + ": geometric mean over the dt both tried of rms error(rk4) / rms error(symplectic), "
           "swept collisions, double (below 1: rk4 more accurate at the same dt)");
@@ -340,9 +376,9 @@ std::string pick_text(const TuneResult& r) {
     if (!c) return "nothing meets " + tol_text(r.tolerance);
     const TuneConfig* cfg = recommended_config(r);
     const std::string unconfirmed = r.sweep.confirm && c->smallest ? ", the smallest dt tried: unconfirmed" : "";
-    return cfg->label() + " at dt = " + g3(c->dt) + " s (error " + g3(c->max_position_error) + " m, " +
-           g3(c->cost * 1e6) + " us per particle-second, " + g3(c->cost / r.sweep.reference_cost) +
-           "x the reference" + unconfirmed + ")";
+    return cfg->label() + " at dt = " + g3(c->dt) + " s (error " + g3(c->max_position_error) + " m, work " +
+           g3(c->cost) + " wu per particle-second, " + g3(c->cost / r.sweep.reference_cost) +
+           "x the reference's" + unconfirmed + ")";
 }
 
 std::vector<std::string> findings_of(const StudySummary& s, const std::vector<PresetRun>& runs, const Stagnation& st) {
@@ -352,8 +388,11 @@ std::vector<std::string> findings_of(const StudySummary& s, const std::vector<Pr
         const TuneResult& r1 = run.results.front();
         f.push_back(run.preset.name + ", " + std::to_string(r1.sweep.particles) + " particles over " +
                     g3(r1.sweep.t_end) + " s: at 1 m the cheapest passing setting is " + pick_text(r1) +
-                    "; at 0.1 m " + pick_text(run.results.back()) + ". The book's own scheme (float, dt 0.1 s) reaches " +
-                    g3(fig("book_best_error_" + run.preset.tag)) + " m at best on the ladder.");
+                    "; at 0.1 m " + pick_text(run.results.back()) + ". The book's own scheme (listing arithmetic, "
+                    "one-step impact force) has its smallest error on the ladder, " +
+                    g3(fig("book_best_error_" + run.preset.tag)) + " m, at dt = " +
+                    g3(fig("book_best_dt_" + run.preset.tag)) + " s; at the preset's dt of 0.1 s its error is " +
+                    g3(fig("book_error_at_spacing_" + run.preset.tag)) + " m.");
     }
     const bool float_worse = fig("best_error_float_book_code") > fig("best_error_double_book_code") &&
                              fig("best_error_float_book_text") > fig("best_error_double_book_text");
@@ -374,16 +413,17 @@ std::vector<std::string> findings_of(const StudySummary& s, const std::vector<Pr
     return f;
 }
 
-// The cost of the book's scheme as shipped at the scene's dt (s per particle-second).
+// The counted work of the book's scheme as published at the scene's dt (wu per particle-second).
 double book_cost_at_spacing(const TuneSweep& sw) {
-    const TuneConfig* c = config_of(sw, IntegratorKind::book, CollisionMode::discrete, ScalarKind::f32);
+    const TuneConfig* c = book_config(sw);
     return c && !c->candidates.empty() ? c->candidates.front().cost : NAN;
 }
 
 std::string cost_sentence(const StudySummary& s, const PresetRun& run) {
     const Figure* ratio = s.find("recommended_cost_over_reference_" + run.preset.tag + "_1m");
     if (!ratio) return "";
-    const std::string at = "on " + run.preset.name + " the 1 m setting costs " + g3(ratio->value) + "x the reference";
+    const std::string at =
+        "on " + run.preset.name + " the 1 m setting takes " + g3(ratio->value) + "x the reference's counted work";
     return ratio->value > 1.0 ? at + ", so there an event-located solver is the cheaper way to that accuracy"
                               : at + ", still cheaper than the event-located solver";
 }
@@ -403,7 +443,7 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          "collisions in double, rk4's rms error at the same dt is on average " +
          g3(fig("rk4_over_symplectic_rms_book_code")) + "x symplectic Euler's on book-code and " +
          g3(fig("rk4_over_symplectic_rms_book_text")) + "x on book-text (below 1 would be a gain), at " + g3(fig("rk4_over_symplectic_cost_book_code")) +
-         "x the cost (book-code). With split collisions, which keep each integrator's order through a bounce, the "
+         "x the work (book-code). With split collisions, which keep each integrator's order through a bounce, the "
          "same ratio is " + g3(fig("rk4_over_symplectic_rms_split_book_code")) + "x on book-code and " +
          g3(fig("rk4_over_symplectic_rms_split_book_text")) + "x on book-text (best split error in double " +
          g3(fig("best_error_split_double_book_code")) + " m and " + g3(fig("best_error_split_double_book_text")) +
@@ -417,16 +457,18 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          "test does not model (best swept error in double " +
          g3(fig("best_error_swept_double_book_code")) + " m at any dt, discrete " +
          g3(fig("best_error_discrete_double_book_code")) + " m). ";
-    e += "Accuracy costs time: the reference costs " + g3(fig("reference_cost_book_code") * 1e6) + " us per "
-         "particle-second on book-code and " + g3(fig("reference_cost_book_text") * 1e6) + " us on book-text; " +
+    e += "Accuracy costs work (counted, priced by the fixed cost model of the README; the CPU seconds measured "
+         "beside it are in the tables and decide nothing): the reference takes " +
+         g3(fig("reference_cost_book_code")) + " wu per particle-second on book-code and " +
+         g3(fig("reference_cost_book_text")) + " wu on book-text; " +
          cost_sentence(s, code) + (s.find("recommended_cost_over_reference_book_text_1m") ? "; " : "") +
          cost_sentence(s, text) + ". ";
-    e += "What to choose: for plausible motion the book's own scheme at dt = 0.1 s is " +
+    e += "What to choose: for plausible motion the book's own scheme (listing arithmetic) at dt = 0.1 s is " +
          std::string(fig("book_stable_at_spacing_book_code") > 0 && fig("book_stable_at_spacing_book_text") > 0
                          ? "stable"
                          : "not even stable") +
-         " and the cheapest setting (" + g3(book_cost_at_spacing(code.results.front().sweep) * 1e6) +
-         " us per particle-second on book-code), but no dt makes it accurate (best " +
+         " and the cheapest setting (" + g3(book_cost_at_spacing(code.results.front().sweep)) +
+         " wu per particle-second on book-code), but no dt makes it accurate (best " +
          g3(fig("book_best_error_book_code")) + " m and " + g3(fig("book_best_error_book_text")) +
          " m). When trajectories must be right to a metre, use the recommended setting of the table (swept or split "
          "collisions, in double).";

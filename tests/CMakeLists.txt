@@ -54,6 +54,10 @@ gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.tune
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+# Reproducible decisions: the quick tuning study twice, once beside a CPU hog, writes the
+# same files but for the columns named as measured time (README, "Output files").
+add_test(NAME report.repro_tuning COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_tuning.sh $<TARGET_FILE:eulerlab>)
+set_tests_properties(report.repro_tuning PROPERTIES TIMEOUT 600)
 
 # Quick studies and their regression thresholds: each study runs at its quick size into
 # one results folder; the check then compares every summary with tests/thresholds.toml.

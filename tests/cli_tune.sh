@@ -28,7 +28,7 @@ n=$(json "$work/t.json" '.configurations | length')
 # Nothing meets a tolerance that a book preset over a few seconds cannot reach: still exit 0.
 expect 0 "nothing meets the tolerance" -- "$exe" tune "$scenes/book-code.toml" --t-end 2 --particles 5 \
     --integrator book --no-swept --no-split --tolerance 1e-4
-grep -q "^no configuration meets" "$work/out" && ok || fail "no 'no configuration meets' line"
+grep -q "^no configuration passes" "$work/out" && ok || fail "no 'no configuration passes' line"
 
 printf '[world]\nwidth = 10.0\n[run]\ndt = "fast"\n' >"$work/bad.toml"
 expect 2 "bad scene" -- "$exe" tune "$work/bad.toml" --tolerance 1 --json "$work/bad.json"

@@ -7,6 +7,9 @@
 #include <limits>
 
 #include "sim/plan.h"
+#include "sim/run.h"
+#include "sim/scene_toml.h"
+#include "studies/work_cost.h"
 #include "studies/tune.h"
 
 namespace eulerlab {
@@ -99,10 +102,28 @@ TEST(Tune, NothingPassesSaysSoWithTheBest) {
                                          TuneStop::plateau)});
     const TuneResult r = evaluate_sweep(s, 1.0);
     EXPECT_FALSE(r.recommended.has_value());
-    EXPECT_EQ(r.summary.rfind("no configuration meets 1 m; the best is symplectic at dt = 0.05 s", 0), 0u)
+    EXPECT_EQ(r.summary.rfind("no configuration passes at 1 m", 0), 0u) << r.summary;
+    EXPECT_NE(r.summary.find("the smallest error measured is 20 m, by symplectic at dt = 0.05 s"), std::string::npos)
         << r.summary;
+    EXPECT_NE(r.summary.find("it fails on accuracy"), std::string::npos) << r.summary;
     EXPECT_EQ(r.rows[0].limited_by, "none: error floor from dt = 0.05 s");
     EXPECT_TRUE(to_json(r)["recommendation"].is_null());
+}
+
+// The best error can be within the tolerance and still not pass (here: not confirmed by
+// the next smaller dt, which is over the work budget): the summary says why, and never
+// that nothing meets a tolerance the best error meets.
+TEST(Tune, ABestWithinTheToleranceSaysWhyItDoesNotPass) {
+    TuneCandidate over = cand(0.05, 0.0, 1e-5);
+    over.abandoned = true;
+    over.max_position_error = std::numeric_limits<double>::infinity();
+    const TuneSweep s = sweep_of({config(IntegratorKind::symplectic, {cand(0.1, 0.0869, 1e-6), over}, TuneStop::cost)});
+    const TuneResult r = evaluate_sweep(s, 0.1);
+    EXPECT_FALSE(r.recommended.has_value());
+    EXPECT_EQ(r.summary.find("meets"), std::string::npos) << r.summary;
+    EXPECT_NE(r.summary.find("0.0869 m"), std::string::npos) << r.summary;
+    EXPECT_NE(r.summary.find("not confirmed: the next smaller dt, 0.05 s, fails on work budget"), std::string::npos)
+        << r.summary;
 }
 
 TEST(Tune, TheSmallestCandidatePassesAlone) {
@@ -134,6 +155,73 @@ TEST(Tune, FirstParticlesKeepTheLayout) {
         EXPECT_EQ(first.obstacles.cy[k], all.obstacles.cy[k]);
         EXPECT_EQ(first.obstacles.tolerance[k], all.obstacles.tolerance[k]);
     }
+}
+
+// Counted work: per particle and step, the integrator's force evaluations and one test
+// per contact surface; the substep integrator counts inner steps of the world, adaptive
+// inner steps of each particle.
+TEST(TuneWork, CountsOfARun) {
+    const RunWork rk4 = run_work(IntegratorKind::rk4, CollisionMode::swept, 3, 2, 10, 0);
+    EXPECT_EQ(rk4.particle_steps, 30.0);
+    EXPECT_EQ(rk4.rhs_evals, 120.0);
+    EXPECT_EQ(rk4.contact_tests, 60.0);
+    EXPECT_EQ(run_work(IntegratorKind::substep, CollisionMode::discrete, 3, 1, 10, 70).particle_steps, 210.0);
+    EXPECT_EQ(run_work(IntegratorKind::adaptive, CollisionMode::discrete, 3, 1, 10, 70).particle_steps, 70.0);
+    // The priced work: weights times counts (work_cost.h).
+    using namespace cost_model;
+    EXPECT_DOUBLE_EQ(work_units(rk4), 30.0 * particle_step + 120.0 * rhs_eval + 60.0 * swept_test);
+    ReferenceStats st;
+    st.steps = 5;
+    st.rhs_evals = 7;
+    st.root_evals = 11;
+    EXPECT_DOUBLE_EQ(work_units(st), 5.0 * reference_step + 7.0 * reference_rhs +
+                                         11.0 * reference_root);
+}
+
+// The in-run bound: keep_going is asked after every outer step and stops the run there.
+TEST(TuneWork, KeepGoingStopsTheRunAtTheStepItSays) {
+    const Scene scene = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/drop-obstacle.toml");
+    Scene s = scene;
+    s.run.integrator = IntegratorKind::adaptive;
+    RunOptions ro;
+    ro.steps_per_sample = 1000000;  // one sample block: the bound must hold inside it
+    long long asked = 0;
+    ro.keep_going = [&](long long steps, long long) {
+        ++asked;
+        return steps < 7;
+    };
+    const RunOutcome r = run_simulation<double>(compile_plan<double>(s), ro, [](double, const State<double>&) {});
+    EXPECT_TRUE(r.stopped);
+    EXPECT_EQ(r.steps, 7);
+    EXPECT_EQ(asked, 7);
+}
+
+// Decisions on counted work come out the same every time: two sweeps of a small scene
+// with a budget that abandons some candidates agree on everything but measured CPU.
+TEST(TuneWork, TheWorkBudgetIsDeterministic) {
+    const Scene scene = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/drop-obstacle.toml");
+    TuneOptions opt;
+    opt.integrators = {IntegratorKind::symplectic, IntegratorKind::rk4, IntegratorKind::adaptive};
+    opt.split = false;
+    opt.whole_ladder = true;
+    opt.max_cost_factor = 2.0;
+    opt.repetitions = 1;
+    const TuneSweep a = sweep_scene(scene, {1.0}, opt), b = sweep_scene(scene, {1.0}, opt);
+    ASSERT_EQ(a.configs.size(), b.configs.size());
+    int abandoned = 0;
+    for (std::size_t i = 0; i < a.configs.size(); ++i) {
+        ASSERT_EQ(a.configs[i].candidates.size(), b.configs[i].candidates.size());
+        for (std::size_t j = 0; j < a.configs[i].candidates.size(); ++j) {
+            const TuneCandidate &x = a.configs[i].candidates[j], &y = b.configs[i].candidates[j];
+            EXPECT_EQ(x.abandoned, y.abandoned);
+            EXPECT_EQ(x.cost, y.cost);
+            EXPECT_EQ(x.t_reached, y.t_reached);
+            EXPECT_EQ(x.max_position_error, y.max_position_error);
+            abandoned += x.abandoned;
+        }
+    }
+    EXPECT_GT(abandoned, 0) << "the budget should stop the smallest dt";
+    EXPECT_EQ(to_json(evaluate_sweep(a, 1.0))["summary"], to_json(evaluate_sweep(b, 1.0))["summary"]);
 }
 
 }  // namespace
