@@ -36,6 +36,7 @@ add_library(eulerlab_studies STATIC
   restitution_energy.cpp
   restitution_split.cpp
   tune.cpp
+  work_cost.cpp
   tuning.cpp
   bench.cpp
 )
