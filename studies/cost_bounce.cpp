@@ -87,18 +87,31 @@ std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed) {
             p.collisions = to_string(m.c);
             p.dt = s.run.dt;
             p.floor = floor;
-            const sim_runs::Sampled r = sim_runs::sampled_run(plans.back(), k);
-            p.stable = !r.bad && r.traj.t.size() == truth.trajectory.t.size();
-            p.error = p.stable ? compare_trajectories(r.traj, truth.trajectory, ref_plan.world).max_position_error : NAN;
+            p.error = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable).max_position_error;
             p.time = INFINITY;
             pts.push_back(p);
         }
-    // Interleaved repetitions, the minimum kept: other processes only ever add time.
-    const double per = double(z.particles) * z.t_end;
-    for (int rep = 0; rep < z.repeats; ++rep)
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            pts[i].time = std::min(pts[i].time, sim_runs::timed_run(plans[i], z.min_seconds).seconds / per);
+    const std::vector<double> cpu = interleaved_min_times(plans, z.repeats, z.min_seconds);
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = cpu[i];
     return pts;
+}
+
+TrajectoryError sampled_error(const Plan<double>& plan, long long every, const Trajectory& truth, const WorldDef& world,
+                              bool& stable) {
+    const sim_runs::Sampled r = sim_runs::sampled_run(plan, every);
+    stable = !r.bad && r.traj.t.size() == truth.t.size();
+    if (stable) return compare_trajectories(r.traj, truth, world);
+    return {NAN, NAN, NAN, NAN, 0};
+}
+
+std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds) {
+    std::vector<double> out(plans.size(), INFINITY);
+    for (int rep = 0; rep < repeats; ++rep)
+        for (std::size_t i = 0; i < plans.size(); ++i) {
+            const double per = double(plans[i].initial.size()) * plans[i].run.t_end;
+            out[i] = std::min(out[i], sim_runs::timed_run(plans[i], min_seconds).seconds / per);
+        }
+    return out;
 }
 
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts) {

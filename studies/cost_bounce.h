@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "reference/compare.h"
+#include "sim/plan.h"
 #include "studies/study.h"
 
 namespace eulerlab {
@@ -26,6 +28,16 @@ struct BouncePoint {
 };
 
 std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed);
+
+// Errors of the plan's run, sampled every `every` steps, against the truth; stable is
+// false (and the errors NaN) when it went unstable or stopped early.
+TrajectoryError sampled_error(const Plan<double>& plan, long long every, const Trajectory& truth, const WorldDef& world,
+                              bool& stable);
+
+// CPU seconds of stepping per particle per simulated second of each plan: the minimum of
+// `repeats` interleaved rounds (other processes only ever add time), each measurement
+// the mean of as many runs as fill min_seconds.
+std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds);
 
 // CSV integrator,collisions,label,dt,time,error,bound,resolved,stable
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts);

@@ -7,8 +7,8 @@
 #include "reference/reference.h"
 #include "sim/plan.h"
 #include "sim/scene_toml.h"
+#include "studies/cost_bounce.h"
 #include "studies/gnuplot.h"
-#include "studies/sim_runs.h"
 #include "studies/study_files.h"
 #include "studies/tune.h"
 
@@ -80,15 +80,9 @@ void sweep_preset(const std::string& name, const Size& z, std::vector<PresetPoin
             p.collisions = to_string(m.c);
             p.dt = s.run.dt;
             p.floor = floor;
-            const sim_runs::Sampled r = sim_runs::sampled_run(plans.back(), k);
-            p.stable = !r.bad && r.traj.t.size() == truth.trajectory.t.size();
-            if (p.stable) {
-                const TrajectoryError e = compare_trajectories(r.traj, truth.trajectory, ref_plan.world);
-                p.error = e.max_position_error;
-                p.rms = e.rms_position_error;
-            } else {
-                p.error = p.rms = NAN;
-            }
+            const TrajectoryError e = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable);
+            p.error = e.max_position_error;
+            p.rms = e.rms_position_error;
             p.time = INFINITY;
             pts.push_back(p);
         }
@@ -101,12 +95,8 @@ std::vector<PresetPoint> preset_work_precision(bool quick) {
     std::vector<PresetPoint> pts;
     std::vector<Plan<double>> plans;
     for (const char* name : {"book-code", "book-text"}) sweep_preset(name, z, pts, plans);
-    // Interleaved repetitions, the minimum kept: other processes only ever add time.
-    for (int rep = 0; rep < z.repeats; ++rep)
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            const double per = double(plans[i].initial.size()) * plans[i].run.t_end;
-            pts[i].time = std::min(pts[i].time, sim_runs::timed_run(plans[i], z.min_seconds).seconds / per);
-        }
+    const std::vector<double> times = interleaved_min_times(plans, z.repeats, z.min_seconds);
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = times[i];
     return pts;
 }
 
