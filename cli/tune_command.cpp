@@ -49,7 +49,14 @@ TuneOptions options_of(const TuneArgs& a) {
 }
 
 TuneResult run_tune(const Scene& scene, const TuneArgs& a) {
-    const TuneOptions opt = options_of(a);
+    TuneOptions opt = options_of(a);
+    // The budget for the user's scene, before the ladder is swept.
+    if (a.json != "-")
+        opt.on_budget = [](const TuneSweep& sw) {
+            std::fputs(budget_text(sw.budget).c_str(), stdout);
+            std::fputs("\n", stdout);
+            std::fflush(stdout);
+        };
     try {
         return tune_scene(scene, a.tolerance, opt);
     } catch (const TuneRefused& e) {

@@ -1,11 +1,13 @@
 # Tuning study (studies/tuning.cpp): max position error against the reference over all
 # particles and samples, against dt, one line per integrator (dashed, dots: discrete
-# collisions; solid, circles: swept; long dashes, squares: split), one panel per arithmetic (float, double); the tolerances as horizontal
+# collisions; solid, circles: swept; long dashes, squares: split), one panel per arithmetic (float, double; the
+# book's scheme in the published program's arithmetic, listing, in the float panel, dotted); the tolerances as horizontal
 # lines and the recommendation at each tolerance as a star. substep draws over symplectic
 # and rk4 over heun where they coincide (no drag limit binds; contacts dominate the error).
 # Variables set with -e:
 #   data    CSV scalar,integrator,collisions,response,divisor,dt,stable,tunnel_safe,abandoned,
-#           max_error,rms_error,cost,timed_runs   (max_error empty/nan when unstable or abandoned)
+#           max_error,rms_error,particle_steps,rhs_evals,contact_tests,cost_wu,cpu_measured_s,timed_runs
+#           (max_error empty/nan when unstable or abandoned)
 #   picks   CSV tolerance,scalar,integrator,collisions,dt,max_error  (the recommendations)
 #   title   plot title
 #   tol1, tol2   the tolerances (m)
@@ -35,7 +37,10 @@ do for [p = 1:2] {
   # the double panel's key serves both; the float panel keeps the same height with an
   # empty key of the same size).
   set key outside below center horizontal box font ",8" spacing 0.9 maxrows 6 samplen 2.5 width -1 height 1
-  plot for [i = 1:8] data using (is(sc, word(names, i), "discrete") ? $6 : NaN):10 every ::1 \
+  plot data using ((p == 1 && is("listing", "book", "discrete")) ? $6 : NaN):10 every ::1 \
+         with linespoints lw 1.6 dt 3 pt 2 ps 0.7 lc rgb "#000000" \
+         title (p == 1 ? "book (listing)" : "book (listing): float panel"), \
+       for [i = 1:8] data using (is(sc, word(names, i), "discrete") ? $6 : NaN):10 every ::1 \
          with linespoints lw 1.2 dt (6,4) pt 7 ps 0.5 lc rgb word(colors, i) title word(names, i), \
        for [i = 2:8] data using (is(sc, word(names, i), "swept") ? $6 : NaN):10 every ::1 \
          with linespoints lw 2 pt 6 ps 0.8 lc rgb word(colors, i) title word(names, i)." swept", \

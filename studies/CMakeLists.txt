@@ -20,6 +20,7 @@ add_library(eulerlab_studies STATIC
   restitution_split.cpp
   tune.cpp
   work_cost.cpp
+  timestep_budget.cpp
   tuning.cpp
   bench.cpp
 )

@@ -193,6 +193,13 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
 void study_section(Page& p, const StudyInfo& info, const StudySummary& s) {
     heading(p, 2, info.title, info.name);
     if (!s.explanation.empty()) paragraph(p, s.explanation);
+    // Curated tables of the study (extra.tables: [{caption, head, rows, note}]).
+    if (s.extra.is_object() && s.extra.contains("tables"))
+        for (const nlohmann::json& t : s.extra["tables"]) {
+            paragraph(p, t.value("caption", ""));
+            table(p, t["head"].get<std::vector<std::string>>(), t["rows"].get<std::vector<std::vector<std::string>>>());
+            if (t.contains("note")) paragraph(p, t["note"].get<std::string>());
+        }
     for (const std::string& plot : s.plots) image(p, std::string(info.name) + "/" + plot, plot);
     std::vector<std::vector<std::string>> rows;
     for (const Figure& f : s.figures) rows.push_back({f.name, fmt_value(f.value), f.unit, f.doc});

@@ -145,19 +145,19 @@ std::vector<TuneConfig> configurations(const TuneOptions& opt, const std::vector
     // book's own scheme".
     for (ScalarKind x : opt.book_scalars)
         if (std::find(scalars.begin(), scalars.end(), x) == scalars.end())
-            out.push_back({IntegratorKind::book, CollisionMode::discrete, ResponseMode::force, x, {}, TuneStop::ladder_end});
+            out.push_back({IntegratorKind::book, CollisionMode::discrete, ResponseMode::force, x, {}, {}, TuneStop::ladder_end});
     for (ScalarKind x : scalars) {
         for (IntegratorKind k : opt.integrators) {
             // The book's scheme is its one-step impact force; the others take the impulse
             // (the velocity jumps at once), which the swept test needs too.
             const ResponseMode resp = k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
-            out.push_back({k, CollisionMode::discrete, resp, x, {}, TuneStop::ladder_end});
+            out.push_back({k, CollisionMode::discrete, resp, x, {}, {}, TuneStop::ladder_end});
         }
         if (!contacts) continue;
         for (CollisionMode mode : {CollisionMode::swept, CollisionMode::split}) {
             if (!(mode == CollisionMode::swept ? opt.swept : opt.split)) continue;
             for (IntegratorKind k : opt.integrators)
-                if (k != IntegratorKind::book) out.push_back({k, mode, ResponseMode::impulse, x, {}, TuneStop::ladder_end});
+                if (k != IntegratorKind::book) out.push_back({k, mode, ResponseMode::impulse, x, {}, {}, TuneStop::ladder_end});
         }
     }
     return out;
@@ -312,6 +312,37 @@ void time_answers(const Scene& base, TuneConfig& c, const std::vector<double>& t
     }
 }
 
+// The pilot's run at divisor k when it made one (the same run), else a new one.
+TuneCandidate measure_or_reuse(const Scene& base, const TuneConfig& c, int k, const ReferenceRun& ref,
+                               const TuneSweep& sw) {
+    for (const TuneCandidate& p : c.pilot)
+        if (p.divisor == k) return p;
+    return measure(base, c, k, ref, sw);
+}
+
+// The timestep budget: the two closed-form limits and a pilot of each configuration.
+TimestepBudget budget_of(const Scene& base, std::vector<TuneConfig>& configs, const ReferenceRun& ref,
+                         const TuneSweep& sw, const TuneOptions& opt) {
+    TimestepBudget b;
+    b.tolerances = opt.budget_tolerances;
+    b.max_speed = sw.max_speed;
+    b.miss = sw.miss;
+    for (int k : opt.pilot_divisors) b.pilot_dt.push_back(base.run.dt / double(k));
+    const Plan<double> plan = compile_plan<double>(base);
+    const double tunnel_dt = sw.max_speed > 0.0 ? sw.max_step_length / sw.max_speed : inf;
+    for (TuneConfig& c : configs) {
+        std::vector<std::pair<double, double>> points;
+        for (int k : opt.pilot_divisors) {
+            c.pilot.push_back(measure(base, c, k, ref, sw));
+            points.emplace_back(c.pilot.back().dt, c.pilot.back().max_position_error);
+        }
+        b.lines.push_back(budget_line(c.integrator, c.collisions, c.scalar, stability_dt(plan, c.integrator, sw.max_speed),
+                                      c.collisions == CollisionMode::discrete ? tunnel_dt : inf, points,
+                                      b.tolerances));
+    }
+    return b;
+}
+
 void sweep_config(const Scene& base, TuneConfig& c, const std::vector<double>& tolerances, const TuneOptions& opt,
                   const ReferenceRun& ref, const TuneSweep& sw, Progress& progress) {
     std::vector<bool> answered(tolerances.size(), false);
@@ -320,7 +351,7 @@ void sweep_config(const Scene& base, TuneConfig& c, const std::vector<double>& t
     std::sort(ks.begin(), ks.end());
     c.stop = TuneStop::ladder_end;
     for (std::size_t j = 0; j < ks.size(); ++j) {
-        c.candidates.push_back(measure(base, c, ks[j], ref, sw));
+        c.candidates.push_back(measure_or_reuse(base, c, ks[j], ref, sw));
         c.candidates.back().smallest = j + 1 == ks.size();
         progress.tick();
         time_answers(base, c, tolerances, answered, opt);
@@ -339,6 +370,8 @@ void check_options(const std::vector<double>& tolerances, const TuneOptions& opt
     for (double t : tolerances)
         if (!(t > 0.0) || !std::isfinite(t)) throw TuneRefused("tune: the tolerance must be a positive number of metres");
     if (opt.divisors.empty()) throw TuneRefused("tune: no candidate dt");
+    for (int k : opt.pilot_divisors)
+        if (k < 1) throw TuneRefused("tune: pilot divisors must be >= 1");
     for (int k : opt.divisors)
         if (k < 1) throw TuneRefused("tune: candidate divisors must be >= 1");
     if (opt.integrators.empty()) throw TuneRefused("tune: no integrator to try");
@@ -407,6 +440,8 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.max_cost = opt.max_cost_factor * sw.reference_cost;
 
     sw.configs = configurations(opt, sw.scalars, sw.has_contacts);
+    sw.budget = budget_of(base, sw.configs, ref, sw, opt);
+    if (opt.on_budget) opt.on_budget(sw);
     Progress progress("tune " + scene.source, static_cast<long long>(sw.configs.size() * opt.divisors.size()));
     for (TuneConfig& c : sw.configs) sweep_config(base, c, tolerances, opt, ref, sw, progress);
     return sw;
@@ -690,6 +725,27 @@ nlohmann::json choice_json(const TuneResult& r, const TuneRow& row, const TuneCa
             {"cpu_measured_s", num_or_null(c.cpu_measured)}, {"confirmed", !(r.sweep.confirm && c.smallest)}};
 }
 
+nlohmann::json budget_json(const TimestepBudget& b) {
+    nlohmann::json j = {{"tolerances", b.tolerances}, {"pilot_dt", b.pilot_dt}, {"max_speed", b.max_speed},
+                        {"miss", b.miss}, {"lines", nlohmann::json::array()}};
+    for (const BudgetLine& l : b.lines) {
+        nlohmann::json x = {{"integrator", to_string(l.integrator)}, {"collisions", to_string(l.collisions)},
+                            {"scalar", to_string(l.scalar)}, {"dt_stability", num_or_null(l.stability)},
+                            {"dt_tunnelling", num_or_null(l.tunnelling)}, {"order_p", l.fit.p},
+                            {"constant_c", l.fit.c}, {"pilot_points", l.fit.points},
+                            {"converges", l.fit.converges}};
+        x["dt_accuracy"] = nlohmann::json::array();
+        x["dt"] = nlohmann::json::array();
+        for (std::size_t i = 0; i < l.accuracy.size(); ++i) {
+            x["dt_accuracy"].push_back(num_or_null(l.accuracy[i]));
+            x["dt"].push_back(num_or_null(l.smallest[i]));
+        }
+        x["limit"] = l.limit;
+        j["lines"].push_back(std::move(x));
+    }
+    return j;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const TuneResult& r) {
@@ -742,6 +798,7 @@ nlohmann::json to_json(const TuneResult& r) {
                                ? nlohmann::json(chosen(r, r.rows[*r.book]).cost /
                                                 chosen(r, r.rows[*r.recommended]).cost)
                                : nlohmann::json(nullptr);
+    j["timestep_budget"] = budget_json(s.budget);
     j["summary"] = r.summary;
     return j;
 }

@@ -39,6 +39,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -48,9 +49,12 @@
 
 #include "reference/reference.h"
 #include "sim/scene.h"
+#include "studies/timestep_budget.h"
 #include "studies/work_cost.h"
 
 namespace eulerlab {
+
+struct TuneSweep;
 
 struct TuneOptions {
     // Particles simulated: the first N in scene order (explicit ones, then generated).
@@ -90,6 +94,13 @@ struct TuneOptions {
     // `scalars` (the tuning study: the book's own arithmetic, listing).
     std::vector<ScalarKind> book_scalars;
     ReferenceOptions reference;                // rtol 1e-10, CVODE Adams
+    // The timestep budget (studies/timestep_budget.h): its tolerances, and the divisors of
+    // the pilot runs that estimate each configuration's C and p (reused by the sweep).
+    std::vector<double> budget_tolerances{1.0, 0.01, 0.001};
+    std::vector<int> pilot_divisors{5, 10, 20};
+    // Called with the sweep once the reference, the criteria and the budget are known,
+    // before the ladder is swept (`eulerlab tune` prints the budget there).
+    std::function<void(const TuneSweep&)> on_budget;
 };
 
 // A tolerance the reference cannot resolve, or a bad tolerance or option.
@@ -130,6 +141,7 @@ struct TuneConfig {
     ResponseMode response = ResponseMode::force;
     ScalarKind scalar = ScalarKind::f32;
     std::vector<TuneCandidate> candidates;     // in the order tried: dt descending
+    std::vector<TuneCandidate> pilot;          // the budget's pilot runs (TuneOptions::pilot_divisors)
     TuneStop stop = TuneStop::ladder_end;
     std::string label() const;                 // e.g. "rk4/swept/double"
     // Candidate j passes at the tolerance, confirmed by candidate j + 1 when asked.
@@ -161,6 +173,7 @@ struct TuneSweep {
     double max_cost_factor = 0.0;              // the budget in reference costs
     double max_cost = 0.0;                     // wu per particle per simulated second: the budget
     std::vector<TuneConfig> configs;
+    TimestepBudget budget;                     // per configuration, in configs' order
 };
 
 // The answer for one configuration at one tolerance.

@@ -125,8 +125,27 @@ void write_text_file(const StudyContext& ctx, StudySummary& s, const std::string
     std::fputs(text.c_str(), f.get());
 }
 
+// The timestep budget of the preset: all of it as CSV; its double lines in the report.
+void write_budget(const StudyContext& ctx, StudySummary& s, const PresetRun& run) {
+    const TimestepBudget& all = run.results.front().sweep.budget;
+    write_text_file(ctx, s, "tuning-" + run.preset.name + "-budget.csv", budget_csv(all));
+    TimestepBudget shown = all;
+    shown.lines.clear();
+    for (const BudgetLine& l : all.lines)
+        if (l.scalar == ScalarKind::f64 || l.integrator == IntegratorKind::book) shown.lines.push_back(l);
+    nlohmann::json t = {{"caption", "Timestep budget of " + run.preset.name + " (" +
+                                        std::to_string(run.results.front().sweep.particles) +
+                                        " particles; double, and the book's scheme in every arithmetic; all lines in "
+                                        "tuning/tuning-" + run.preset.name + "-budget.csv):"},
+                        {"head", budget_head(shown)},
+                        {"rows", budget_rows(shown)},
+                        {"note", budget_legend(shown)}};
+    s.extra["tables"].push_back(std::move(t));
+}
+
 void write_page(const StudyContext& ctx, StudySummary& s, const PresetRun& run) {
     std::string md = "# Tuning: " + run.preset.name + (ctx.quick ? " (quick size)" : "") + "\n\n";
+    md += "## Timestep budget\n\n" + budget_markdown(run.results.front().sweep.budget) + "\n";
     for (const TuneResult& r : run.results)
         md += tune_markdown(r, run.preset.name + " at a tolerance of " + tol_text(r.tolerance)) + "\n";
     md += "Plot: tuning-" + run.preset.name + ".png (error against dt per integrator).\n";
@@ -428,6 +447,29 @@ std::string cost_sentence(const StudySummary& s, const PresetRun& run) {
                               : at + ", still cheaper than the event-located solver";
 }
 
+// One sentence on the budget of a preset: the two closed-form limits of symplectic Euler
+// with discrete collisions and the budget of a swept and a split line at 1 cm.
+std::string budget_sentence(const PresetRun& run) {
+    const TimestepBudget& b = run.results.front().sweep.budget;
+    auto find = [&](IntegratorKind k, CollisionMode m) -> const BudgetLine* {
+        for (const BudgetLine& l : b.lines)
+            if (l.integrator == k && l.collisions == m && l.scalar == ScalarKind::f64) return &l;
+        return nullptr;
+    };
+    const BudgetLine* d = find(IntegratorKind::symplectic, CollisionMode::discrete);
+    const BudgetLine* w = find(IntegratorKind::symplectic, CollisionMode::swept);
+    const BudgetLine* r = find(IntegratorKind::rk4, CollisionMode::split);
+    if (!d || !w || !r || b.tolerances.size() < 2) return "";
+    auto dt = [](const BudgetLine& l, std::size_t i) {
+        return std::isnan(l.smallest[i]) ? std::string("unknown") : g3(l.smallest[i]) + " s (" + l.limit[i] + ")";
+    };
+    return "On " + run.preset.name + " the explicit drag limit at v_max = " + g3(b.max_speed) + " m/s is " +
+           g3(d->stability) + " s and discrete collisions need dt <= " + g3(d->tunnelling) +
+           " s to miss at most 1 % of passes, so accuracy sets the step: at 1 cm the budget is " + dt(*w, 1) +
+           " for symplectic/swept and " + dt(*r, 1) + " for rk4/split (pilot fits p = " + g3(w->fit.p) + " and " +
+           g3(r->fit.p) + "). ";
+}
+
 std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& runs, const Stagnation& st) {
     auto fig = [&](const std::string& n) { const Figure* x = s.find(n); return x ? x->value : NAN; };
     const PresetRun& text = runs.front();
@@ -438,6 +480,8 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
         "with a reference that applies each bounce as an exact impulse at the exact contact time. ";
     e += "On book-code the cheapest way to 1 m is " + pick_text(code.results.front()) + "; on book-text it is " +
          pick_text(text.results.front()) + ". ";
+    e += "The timestep budget (table) gives each configuration's largest dt from stability, tunnelling and "
+         "accuracy before any sweep. " + budget_sentence(code) + budget_sentence(text);
     e += "Bounces off round obstacles magnify small differences, so over 30 s the error falls only slowly with dt "
          "(the plots), and what limits accuracy is the contact handling, not the integrator's order: with swept "
          "collisions in double, rk4's rms error at the same dt is on average " +
@@ -488,6 +532,7 @@ StudySummary run_tuning_study(const StudyContext& ctx) {
         write_candidates(ctx, s, run);
         write_picks(ctx, s, run);
         write_page(ctx, s, run);
+        write_budget(ctx, s, run);
         plot_preset(ctx, s, run);
         add_preset_figures(s, run);
         runs.push_back(std::move(run));

@@ -9,6 +9,7 @@
 #include "sim/plan.h"
 #include "sim/run.h"
 #include "sim/scene_toml.h"
+#include "studies/timestep_budget.h"
 #include "studies/work_cost.h"
 #include "studies/tune.h"
 
@@ -222,6 +223,85 @@ TEST(TuneWork, TheWorkBudgetIsDeterministic) {
     }
     EXPECT_GT(abandoned, 0) << "the budget should stop the smallest dt";
     EXPECT_EQ(to_json(evaluate_sweep(a, 1.0))["summary"], to_json(evaluate_sweep(b, 1.0))["summary"]);
+}
+
+// The budget's stability column against its closed form: explicit stages under drag k|q|q/m
+// are stable while dt·2k·q/m is within the real stability interval (2; rk4 2.7853), at
+// the speed q = v_max + |wind| relative to the air, for the smallest m/k of the scene.
+TEST(TimestepBudget, StabilityColumnIsTheDragLimitAtVmax) {
+    // RK4's interval: R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 returns to 1 at z = -2.7853.
+    const double z = -stability_interval(IntegratorKind::rk4);
+    EXPECT_NEAR(1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0, 1.0, 1e-12);
+    Scene s;
+    s.drag = DragDef{};
+    s.particle.push_back({{500.0, 500.0}, {0.0, 0.0}, 2.0, 0.1});
+    s.particle.push_back({{510.0, 500.0}, {0.0, 0.0}, 1.0, 0.2});  // the smallest m/k
+    const double k = 0.5 * 1.23 * M_PI * 0.2 * 0.2 * 0.6;
+    const double v = 30.0;
+    const Plan<double> plan = compile_plan<double>(s);
+    EXPECT_NEAR(stability_dt(plan, IntegratorKind::symplectic, v), 1.0 / (k * v), 1e-12);
+    EXPECT_NEAR(stability_dt(plan, IntegratorKind::book, v), 1.0 / (k * v), 1e-12);
+    EXPECT_NEAR(stability_dt(plan, IntegratorKind::heun, v), 1.0 / (k * v), 1e-12);
+    EXPECT_NEAR(stability_dt(plan, IntegratorKind::rk4, v), 2.785293563405282 / (2.0 * k * v), 1e-12);
+    EXPECT_TRUE(std::isinf(stability_dt(plan, IntegratorKind::implicit, v)));
+    EXPECT_TRUE(std::isinf(stability_dt(plan, IntegratorKind::substep, v)));
+    // A relative wind adds its speed to the speed against the air.
+    s.wind = WindDef{};
+    s.wind->model = WindModel::relative;
+    s.wind->speed = 10.0;
+    EXPECT_NEAR(stability_dt(compile_plan<double>(s), IntegratorKind::euler, v), 1.0 / (k * (v + 10.0)), 1e-12);
+    // Without drag: no limit.
+    s.drag.reset();
+    s.wind.reset();
+    EXPECT_TRUE(std::isinf(stability_dt(compile_plan<double>(s), IntegratorKind::euler, v)));
+}
+
+// The tunnelling column against its closed form: with tol = 0 a uniform beam misses 1 %
+// at v·dt = 0.2438 (R + r) (studies/study_geometry.h), so dt = 0.2438 (R + r)/v_max;
+// no limit for swept collisions. The accuracy column: (tol/C)^(1/p) of an exact power law.
+TEST(TimestepBudget, TunnellingColumnAndAccuracyFit) {
+    const Scene scene = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/drop-obstacle.toml");
+    TuneOptions opt;
+    opt.integrators = {IntegratorKind::symplectic};
+    opt.split = false;
+    opt.divisors = {1, 2};
+    opt.pilot_divisors = {1, 2};
+    const TuneSweep sw = sweep_scene(scene, {1.0}, opt);
+    ASSERT_EQ(sw.budget.lines.size(), 2u);
+    const BudgetLine& discrete = sw.budget.lines[0];
+    const BudgetLine& swept = sw.budget.lines[1];
+    ASSERT_EQ(swept.collisions, CollisionMode::swept);
+    // rho with a missed share of 1 %, by bisection on a midpoint-rule integral (not the
+    // geometry code's own evaluation).
+    auto missed = [](double rho) {
+        const int n = 200000;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const double beta = (i + 0.5) / n;
+            sum += std::max(0.0, 1.0 - std::sqrt(1.0 - beta * beta) / rho);
+        }
+        return sum / n;
+    };
+    double lo = 0.1, hi = 1.0;
+    for (int i = 0; i < 50; ++i) (missed(0.5 * (lo + hi)) > 0.01 ? hi : lo) = 0.5 * (lo + hi);
+    EXPECT_NEAR(lo, 0.2438, 1e-4);
+    const double reach = 20.0 + 0.1;  // R + r
+    EXPECT_NEAR(discrete.tunnelling, lo * reach / sw.max_speed, 1e-5 * discrete.tunnelling);
+    EXPECT_TRUE(std::isinf(swept.tunnelling));
+    EXPECT_TRUE(std::isinf(discrete.stability));  // the scene has no drag
+
+    const AccuracyFit f = fit_accuracy({{0.1, 3.0 * 0.01}, {0.05, 3.0 * 0.0025}, {0.02, 3.0 * 0.0004}});
+    EXPECT_TRUE(f.converges);
+    EXPECT_NEAR(f.p, 2.0, 1e-12);
+    EXPECT_NEAR(f.c, 3.0, 1e-11);
+    EXPECT_NEAR(accuracy_dt(f, 0.03), 0.1, 1e-12);
+    const BudgetLine l = budget_line(IntegratorKind::rk4, CollisionMode::discrete, ScalarKind::f64, 0.5, 0.05,
+                                     {{0.1, 0.03}, {0.05, 0.0075}}, {1.0, 0.0003});
+    EXPECT_EQ(l.limit[0], "tunnelling");  // accuracy allows 0.577 s
+    EXPECT_NEAR(l.smallest[1], 0.01, 1e-12);
+    EXPECT_EQ(l.limit[1], "accuracy");
+    // No convergence: unknown.
+    EXPECT_FALSE(fit_accuracy({{0.1, 5.0}, {0.05, 5.0}}).converges);
 }
 
 }  // namespace
