@@ -307,6 +307,13 @@ const std::vector<std::string> figure_head{"figure", "value", "unit", "meaning"}
 void study_section(Page& p, const StudyInfo& info, const StudySummary& s, bool quick) {
     heading(p, 2, info.title, info.name);
     if (!s.explanation.empty()) paragraph(p, s.explanation);
+    // Curated tables of the study (extra.tables: [{caption, head, rows, note}]).
+    if (s.extra.is_object() && s.extra.contains("tables"))
+        for (const nlohmann::json& t : s.extra["tables"]) {
+            paragraph(p, t.value("caption", ""));
+            table(p, t["head"].get<std::vector<std::string>>(), t["rows"].get<std::vector<std::vector<std::string>>>());
+            if (t.contains("note")) paragraph(p, t["note"].get<std::string>());
+        }
     for (const std::string& plot : s.plots) figure(p, std::string(info.name) + "/" + plot, quick);
     std::vector<std::vector<std::string>> rows;
     for (const std::string& name : key_figures(info.name)) {
