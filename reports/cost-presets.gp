@@ -27,10 +27,14 @@ set ylabel "max position error against the reference (m)"
 do for [p=1:2] {
   set title word(presets, p).(p == 1 ? " (1 m overlap shell)" : "")
   if (p == 2) { set key at screen 0.995, 0.55 right center vertical box opaque font ",9" samplen 2.5 width -4 } else { unset key }
+  # The key names colours (integrators) and line styles (contact modes) apart, eight
+  # entries instead of one per combination; the data lines themselves carry no title.
   plot for [i=1:4] for [j=1:3] data using (sel(p, i, j) ? $6 : NaN):7 every ::1 with linespoints \
-           lw (j == 3 ? 2.5 : 1.2) dt int(word(dashes, j)) pt int(word(points, j)) ps 0.9 lc rgb word(colors, i) \
-           title (i == 1 && j > 1 ? "" : word(integrators, i)."/".word(modes, j)), \
+           lw (j == 3 ? 2.5 : 1.2) dt int(word(dashes, j)) pt int(word(points, j)) ps 0.9 lc rgb word(colors, i) notitle, \
        for [i=1:4] for [j=1:3] data using (sel(p, i, j) ? $6 : NaN):9 every ::1 with points pt 10 ps 1.0 lc rgb word(colors, i) notitle, \
+       for [i=1:4] NaN with lines lw 2.5 lc rgb word(colors, i) title word(integrators, i), \
+       for [j=1:3] NaN with linespoints lw (j == 3 ? 2.5 : 1.2) dt int(word(dashes, j)) pt int(word(points, j)) \
+           lc rgb "gray30" title word(modes, j)." contacts", \
        NaN with points pt 10 lc rgb "black" title "below 10x reference estimate (bound)"
 }
 unset multiplot

@@ -123,6 +123,13 @@ const std::map<std::string, Caption>& captions() {
           "integrator, one panel per contact mode on common axes.",
           "With discrete and swept contacts every integrator runs at slope 1 and none reaches the target; with "
           "split contacts Heun and RK4 fall steeply below it."}},
+        {"cost/cost-presets.png",
+         {"Work-precision on the two presets (their first particles over 30 s, double): largest error against the "
+          "reference of the same contact law, over CPU time, for the book's scheme, semi-implicit Euler, Heun and "
+          "RK4 (colours) with discrete, swept and split contacts (line styles).",
+          "On book-text, split contacts with Heun and RK4 fall orders of magnitude below every other line; on "
+          "book-code, with its 1 m overlap shell, the lines bunch near 1 m and only RK4 with split contacts gets "
+          "well below it at the smallest dt."}},
         {"cost/cost-effects.png",
          {"Left: time per particle-step of the book-code preset with effects added one at a time. Right: the time "
           "with an effect absent over the time with it present but idle.",
