@@ -39,6 +39,7 @@ struct BackendConfig {
     double rtol, atol;
     double max_step;     // s; +inf: none
     long max_steps;      // per advance
+    int boundary_count;  // B of particle_problem.h
     int root_count;
     std::vector<int> root_directions;
 };

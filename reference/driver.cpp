@@ -65,9 +65,10 @@ void wrap_into_world(const Plan<double>& plan, std::size_t id, double t, Particl
 class ParticleDriver {
 public:
     ParticleDriver(const Plan<double>& plan, const std::vector<Boundary>& boundaries,
-                   const std::vector<double>& times, const ReferenceOptions& opt, Backend& be, std::size_t id)
+                   const std::vector<double>& times, const ReferenceOptions& opt, double max_step, Backend& be,
+                   std::size_t id)
         : plan_(plan), bnd_(boundaries), times_(times), opt_(opt), be_(be), id_(id),
-          p_(make_problem(plan, id, boundaries)), inside_(boundaries.size(), 0) {}
+          p_(make_problem(plan, id, boundaries, max_step, times.back())), inside_(boundaries.size(), 0) {}
 
     ParticleRun run() {
         ParticleRun out;
@@ -353,8 +354,10 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
     cfg.atol = opt.atol;
     cfg.max_step = opt.max_step > 0.0 ? opt.max_step : automatic_max_step(plan, sample_times.back());
     cfg.max_steps = opt.max_steps_per_sample;
-    cfg.root_count = root_function_count(static_cast<int>(boundaries.size()));
-    cfg.root_directions = root_directions(static_cast<int>(boundaries.size()));
+    const bool shells = plan_has_shells(plan);
+    cfg.boundary_count = static_cast<int>(boundaries.size());
+    cfg.root_count = root_function_count(cfg.boundary_count, shells);
+    cfg.root_directions = root_directions(cfg.boundary_count, shells);
 
     const std::size_t n = plan.particle_count();
     std::vector<ParticleRun> runs(n);
@@ -372,7 +375,7 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
         for (std::size_t i = next++; i < n; i = next++) {
             if (i > first_failed.load()) continue;
             try {
-                runs[i] = ParticleDriver(plan, boundaries, sample_times, opt, *be, i).run();
+                runs[i] = ParticleDriver(plan, boundaries, sample_times, opt, cfg.max_step, *be, i).run();
             } catch (...) {
                 errors[i] = std::current_exception();
                 std::size_t f = first_failed.load();

@@ -49,7 +49,7 @@ public:
         : c_(c), ga_(c.root_count), gb_(c.root_count), gr_(c.root_count), flags_(c.root_count, 0),
           // Root functions: per boundary its crossing, its turning point and its shell
           // re-approach (reference/particle_problem.h), then two contact forces.
-          boundary_count_((c.root_count - 2) / 3) {
+          boundary_count_(c.boundary_count) {
         gsl_errors_as_codes();
         step_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);
         probe_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4);

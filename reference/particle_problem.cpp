@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "reference/loads.h"
+#include "reference/reference.h"
 
 namespace eulerlab {
 
@@ -37,6 +38,21 @@ ContactGeometry active_geometry(const ParticleProblem& p, int contact, const dou
     return g;
 }
 
+// Obstacle boundary b's value, its distance from the contact shell, given
+// dist = |p - c|. Near the segment's origin (|d| < rho): |p - c| - rho = (|p - c|² -
+// rho²) / (|p - c| + rho), the numerator expanded around the origin, exact to the
+// rounding of d. Farther, the expansion's terms grow as |d| |a| and cancel; the direct
+// difference is then the more accurate (rounding ulp(|p - c|)).
+double obstacle_gap(const ParticleProblem& p, int b, const double* y, double dist) {
+    const double ax = p.ax[b], ay = p.ay[b], dx = y[0], dy = y[1];
+    const double rho = p.shell[b];
+    if (dx * dx + dy * dy < rho * rho) {
+        const double num = p.c0[b] + dx * (2.0 * ax + dx) + dy * (2.0 * ay + dy);
+        return num / (dist + rho);
+    }
+    return dist - rho;
+}
+
 }  // namespace
 
 std::string describe_state(double t, const ParticleState& s) {
@@ -46,7 +62,8 @@ std::string describe_state(double t, const ParticleState& s) {
     return buf;
 }
 
-ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries) {
+ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries,
+                             double max_step, double t_end) {
     ParticleProblem p;
     p.plan = &plan;
     p.id = id;
@@ -58,6 +75,12 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
     p.shell_masked.assign(nb, 1);
+    p.shell.assign(nb, 0.0);
+    p.shells = plan_has_shells(plan);
+    for (std::size_t b = 0; b < nb; ++b)
+        if (boundaries[b].kind == BoundaryKind::obstacle)
+            p.shell[b] = contact_shell(plan, id, static_cast<std::size_t>(boundaries[b].contact));
+    if (std::isfinite(max_step)) p.turning_gate = 2.0 * speed_bound(plan, id, t_end) * max_step;
     return p;
 }
 
@@ -143,19 +166,8 @@ double boundary_value(const ParticleProblem& p, int b, const double* y) {
     const Boundary& bd = (*p.boundaries)[b];
     switch (bd.kind) {
         case BoundaryKind::obstacle: {
-            const double ax = p.ax[b], ay = p.ay[b], dx = y[0], dy = y[1];
-            const double px = ax + dx, py = ay + dy;
-            const double rho = contact_shell(*p.plan, p.id, static_cast<std::size_t>(bd.contact));
-            const double dist = std::sqrt(px * px + py * py);
-            // Near the segment's origin (|d| < rho): |p - c| - rho = (|p - c|² - rho²) /
-            // (|p - c| + rho), the numerator expanded around the origin, exact to the
-            // rounding of d. Farther, the expansion's terms grow as |d| |a| and cancel;
-            // the direct difference is then the more accurate (rounding ulp(|p - c|)).
-            if (dx * dx + dy * dy < rho * rho) {
-                const double num = p.c0[b] + dx * (2.0 * ax + dx) + dy * (2.0 * ay + dy);
-                return num / (dist + rho);
-            }
-            return dist - rho;
+            const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+            return obstacle_gap(p, b, y, std::sqrt(px * px + py * py));
         }
         case BoundaryKind::ground: return p.ay[b] + y[1];
         case BoundaryKind::x_high: return p.ax[b] - y[0];
@@ -189,14 +201,26 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
     ++p.root_calls;
     const int nb = p.boundary_count();
     for (int b = 0; b < nb; ++b) {
+        if ((*p.boundaries)[b].kind == BoundaryKind::obstacle) {
+            // One square root for the distance and its rate (turning_value's), and the
+            // turning function gated by the distance (see particle_problem.h).
+            const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+            const double dist = std::sqrt(px * px + py * py);
+            const double gap = obstacle_gap(p, b, y, dist);
+            const double rate = dist > 0.0 ? (px * y[2] + py * y[3]) / dist : 0.0;
+            g[b] = p.masked[b] ? 1.0 : gap;
+            g[nb + b] = p.turning_masked[b] || !(gap < p.turning_gate) ? 1.0 : rate;
+            // Outside the shell the re-approach function is 1: a maximum of the distance
+            // out there is no contact, and a root that is not acted on costs a restart of
+            // the step sequence (GSL: measured 9e-9 m of drift from one such root). It
+            // jumps to the rate (< 0) only where the particle re-enters the shell, which
+            // is the boundary's own event at the same time.
+            if (p.shells) g[p.shell_root(b)] = p.shell_masked[b] || !(g[b] < 0.0) ? 1.0 : rate;
+            continue;
+        }
         g[b] = p.masked[b] ? 1.0 : boundary_value(p, b, y);
         g[nb + b] = p.turning_masked[b] ? 1.0 : turning_value(p, b, y);
-        // Outside the shell the re-approach function is 1: a maximum of the distance out
-        // there is no contact, and a root that is not acted on costs a restart of the
-        // step sequence (GSL: measured 9e-9 m of drift from one such root). It jumps to
-        // the rate (< 0) only where the particle re-enters the shell, which is the
-        // boundary's own event at the same time.
-        g[p.shell_root(b)] = p.shell_masked[b] || !(g[b] < 0.0) ? 1.0 : turning_value(p, b, y);
+        if (p.shells) g[p.shell_root(b)] = 1.0;  // only obstacles have a shell
     }
     g[2 * nb] = g[2 * nb + 1] = 1.0;
     if (p.active.n > 0) {
@@ -218,10 +242,16 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
     return true;
 }
 
-int root_function_count(int boundary_count) { return 3 * boundary_count + 2; }
+bool plan_has_shells(const Plan<double>& plan) {
+    for (std::size_t k = 0; k < plan.obstacles.size(); ++k)
+        if (plan.obstacles.tolerance[k] > 0.0) return true;
+    return false;
+}
 
-std::vector<int> root_directions(int boundary_count) {
-    std::vector<int> dir(root_function_count(boundary_count), -1);
+int root_function_count(int boundary_count, bool shells) { return (shells ? 3 : 2) * boundary_count + 2; }
+
+std::vector<int> root_directions(int boundary_count, bool shells) {
+    std::vector<int> dir(root_function_count(boundary_count, shells), -1);
     for (int b = 0; b < boundary_count; ++b) dir[boundary_count + b] = +1;
     return dir;
 }

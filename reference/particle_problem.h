@@ -24,12 +24,27 @@
 //               contact again at once: the book's test s <= tol with v.n < 0 holds. It can
 //               only be inside the shell at a segment start (entering it is an event), so
 //               the function is enabled only for obstacles the segment starts inside of,
-//               and it is 1 once the particle is outside that shell.
+//               and it is 1 once the particle is outside that shell. This block exists
+//               only when some obstacle has an overlap tolerance (plan_has_shells): the
+//               solvers' root finding costs in proportion to the number of functions,
+//               and without a tolerance these would all be the constant 1.
 // A disabled root function (an active contact's own boundary, an unused lift-off slot)
 // returns the constant 1, which never changes sign.
+//
+// An obstacle's turning-point function is gated: it is the rate only while the distance
+// to that boundary is below `turning_gate` (two steps' reach, 2·v_bound·max_step), and
+// the constant 1 farther out. Without the gate every obstacle a particle flies past gives
+// a root (its closest approach) that the solver must locate and return at; with it only
+// passes that come within two steps do. It loses no grazing pass: a pass whose minimum
+// is inside the boundary (< 0) covers at least 2·reach of path inside the gate before and
+// after its minimum, so a step end lies inside on each side (steps cover at most the
+// reach), where the function is the rate (< 0 before, > 0 after, or 1 outside): the sign
+// change brackets the true minimum. Entering the gate turns 1 into a negative rate, a
+// downward change that the direction (+1) ignores.
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +75,9 @@ struct ParticleProblem {
     std::vector<char> masked;          // boundary disabled (an active contact)
     std::vector<char> turning_masked;  // its turning-point function disabled
     std::vector<char> shell_masked;    // its re-approach function disabled
+    std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
+    double turning_gate = std::numeric_limits<double>::infinity();  // m, see above
+    bool shells = true;                // the re-approach block [2B+2, 3B+2) exists
 
     // Our own count of right-hand side calls, and the first non-finite evaluation.
     long rhs_calls = 0;
@@ -69,11 +87,13 @@ struct ParticleProblem {
     std::string fail_what;
 
     int boundary_count() const { return static_cast<int>(boundaries->size()); }
-    int root_count() const { return 3 * boundary_count() + 2; }
+    int root_count() const { return (shells ? 3 : 2) * boundary_count() + 2; }
     int shell_root(int b) const { return 2 * boundary_count() + 2 + b; }
 };
 
-ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries);
+// max_step: the solver's largest step (s; +inf: none, and no gate).
+ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std::vector<Boundary>& boundaries,
+                             double max_step, double t_end);
 
 // Starts a segment at absolute state s with the given active contacts; y0 receives the
 // initial state vector (0, 0, vx, vy).
@@ -92,8 +112,12 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g);
 double boundary_value(const ParticleProblem& p, int b, const double* y);
 double turning_value(const ParticleProblem& p, int b, const double* y);
 
+// Whether some obstacle of the plan has an overlap tolerance (> 0): the root functions
+// then include the re-approach block.
+bool plan_has_shells(const Plan<double>& plan);
+
 // Number of root functions and their directions for the solvers, in the order above.
-int root_function_count(int boundary_count);
-std::vector<int> root_directions(int boundary_count);
+int root_function_count(int boundary_count, bool shells);
+std::vector<int> root_directions(int boundary_count, bool shells);
 
 }  // namespace eulerlab

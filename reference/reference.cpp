@@ -54,8 +54,6 @@ std::vector<double> uniform_sample_times(double t_end, double dt) {
     return t;
 }
 
-namespace {
-
 // An upper bound of the particle's speed over [0, t_end]: with quadratic drag the speed
 // relaxes towards the terminal speed of the constant forces (relative to the air for the
 // relative wind) and never exceeds max(|v0|, that); without drag it grows at most by
@@ -72,8 +70,6 @@ double speed_bound(const Plan<double>& plan, std::size_t i, double t_end) {
     }
     return v0 + fc / plan.props.mass[i] * t_end;
 }
-
-}  // namespace
 
 double automatic_max_step(const Plan<double>& plan, double t_end) {
     constexpr double inf = std::numeric_limits<double>::infinity();

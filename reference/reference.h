@@ -118,6 +118,12 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
 // Sample times 0, dt, 2 dt, ..., t_end (the last one exactly t_end).
 std::vector<double> uniform_sample_times(double t_end, double dt);
 
+// An upper bound of particle i's speed over [0, t_end] (m/s): with quadratic drag the
+// speed relaxes towards the terminal speed of the constant forces and never exceeds
+// max(|v0|, that); without drag it grows at most by |F|/m per second; impulses with
+// e <= 1 do not increase it.
+double speed_bound(const Plan<double>& plan, std::size_t i, double t_end);
+
 // The automatic maximum step for a plan (s; +inf when nothing limits it).
 double automatic_max_step(const Plan<double>& plan, double t_end);
 
