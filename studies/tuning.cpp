@@ -497,10 +497,11 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
          g3(std::nextafter(512.0f, 1024.0f) - 512.0f) + " m at x = 512 m, and a step that would move a particle by "
          "less than half of it moves nothing: " + std::to_string(st.particles) +
          " of the first 100 book-code particles freeze for a second or more, the best float error there is " +
-         g3(fig("best_error_float_book_code")) + " m); and, for book-code, its 1 m collision tolerance, which the swept "
-         "test does not model (best swept error in double " +
-         g3(fig("best_error_swept_double_book_code")) + " m at any dt, discrete " +
-         g3(fig("best_error_discrete_double_book_code")) + " m). ";
+         g3(fig("best_error_float_book_code")) + " m); and, for book-code, its 1 m collision tolerance, part of the contact law that the reference and "
+         "every collision test solve (contact on the shell, then moved in to touching), which sets a floor of its "
+         "own: the best error in double is " + g3(fig("best_error_swept_double_book_code")) + " m swept, " +
+         g3(fig("best_error_split_double_book_code")) + " m split and " +
+         g3(fig("best_error_discrete_double_book_code")) + " m discrete, at any dt. ";
     e += "Accuracy costs work (counted, priced by the fixed cost model of the README; the CPU seconds measured "
          "beside it are in the tables and decide nothing): the reference takes " +
          g3(fig("reference_cost_book_code")) + " wu per particle-second on book-code and " +
