@@ -44,17 +44,20 @@ const std::map<std::string, Caption>& captions() {
           "The count of all impacts differs most: the book's resting particles keep touching at about g dt; the "
           "count of fast impacts shows whether the bounces themselves agree."}},
         {"stability/stability-error-drag.png",
-         {"Largest position error against dt for every integrator on the drag fall (log-log), with the asymptotic "
-          "points circled and the fitted lines drawn thick.",
-          "The slopes: 1 for the Euler family, 2 for Heun, 4 for RK4, until a line meets the reference's floor "
-          "(dashed)."}},
+         {"Largest position error against dt for every integrator on the drag fall from rest, measured against the "
+          "closed form (log-log), with the asymptotic points circled, the fitted lines drawn thick and guides of "
+          "order 1, 2 and 4; below, the local slope between neighbouring points.",
+          "The local slopes sit at 1 for the Euler family, 2 for Heun and 4 for RK4 until a line meets the "
+          "resolution floor (dashed). Five methods lie on two lines: the book's scheme, semi-implicit Euler and "
+          "the substeps coincide, explicit Euler and implicit drag nearly so."}},
         {"stability/stability-error-free.png",
-         {"Largest position error against dt on the free fall without drag.",
-          "Heun and RK4 are exact for constant acceleration: their points sit at the round-off bound (crosses), "
-          "while the Euler family keeps slope 1."}},
+         {"Largest position error against dt on the free fall without drag, against the closed form.",
+          "Heun and RK4 are exact for constant acceleration: their points sit at the round-off floor, while the "
+          "Euler family keeps slope 1."}},
         {"stability/stability-error-impact.png",
-         {"Error against dt through one impact with the ground (discrete contacts).",
-          "Every integrator, RK4 included, falls to slope 1: a contact resolved at a step boundary costs O(dt)."}},
+         {"Error against dt through one impact with the ground, discrete contacts, against the reference.",
+          "Every integrator, RK4 included, falls to local slope 1: a contact resolved at a step boundary costs "
+          "O(dt)."}},
         {"stability/stability-error-impact_swept.png",
          {"Error against dt through one impact with swept contacts.",
           "Still slope 1 for every integrator: the swept test finds the contact point but throws away the rest of "
@@ -63,17 +66,20 @@ const std::map<std::string, Caption>& captions() {
          {"Error against dt through one impact with split contacts (the step cut at the contact time).",
           "Each integrator keeps its own order through the impact; Heun and RK4 stay at the floor without drag."}},
         {"stability/stability-error-drag_bounce.png",
-         {"Error against dt for a 10 m drop with drag, e = 0.6, three bounces, discrete contacts.",
-          "All lines are parallel at slope 1: the impacts, not the integrator, set the error."}},
+         {"Error against dt for a 10 m drop with drag and a sideways speed, e = 0.6, three bounces, discrete "
+          "contacts.",
+          "The lines run parallel at slope 1 (local-slope panel): the impacts, not the integrator, set the error."}},
         {"stability/stability-error-drag_bounce_swept.png",
          {"The bouncing drop with drag, swept contacts.", "Slope 1 again for every integrator."}},
         {"stability/stability-error-drag_bounce_split.png",
          {"The bouncing drop with drag, split contacts.",
-          "Slopes 2 (Heun) and 4 (RK4) come back, down to the reference's floor: what a higher order buys in a "
-          "scene with bounces."}},
+          "Local slopes 2 (Heun) and 4 (RK4) come back, down to the reference's floor: what a higher order buys "
+          "in a scene with bounces."}},
         {"stability/stability-adaptive.png",
          {"The adaptive step-doubling integrator: largest error against its tolerance run.adaptive_atol, per scene.",
-          "Error follows the tolerance on smooth scenes; impacts put a floor under it."}},
+          "The error falls with the tolerance at a slope of about one half on every scene (it bounds each step's "
+          "local error, not the error at the end), and levels off at the loosest tolerances, where the outer step "
+          "itself already passes the test."}},
         {"stability/stability-float.png",
          {"The book's scheme and semi-implicit Euler in float and double on the drag fall: error against dt, with "
           "the float round-off bound dashed.",
