@@ -1,5 +1,6 @@
 #include "studies/report.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,7 +16,11 @@
 #include "studies/comparison.h"
 #include "studies/frames.h"
 #include "studies/gnuplot.h"
+#include "studies/impact_speeds.h"
+#include "studies/perturbed_ensemble.h"
 #include "studies/progress.h"
+#include "studies/report_captions.h"
+#include "studies/report_curation.h"
 #include "studies/study.h"
 
 namespace eulerlab {
@@ -25,9 +30,11 @@ namespace {
 struct PresetComparison {
     std::string preset;
     std::string plot;            // relative to the report folder
+    std::string distribution_plot;
     Comparison c;
     Scene scene;
     ErrorBudget budget;
+    PerturbedEnsemble ensemble;  // the reference against itself from starts moved 1e-6 m
 };
 
 std::string html_escape(const std::string& s) {
@@ -72,6 +79,13 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     const std::string prefix = opt.out + "/figures/compare-" + preset;
     plot_comparison(prefix, p.c, p.scene, to_string(ro.solver), 4);
     p.plot = "figures/compare-" + preset + ".png";
+    plot_distributions(prefix, p.c.distributions,
+                       preset + ": book (dt " + format_number(p.scene.run.dt) + " s) against the reference, " +
+                           std::to_string(p.c.particles) + " particles");
+    p.distribution_plot = "figures/compare-" + preset + "-distribution.png";
+    EnsembleOptions eo;
+    eo.seed = p.scene.run.seed;
+    p.ensemble = perturbed_ensemble(compile_plan<double>(p.scene), p.c.reference.trajectory, ro, eo);
     BudgetOptions bo;
     bo.reference_error = p.c.estimate.max_position_error;
     p.budget = error_budget(p.scene, 1, p.c.reference.trajectory, &p.c.sim, bo);
@@ -79,6 +93,27 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     if (!f) throw std::runtime_error(prefix + "-budget.csv: cannot write");
     write_budget_csv(f.get(), p.budget);
     return p;
+}
+
+// Where the book's and the reference's impact counts differ: above and below g·dt.
+std::string impact_count_finding(const PresetComparison& pc) {
+    const double gdt = std::fabs(pc.scene.gravity ? pc.scene.gravity->acceleration.y : 9.8) * pc.scene.run.dt;
+    const ImpactSpeedCounts b = count_impacts_by_speed(pc.c.sim.events, gdt);
+    const ImpactSpeedCounts r = count_impacts_by_speed(pc.c.reference.trajectory.events, gdt);
+    const auto n = [](std::size_t v) { return std::to_string(v); };
+    std::string where;
+    const long fast_gap = std::labs(long(b.fast) - long(r.fast)), slow_gap = std::labs(long(b.slow) - long(r.slow));
+    if (fast_gap == 0 && slow_gap == 0)
+        where = " The counts agree.";
+    else if (fast_gap >= slow_gap)
+        where = " Most of the difference is in the fast impacts.";
+    else
+        where = " Most of the difference is in the slow contacts: under the book's scheme a particle resting or "
+                "sliding on a surface falls g·dt² into it in every step and touches it again at about g·dt, while "
+                "the reference's particle comes to rest (below 1e-4 m/s) and stops counting.";
+    return pc.preset + ": the book's run counts " + n(b.slow + b.fast) + " impacts, the reference " +
+           n(r.slow + r.fast) + ". Faster than g·dt = " + fmt_value(gdt) + " m/s they count " + n(b.fast) + " and " +
+           n(r.fast) + "; slower, " + n(b.slow) + " and " + n(r.slow) + "." + where;
 }
 
 struct Page {
@@ -96,10 +131,17 @@ void paragraph(Page& p, const std::string& text) {
     p.md << text << "\n\n";
 }
 
-void image(Page& p, const std::string& src, const std::string& alt) {
-    p.html << "<p><img src=\"" << html_escape(src) << "\" alt=\"" << html_escape(alt)
-           << "\" style=\"max-width:100%\"></p>\n";
-    p.md << "![" << alt << "](" << src << ")\n\n";
+// A plot with its caption: what it shows, what to look at, and the command that redraws
+// it (studies/report_captions.h); in Markdown the caption is the paragraph under the image.
+void figure(Page& p, const std::string& src, bool quick) {
+    const Caption& c = caption_for(src);
+    const std::string redraw = redraw_command(src, quick);
+    p.html << "<figure>\n<img src=\"" << html_escape(src) << "\" alt=\"" << html_escape(c.shows)
+           << "\" style=\"max-width:100%\">\n<figcaption><b>" << html_escape(src) << ".</b> " << html_escape(c.shows)
+           << " <i>Look at:</i> " << html_escape(c.look_at) << " <i>Redraw:</i> <code>" << html_escape(redraw)
+           << "</code></figcaption>\n</figure>\n";
+    p.md << "![" << src << "](" << src << ")\n\n*" << src << ".* " << c.shows << " *Look at:* " << c.look_at
+         << " *Redraw:* `" << redraw << "`\n\n";
 }
 
 void table(Page& p, const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
@@ -161,7 +203,56 @@ void budget_section(Page& p, const std::vector<PresetComparison>& presets) {
     }
 }
 
-void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
+std::string ks_cell(const KsResult& r) {
+    return fmt_value(r.distance) + " (critical " + fmt_value(r.critical_5) + ", p = " + fmt_value(r.p_value) + ")";
+}
+
+// What can be compared when single trajectories part: how fast the scene itself
+// amplifies a difference, and whether the crowd of particles agrees as a distribution.
+void chaos_section(Page& p, const std::vector<PresetComparison>& presets, bool quick) {
+    heading(p, 3, "Chaos: the predictability horizon and distribution-level agreement", "chaos");
+    paragraph(p, "The horizon is, per particle, the first time its position error exceeds 1 m; the table gives its "
+                 "10th percentile, median and 90th percentile over particles ('>30' where particles that never "
+                 "exceed it decide the quantile). To see how much of it the scene's chaos allows, the reference was "
+                 "integrated again from every start moved by 1e-6 m (directions from the scene's seeded generator): "
+                 "the growth rate is the least-squares slope of the log of the median separation over particles "
+                 "against time, from the first sample at 1.25 times the perturbation to the first at half its largest "
+                 "value (or 1 m, whichever comes first), and ln(1 m / 1e-6 m) divided by it is the horizon that "
+                 "growth alone would give. The distributions compare each particle's final x and its number of "
+                 "impacts, book against reference, by the two-sample Kolmogorov-Smirnov distance D (the samples "
+                 "differ at 5 % when D exceeds the critical value; for the integer impact counts the p-value is "
+                 "conservative). Impacts are counted twice: all of them, and only those approaching at 2 g dt or "
+                 "faster (a bounce lasting at least 4 of the book's steps): below that the book's one-step force "
+                 "leaves a resting particle jittering at about g dt, and the reference's exact impulses run the "
+                 "Zeno sequence of ever smaller bounces down to 1e-4 m/s. Redraw with `eulerlab compare "
+                 "scenes/PRESET.toml --growth --dist-plot PREFIX`.");
+    std::vector<std::vector<std::string>> rows;
+    for (const PresetComparison& pc : presets) {
+        const Horizon& hb = pc.c.horizon;
+        const Horizon& he = pc.ensemble.horizon;
+        const GrowthFit& g = pc.ensemble.fit;
+        const DistributionAgreement& d = pc.c.distributions;
+        const std::string rate = std::isfinite(g.rate) ? fmt_value(g.rate) + " ± " + fmt_value(g.rate_se) + " (" +
+                                                             fmt_value(g.t_begin) + "-" + fmt_value(g.t_end) + " s, " +
+                                                             std::to_string(g.points) + " samples)"
+                                                       : "none (no growth range)";
+        rows.push_back({pc.preset,
+                        horizon_text(hb, 0.1) + " / " + horizon_text(hb, 0.5) + " / " + horizon_text(hb, 0.9),
+                        horizon_text(he, 0.1) + " / " + horizon_text(he, 0.5) + " / " + horizon_text(he, 0.9),
+                        fmt_value(pc.ensemble.growth_factor) + " (at " + fmt_value(pc.ensemble.growth_factor_time) +
+                            " s)",
+                        rate, fmt_value(g.horizon),
+                        ks_cell(d.final_x), ks_cell(d.impacts), ks_cell(d.fast_impacts)});
+    }
+    table(p,
+          {"preset", "book's horizon 10 % / median / 90 % (s)", "perturbed reference's horizon (s)",
+           "largest median separation / 1e-6 m", "growth rate (1/s)", "ln(1 m / 1e-6 m) / rate (s)", "final x: KS D", "impacts: KS D",
+           "impacts >= 2 g dt: KS D"},
+          rows);
+    for (const PresetComparison& pc : presets) figure(p, pc.distribution_plot, quick);
+}
+
+void comparison_section(Page& p, const std::vector<PresetComparison>& presets, bool quick) {
     heading(p, 2, "The book's simulator against the reference", "compare");
     paragraph(p, "Each preset run with the book's own scheme (semi-implicit Euler, dt = 0.1 s, the published "
                  "program's float/double arithmetic, the one-step impact force) beside the reference solution of the "
@@ -178,33 +269,111 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets) {
                         resolved(c.error.final_position_error, ref_err), fmt_value(ref_err),
                         std::to_string(c.events.impacts_a) + " / " + std::to_string(c.events.impacts_b),
                         fmt_value(c.events.first_impact_time_error_mean),
+                        horizon_text(c.horizon, 0.1) + " / " + horizon_text(c.horizon, 0.5) + " / " +
+                            horizon_text(c.horizon, 0.9),
                         fmt_value(1e6 * c.sim_run.cpu_seconds / double(std::max<std::size_t>(1, c.particles))),
                         fmt_value(1e6 * c.reference.stats.cpu_seconds / double(std::max<std::size_t>(1, c.particles)))});
     }
     table(p,
           {"preset", "particles", "t_end (s)", "max position error (m)", "rms (m)", "final (m)",
            "reference error estimate (m)", "impacts book / reference", "mean first-impact time error (s)",
+           "horizon 10 % / median / 90 % (s)",
            "book CPU per particle (µs)", "reference CPU per particle (µs)"},
           rows);
-    for (const PresetComparison& pc : presets) image(p, pc.plot, pc.preset + ": book against reference");
+    for (const PresetComparison& pc : presets) figure(p, pc.plot, quick);
+    chaos_section(p, presets, quick);
     budget_section(p, presets);
 }
 
-void study_section(Page& p, const StudyInfo& info, const StudySummary& s) {
+std::vector<std::string> figure_row(const Figure& f) { return {f.name, fmt_value(f.value), f.unit, f.doc}; }
+
+const std::vector<std::string> figure_head{"figure", "value", "unit", "meaning"};
+
+// The study's curated table (its key figures) in the report text; every figure goes to
+// the study's appendix page.
+void study_section(Page& p, const StudyInfo& info, const StudySummary& s, bool quick) {
     heading(p, 2, info.title, info.name);
     if (!s.explanation.empty()) paragraph(p, s.explanation);
-    for (const std::string& plot : s.plots) image(p, std::string(info.name) + "/" + plot, plot);
+    for (const std::string& plot : s.plots) figure(p, std::string(info.name) + "/" + plot, quick);
     std::vector<std::vector<std::string>> rows;
-    for (const Figure& f : s.figures) rows.push_back({f.name, fmt_value(f.value), f.unit, f.doc});
-    table(p, {"figure", "value", "unit", "meaning"}, rows);
-    paragraph(p, "Tables and plots: " + std::string(info.name) + "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).");
+    for (const std::string& name : key_figures(info.name)) {
+        const Figure* f = s.find(name);
+        if (!f) throw std::logic_error(std::string(info.name) + ": key figure " + name + " was not measured");
+        rows.push_back(figure_row(*f));
+    }
+    if (!rows.empty()) table(p, figure_head, rows);
+    const std::string appendix = std::string(info.name) + "/appendix";
+    p.html << "<p>All " << s.figures.size() << " figures of this study: <a href=\"" << appendix
+           << ".html\">" << appendix << ".html</a>. Tables and plots: " << info.name
+           << "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).</p>\n";
+    p.md << "All " << s.figures.size() << " figures of this study: [" << appendix << ".md](" << appendix
+         << ".md). Tables and plots: " << info.name << "/ (summary.json, CSV, gnuplot scripts, PNG, SVG).\n\n";
+}
+
+const char* page_style();
+
+// GitHub's anchor of a Markdown heading: lower case, spaces to '-', other punctuation dropped.
+std::string markdown_anchor(const std::string& heading) {
+    std::string out;
+    for (unsigned char ch : heading) {
+        if (std::isalnum(ch)) out += char(std::tolower(ch));
+        else if (ch == ' ' || ch == '-') out += '-';
+        else if (ch >= 0x80) out += char(ch);  // UTF-8 letters are kept
+    }
+    return out;
+}
+
+// A list of the page's sections, so that a reader can go straight to one study.
+void contents(Page& p, const std::vector<std::pair<const StudyInfo*, StudySummary>>& done) {
+    struct Item {
+        std::string id, label, heading;
+    };
+    std::vector<Item> items{{"findings", "Findings", "Findings"},
+                            {"frames", "The chapter's simulation", "The chapter's simulation"},
+                            {"compare", "Book against reference", "The book's simulator against the reference"},
+                            {"chaos", "Chaos and distributions",
+                             "Chaos: the predictability horizon and distribution-level agreement"},
+                            {"budget", "Error budget", "Error budget: which of the book's choices the error comes from"}};
+    for (const auto& [info, s] : done) items.push_back({info->name, info->title, info->title});
+    p.html << "<p><b>Contents:</b> ";
+    p.md << "**Contents:** ";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const char* sep = i + 1 < items.size() ? " · " : "";
+        p.html << "<a href=\"#" << items[i].id << "\">" << html_escape(items[i].label) << "</a>" << sep;
+        p.md << "[" << items[i].label << "](#" << markdown_anchor(items[i].heading) << ")" << sep;
+    }
+    p.html << "</p>\n";
+    p.md << "\n\n";
+}
+
+void write_pages(const std::string& stem, const std::string& title, const Page& p) {
+    std::ofstream html(stem + ".html");
+    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
+         << "</title>\n<style>" << page_style() << "</style>\n</head>\n<body>\n" << p.html.str() << "</body>\n</html>\n";
+    std::ofstream md(stem + ".md");
+    md << p.md.str();
+    if (!html || !md) throw std::runtime_error(stem + ": cannot write the report pages");
+}
+
+// STUDY/appendix.{html,md}: every figure the study measured, with its meaning.
+void write_appendix(const std::string& out, const StudyInfo& info, const StudySummary& s) {
+    Page p;
+    heading(p, 1, std::string(info.title) + ": every figure");
+    p.html << "<p><a href=\"../index.html#" << info.name << "\">Back to the report</a>. Source: "
+           << info.name << "/summary.json.</p>\n";
+    p.md << "[Back to the report](../README.md). Source: " << info.name << "/summary.json.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const Figure& f : s.figures) rows.push_back(figure_row(f));
+    table(p, figure_head, rows);
+    write_pages(out + "/" + info.name + "/appendix", std::string(info.title) + ": every figure", p);
 }
 
 const char* page_style() {
     return "body{font-family:sans-serif;max-width:1050px;margin:2em auto;padding:0 1em;line-height:1.45}"
            "table{border-collapse:collapse;margin:1em 0;font-size:90%}"
            "td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}"
-           "th{background:#f0f0f0}h2{border-bottom:1px solid #ccc;margin-top:2em}";
+           "th{background:#f0f0f0}h2{border-bottom:1px solid #ccc;margin-top:2em}"
+           "figure{margin:1.5em 0}figcaption{font-size:90%;color:#333;margin-top:.3em}";
 }
 
 }  // namespace
@@ -238,6 +407,7 @@ void write_report(const ReportOptions& opt) {
     paragraph(p, "Verification and accuracy studies of the particle simulator of Bourg & Bywalec, Physics for Game "
                  "Developers, chapter 8, against reference solutions of the same model. Written by `eulerlab report" +
                      std::string(opt.quick ? " --quick" : "") + "`; every number below comes from that run.");
+    contents(p, done);
     heading(p, 2, "Findings", "findings");
     p.html << "<ul>\n";
     for (const auto& [info, s] : done) {
@@ -250,9 +420,20 @@ void write_report(const ReportOptions& opt) {
         const std::string f = pc.preset + " at the book's dt: the largest position error against the reference is " +
                               resolved(pc.c.error.max_position_error, pc.c.estimate.max_position_error) +
                               " m over " + fmt_value(pc.scene.run.t_end) + " s (reference error estimate " +
-                              fmt_value(pc.c.estimate.max_position_error) + " m).";
+                              fmt_value(pc.c.estimate.max_position_error) + " m). Its error passes 1 m after " +
+                              horizon_text(pc.c.horizon, 0.5) + " s (median over particles), against " +
+                              fmt_value(pc.ensemble.fit.horizon) +
+                              " s that the scene's own growth rate gives a 1e-6 m difference; the final x "
+                              "distributions " +
+                              (pc.c.distributions.final_x.distance > pc.c.distributions.final_x.critical_5 ? "differ"
+                                                                                                          : "agree") +
+                              " (KS D " + fmt_value(pc.c.distributions.final_x.distance) + ", critical " +
+                              fmt_value(pc.c.distributions.final_x.critical_5) + ").";
         p.html << "<li><b>Book against reference:</b> " << html_escape(f) << "</li>\n";
         p.md << "- **Book against reference:** " << f << "\n";
+        const std::string i = impact_count_finding(pc);
+        p.html << "<li><b>Book against reference:</b> " << html_escape(i) << "</li>\n";
+        p.md << "- **Book against reference:** " << i << "\n";
     }
     p.html << "</ul>\n";
     p.md << "\n";
@@ -260,17 +441,16 @@ void write_report(const ReportOptions& opt) {
     heading(p, 2, "The chapter's simulation", "frames");
     paragraph(p, "Frames of both presets at t = 0, 5, 8 and 30 s, like the chapter's Figures 8-1 to 8-4: the ground "
                  "line, the obstacles and the particles, in world coordinates.");
-    for (const std::string& f : frames) image(p, f, f);
-    comparison_section(p, presets);
-    for (const auto& [info, s] : done) study_section(p, *info, s);
+    for (const std::string& f : frames) figure(p, f, opt.quick);
+    comparison_section(p, presets, opt.quick);
+    for (const auto& [info, s] : done) {
+        study_section(p, *info, s, opt.quick);
+        write_appendix(opt.out, *info, s);
+    }
 
-    std::ofstream html(opt.out + "/index.html");
-    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>eulerlab report</title>\n"
-         << "<style>" << page_style() << "</style>\n</head>\n<body>\n"
-         << p.html.str() << "</body>\n</html>\n";
-    std::ofstream md(opt.out + "/README.md");
-    md << p.md.str();
-    if (!html || !md) throw std::runtime_error(opt.out + ": cannot write the report pages");
+    write_pages(opt.out + "/index", "eulerlab report", p);
+    // The Markdown page is the folder's README so that it shows when the folder is browsed.
+    std::filesystem::rename(opt.out + "/index.md", opt.out + "/README.md");
 }
 
 }  // namespace eulerlab

@@ -6,6 +6,7 @@ add_executable(eulerlab_tests
   test_integrators.cpp
   test_contacts.cpp
   test_book_port.cpp
+  test_obstacle_grid.cpp
   test_run.cpp
   test_threads.cpp
   test_forces.cpp
@@ -53,7 +54,7 @@ add_test(NAME cli.outputs
 # Tuning (studies/tune.h): reading a sweep at a tolerance; `eulerlab tune`: a
 # recommendation within the tolerance, exit 2 for bad input. The error budget
 # (studies/budget.h) on a small scene.
-add_executable(eulerlab_tune_tests test_tune.cpp test_budget.cpp)
+add_executable(eulerlab_tune_tests test_tune.cpp test_budget.cpp test_agreement.cpp)
 target_link_libraries(eulerlab_tune_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tune_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
@@ -95,7 +96,7 @@ set_tests_properties(report.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # `eulerlab check`, the CI gate: input it refuses (exit 2, the file named), its JUnit
 # report, and the recipe of gating a scene of one's own with compare's summary.
-add_executable(eulerlab_check_tests test_check.cpp)
+add_executable(eulerlab_check_tests test_check.cpp test_impact_speeds.cpp)
 target_link_libraries(eulerlab_check_tests PRIVATE eulerlab_studies eulerlab_flags GTest::gtest_main)
 gtest_discover_tests(eulerlab_check_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.check_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_inputs.sh $<TARGET_FILE:eulerlab>)
