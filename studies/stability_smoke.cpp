@@ -437,8 +437,10 @@ void add_limit_figures(StudySummary& s, const std::vector<Scan>& ss) {
     s.add("book_bounded_windows", windows, "1",
           "smoke in the book's wind from rest, book scheme: dt intervals above the first divergence in which the run "
           "is bounded again (the scan's grid up to 3 m/(k v_eq))");
-    s.add("book_bounded_window_start", start, "s", "the first such interval's smallest dt (NaN: none), located to 1e-7");
-    s.add("book_bounded_window_end", end, "s", "its largest dt");
+    s.add("book_bounded_window_start", start, "s",
+          "smoke in the book's wind from rest, book scheme: smallest dt of the first interval above the first "
+          "divergence in which the run is bounded again (NaN: none), located to 1e-7 relative");
+    s.add("book_bounded_window_end", end, "s", "largest dt of that bounded interval");
     s.add("book_period2_onset", onset_beyond_period(*b, 1), "s",
           "first grid dt at which the book's run from rest settles on no fixed point (period 2 or more): the grid's "
           "resolution above the linear limit");
