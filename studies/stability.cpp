@@ -838,7 +838,7 @@ std::string explanation(const std::vector<OrderFit>& fits, const FloatFloor& fb,
     const OrderFit* rk4 = find_fit(fits, "drag", "rk4");
     const OrderFit* book = find_fit(fits, "drag", "book");
     return "We dropped one particle with and without air drag and onto the ground, and ran every integrator with time "
-           "steps from 0.1 s down to " + fmt(dt_min) + " s, measuring how far it ends up from a very accurate reference solution. "
+           "steps from 0.2 s down to " + fmt(dt_min) + " s, measuring how far it ends up from the exact solution (for the falls) or a very accurate reference solution (for the bounces). "
            "Halving the step halves the error of the book's Euler-type scheme (order " +
            (book ? fixed(book->line.slope, 2) : std::string("?")) +
            ") but divides RK4's by about 16 (order " + (rk4 ? fixed(rk4->line.slope, 2) : std::string("?")) +
