@@ -30,11 +30,14 @@ add_library(eulerlab_studies STATIC
   drag_fall_error.cpp
   cost.cpp
   cost_bounce.cpp
+  cost_presets.cpp
   tunnelling.cpp
   restitution.cpp
   restitution_energy.cpp
   restitution_split.cpp
   tune.cpp
+  work_cost.cpp
+  timestep_budget.cpp
   tuning.cpp
   bench.cpp
 )
