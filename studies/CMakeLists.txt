@@ -45,5 +45,5 @@ target_include_directories(eulerlab_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eulerlab_studies PRIVATE
   EULERLAB_REPORTS_DIR="${PROJECT_SOURCE_DIR}/reports"
   EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-target_link_libraries(eulerlab_studies PUBLIC eulerlab_sim nlohmann_json::nlohmann_json PRIVATE eulerlab_flags tomlplusplus::tomlplusplus Eigen3::Eigen)
+target_link_libraries(eulerlab_studies PUBLIC eulerlab_sim nlohmann_json::nlohmann_json PRIVATE eulerlab_flags tomlplusplus::tomlplusplus)
 target_link_libraries(eulerlab_studies PUBLIC eulerlab_reference eulerlab_fit)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Dense>
+#include "studies/fit.h"
 
 namespace eulerlab {
 
@@ -26,19 +26,11 @@ GrowthFit fit_growth_rate(const std::vector<double>& t, const std::vector<double
     if (end < t.size()) ++end;  // the sample that reached it closes the range
     const std::size_t n = end - begin;
     if (n < 3 || !(stop > kStart * delta0) || !(*top >= 2.5 * delta0)) return g;
-    Eigen::MatrixXd a(n, 2);
-    Eigen::VectorXd y(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        a(Eigen::Index(k), 0) = 1.0;
-        a(Eigen::Index(k), 1) = t[begin + k];
-        y(Eigen::Index(k)) = std::log(separation[begin + k]);
-    }
-    const Eigen::Vector2d c = a.colPivHouseholderQr().solve(y);
-    const double ssr = (a * c - y).squaredNorm();
-    // Var(slope) = s² (AᵀA)⁻¹₁₁ with s² the residual variance over n - 2 degrees of freedom.
-    const Eigen::Matrix2d cov = (a.transpose() * a).inverse();
-    g.rate = c(1);
-    g.rate_se = std::sqrt(ssr / double(n - 2) * cov(1, 1));
+    std::vector<double> ts(t.begin() + long(begin), t.begin() + long(end)), ls;
+    for (std::size_t k = begin; k < end; ++k) ls.push_back(std::log(separation[k]));
+    const fit::Line l = fit::line(ts, ls);
+    g.rate = l.slope;
+    g.rate_se = l.se_slope;
     g.t_begin = t[begin];
     g.t_end = t[end - 1];
     g.points = n;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sim/drag_scale.h"
+#include "studies/fit.h"
 
 namespace eulerlab {
 
@@ -62,22 +63,19 @@ double stability_dt(const Plan<double>& plan, IntegratorKind k, double v_max) {
 }
 
 AccuracyFit fit_accuracy(const std::vector<std::pair<double, double>>& dt_error) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
     AccuracyFit f;
+    std::vector<double> dts, errs;
     for (const auto& [dt, err] : dt_error) {
         if (!(std::isfinite(err) && err > 0.0 && dt > 0.0)) continue;
-        const double x = std::log(dt), y = std::log(err);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-        ++f.points;
+        dts.push_back(dt);
+        errs.push_back(err);
     }
+    f.points = int(dts.size());
     if (f.points < 2) return f;
-    const double n = f.points, den = n * sxx - sx * sx;
-    if (!(den > 0.0)) return f;
-    f.p = (n * sxy - sx * sy) / den;
-    f.c = std::exp((sy - f.p * sx) / n);
+    const fit::Power pw = fit::power(dts, errs);
+    if (!std::isfinite(pw.p)) return f;  // every dt equal
+    f.p = pw.p;
+    f.c = pw.c;
     f.converges = f.p >= 0.1;
     return f;
 }
