@@ -44,16 +44,17 @@ const std::map<std::string, Caption>& captions() {
           "The count of all impacts differs most: the book's resting particles keep touching at about g dt; the "
           "count of fast impacts shows whether the bounces themselves agree."}},
         {"stability/stability-error-drag.png",
-         {"Largest position error against dt for every integrator on the drag fall from rest, measured against the "
-          "closed form (log-log), with the asymptotic points circled, the fitted lines drawn thick and guides of "
-          "order 1, 2 and 4; below, the local slope between neighbouring points.",
-          "The local slopes sit at 1 for the Euler family, 2 for Heun and 4 for RK4 until a line meets the "
-          "resolution floor (dashed). Five methods lie on two lines: the book's scheme, semi-implicit Euler and "
-          "the substeps coincide, explicit Euler and implicit drag nearly so."}},
+         {"Largest position error against dt for every integrator on the drag fall, measured against its closed "
+          "form (top, log-log): asymptotic points circled, fitted lines drawn thick, dashed guides of orders 1, 2 "
+          "and 4; below, the local slope between neighbouring points.",
+          "The slopes: 1 for the Euler family, 2 for Heun, 4 for RK4 down to the round-off floor (dashed grey). Five "
+          "methods lie on two lines: the book's scheme, semi-implicit Euler and the substeps coincide exactly, "
+          "explicit Euler and implicit drag nearly (the title says how close)."}},
         {"stability/stability-error-free.png",
-         {"Largest position error against dt on the free fall without drag, against the closed form.",
-          "Heun and RK4 are exact for constant acceleration: their points sit at the round-off floor, while the "
-          "Euler family keeps slope 1."}},
+         {"Largest position error against dt on the free fall without drag, against its closed form, with the "
+          "local slopes below.",
+          "Heun and RK4 are exact for constant acceleration: their points sit at the round-off floor (triangles, "
+          "drawn at it), while the five Euler-type schemes coincide at slope 1."}},
         {"stability/stability-error-impact.png",
          {"Error against dt through one impact with the ground, discrete contacts, against the reference.",
           "Every integrator, RK4 included, falls to local slope 1: a contact resolved at a step boundary costs "
