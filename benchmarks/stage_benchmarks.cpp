@@ -54,10 +54,16 @@ void BM_Forces(benchmark::State& st) {
     finish(st, st.range(0));
 }
 
+// The state is put back (untimed) before each pass: a second pass over the state the
+// first one left would meet the same particles again, now pushed onto the surfaces.
 void BM_DiscreteContacts(benchmark::State& st) {
     World<float> w = mid_fall(st.range(0));
+    const State<float> start = w.state;
     const float h = static_cast<float>(w.plan->run.dt);
     for (auto _ : st) {
+        st.PauseTiming();
+        w.state = start;
+        st.ResumeTiming();
         discrete_contacts(w, w.t, h, w.plan->run.dt, true);
         benchmark::ClobberMemory();
     }

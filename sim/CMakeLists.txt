@@ -9,6 +9,7 @@ add_library(eulerlab_sim STATIC
   obstacle_grid.cpp
   contacts.cpp
   integrators.cpp
+  fused_kick.cpp
   drag_scale.cpp
   step.cpp
   particle_step.cpp

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/lane_select.h"
 
 namespace eulerlab {
 
@@ -78,6 +79,55 @@ void ground_contacts(World<T>& w, T h, double h_wide, bool book_quirks) {
     }
 }
 
+// The ground stage when no events are recorded, branch-free so that it vectorises: it
+// also starts the step's impact sums (ix = 0, iy = the ground's force or 0, hit). Every
+// lane computes ground_contacts' expressions and keeps them where the test holds.
+template <class T, ResponseMode R, bool Quirks, bool Listing>
+void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide, const T* __restrict radius,
+                   const T* __restrict mass, const T* __restrict px, const T* __restrict py, T* __restrict x,
+                   T* __restrict y, const T* __restrict vx, const T* __restrict vy, T* __restrict ix,
+                   T* __restrict iy, unsigned char* __restrict hit) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const T contact_y = ground_y + radius[i];
+        const T vn = vx[i] * T(0) + vy[i];
+        const bool on = (y[i] <= contact_y) & (vn < T(0));
+        const T J = -vn * (restitution + T(1)) * mass[i];
+        T f = J;
+        if constexpr (R == ResponseMode::force) {
+            if constexpr (Listing) f = static_cast<T>(double(J) / h_wide);
+            else f = J / h;
+        }
+        ix[i] = T(0);
+        iy[i] = lane_select(on, T(0) + f, T(0));
+        hit[i] = on;
+        if constexpr (Quirks) {
+            const T num = contact_y - py[i];
+            const T den = contact_y - py[i];
+            const T ratio = lane_select(den != T(0), num / den, T(1));
+            x[i] = lane_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
+        }
+        y[i] = lane_select(on, contact_y, y[i]);
+    }
+}
+
+template <class T, ResponseMode R>
+void ground_pass(World<T>& w, T h, double h_wide, bool book_quirks) {
+    const GroundEffect<T>& g = *w.plan->ground;
+    const Properties<T>& pr = w.plan->props;
+    State<T>& s = w.state;
+    StepScratch<T>& sc = w.scratch;
+    const auto run = [&](auto quirks, auto listing) {
+        ground_kernel<T, R, decltype(quirks)::value, decltype(listing)::value>(
+            s.size(), g.y, g.restitution, h, h_wide, pr.radius.data(), pr.mass.data(), w.px.data(), w.py.data(),
+            s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), sc.ix.data(), sc.iy.data(), sc.hit.data());
+    };
+    const bool listing = std::is_same_v<T, float> && w.plan->listing.has_value();
+    if (book_quirks && listing) run(std::true_type{}, std::true_type{});
+    else if (book_quirks) run(std::true_type{}, std::false_type{});
+    else if (listing) run(std::false_type{}, std::true_type{});
+    else run(std::false_type{}, std::false_type{});
+}
+
 // The first entry of cell c whose obstacle comes after obstacle k (the lists ascend).
 template <class T>
 std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_t k) {
@@ -86,51 +136,92 @@ std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_
     return static_cast<std::uint32_t>(std::upper_bound(b, e, k) - g.id.data());
 }
 
-// Each particle tests the obstacles its grid cell lists (sim/obstacle_grid.h), in
-// obstacle order, with the all-pairs loop's expressions: the same contacts, the same bits.
+// Particle i against the obstacles of its cell c, in obstacle order, with the all-pairs
+// loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h).
 template <class T, ResponseMode R>
-void obstacle_contacts(World<T>& w, T h, double h_wide) {
+void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, double h_wide) {
     const ObstacleGrid<T>& g = w.grid;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
-    const std::size_t n = s.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        std::int64_t c = grid_cell(g, s.x[i], s.y[i]);
-        if (c < 0) continue;
-        std::uint32_t e = g.start[std::size_t(c)], end = g.start[std::size_t(c) + 1];
-        while (e < end) {
-            const T reach = pr.radius[i] + g.radius[e];
-            const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
-            const T d = std::sqrt(dx * dx + dy * dy);
-            const T sep = d - reach;
-            if (!(sep <= g.tolerance[e])) { ++e; continue; }
-            T nx, ny;
-            obstacle_normal(w, dx, dy, d, nx, ny);
-            const T vn = s.vx[i] * nx + s.vy[i] * ny;
-            if (!(vn < T(0))) { ++e; continue; }
-            const T J = contact_impulse(vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
-            if constexpr (R == ResponseMode::force) {
-                const T f = impact_force(w, J, h, h_wide);
-                sc.ix[i] += nx * f;
-                sc.iy[i] += ny * f;
-            } else {
-                sc.ix[i] += nx * J;
-                sc.iy[i] += ny * J;
-            }
-            sc.hit[i] = 1;
-            // Back along the normal by the separation (with the code preset's tolerance
-            // a positive s pulls the particle in to touching).
-            s.x[i] -= nx * sep;
-            s.y[i] -= ny * sep;
-            const std::uint32_t k = g.id[e];
-            note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
-            // The move may have left the cell: go on after obstacle k in the new one.
-            c = grid_cell(g, s.x[i], s.y[i]);
-            if (c < 0) break;
-            e = entry_after(g, c, k);
-            end = g.start[std::size_t(c) + 1];
+    std::uint32_t e = g.start[std::size_t(c)], end = g.start[std::size_t(c) + 1];
+    while (e < end) {
+        const T reach = pr.radius[i] + g.radius[e];
+        const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
+        const T d = std::sqrt(dx * dx + dy * dy);
+        const T sep = d - reach;
+        if (!(sep <= g.tolerance[e])) { ++e; continue; }
+        T nx, ny;
+        obstacle_normal(w, dx, dy, d, nx, ny);
+        const T vn = s.vx[i] * nx + s.vy[i] * ny;
+        if (!(vn < T(0))) { ++e; continue; }
+        const T J = contact_impulse(vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
+        if constexpr (R == ResponseMode::force) {
+            const T f = impact_force(w, J, h, h_wide);
+            sc.ix[i] += nx * f;
+            sc.iy[i] += ny * f;
+        } else {
+            sc.ix[i] += nx * J;
+            sc.iy[i] += ny * J;
         }
+        sc.hit[i] = 1;
+        // Back along the normal by the separation (with the code preset's tolerance
+        // a positive s pulls the particle in to touching).
+        s.x[i] -= nx * sep;
+        s.y[i] -= ny * sep;
+        const std::uint32_t k = g.id[e];
+        note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
+        // The move may have left the cell: go on after obstacle k in the new one.
+        c = grid_cell(g, s.x[i], s.y[i]);
+        if (c < 0) return;
+        e = entry_after(g, c, k);
+        end = g.start[std::size_t(c) + 1];
+    }
+}
+
+// Whether any obstacle of cell c passes the distance test from (x, y): the exact test's
+// expressions over the cell's padded lanes, branch-free (it vectorises). Where none
+// passes, the ordered test would change nothing and is skipped.
+template <class T>
+bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    const std::size_t at = std::size_t(c) * g.width;
+    const T* __restrict cx = g.lane_cx.data() + at;
+    const T* __restrict cy = g.lane_cy.data() + at;
+    const T* __restrict radius = g.lane_radius.data() + at;
+    const T* __restrict tol = g.lane_tolerance.data() + at;
+    U any = 0;
+    for (std::uint32_t j = 0; j < g.width; ++j) {
+        const T reach = r + radius[j];
+        const T dx = x - cx[j], dy = y - cy[j];
+        const T sep = std::sqrt(dx * dx + dy * dy) - reach;
+        any |= U(sep <= tol[j]);
+    }
+    return any != 0;
+}
+
+// Three passes: the particles in a non-empty cell are listed without branches; each
+// listed one looks at its whole cell at once; only those a lane may touch run the
+// ordered test, from the same position, so skipping the others changes no bit.
+template <class T, ResponseMode R>
+void obstacle_contacts(World<T>& w, T h, double h_wide) {
+    const ObstacleGrid<T>& g = w.grid;
+    const State<T>& s = w.state;
+    const T* radius = w.plan->props.radius.data();
+    const std::size_t n = s.size();
+    std::uint32_t* near = w.near.data();
+    std::uint32_t* near_cell = w.near_cell.data();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t c = grid_cell_or_none(g, s.x[i], s.y[i]);
+        near[count] = static_cast<std::uint32_t>(i);
+        near_cell[count] = c;
+        count += g.start[c + 1] != g.start[c];
+    }
+    for (std::size_t q = 0; q < count; ++q) {
+        const std::size_t i = near[q];
+        if (cell_may_touch(g, near_cell[q], s.x[i], s.y[i], radius[i]))
+            obstacle_contacts_of<T, R>(w, i, std::int64_t(near_cell[q]), h, h_wide);
     }
 }
 
@@ -154,16 +245,19 @@ template <class T>
 void discrete_contacts(World<T>& w, double t, T h, double h_wide, bool book_quirks) {
     StepScratch<T>& sc = w.scratch;
     const std::size_t n = w.state.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        sc.ix[i] = T(0);
-        sc.iy[i] = T(0);
-        sc.hit[i] = 0;
-    }
     w.pending.clear();
     const bool force = w.plan->response == ResponseMode::force;
-    if (w.plan->ground) {
-        if (force) ground_contacts<T, ResponseMode::force>(w, h, h_wide, book_quirks);
-        else ground_contacts<T, ResponseMode::impulse>(w, h, h_wide, book_quirks);
+    if (w.plan->ground && !w.record_events) {
+        if (force) ground_pass<T, ResponseMode::force>(w, h, h_wide, book_quirks);
+        else ground_pass<T, ResponseMode::impulse>(w, h, h_wide, book_quirks);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) {
+            sc.ix[i] = T(0);
+            sc.iy[i] = T(0);
+            sc.hit[i] = 0;
+        }
+        if (w.plan->ground && force) ground_contacts<T, ResponseMode::force>(w, h, h_wide, book_quirks);
+        else if (w.plan->ground) ground_contacts<T, ResponseMode::impulse>(w, h, h_wide, book_quirks);
     }
     if (w.plan->obstacles.size() > 0) {
         if (force) obstacle_contacts<T, ResponseMode::force>(w, h, h_wide);

@@ -5,6 +5,7 @@
 
 #include "sim/drag_scale.h"
 #include "sim/forces.h"
+#include "sim/fused_kick.h"
 
 namespace eulerlab {
 
@@ -75,6 +76,7 @@ void drift_then_kick(std::size_t n, T h, const T* __restrict fx, const T* __rest
 // The book's UpdateBodyEuler: a = F/m; v += a dt; p += v dt (the new v).
 template <class T>
 void update_symplectic(World<T>& w, T h, bool imp, bool keep_previous) {
+    if (fused_kick_then_drift(w, h, imp, keep_previous)) return;
     State<T>& s = w.state;
     eval_forces(w, w.forces, s.vx.data(), s.vy.data(), imp);
     if (keep_previous) {

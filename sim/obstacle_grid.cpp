@@ -115,6 +115,25 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
             g.id.insert(g.id.end(), lists[c].begin(), lists[c].end());
         }
     }
+    g.start.push_back(g.start.back());  // the empty cell nx·ny: outside the grid
+    std::uint32_t longest = 0;
+    for (std::size_t c = 0; c + 1 < g.start.size(); ++c) longest = std::max(longest, g.start[c + 1] - g.start[c]);
+    g.width = (longest + 7) / 8 * 8;
+    const std::size_t lanes = std::size_t(g.width) * (g.start.size() - 1);
+    g.lane_cx.assign(lanes, std::numeric_limits<T>::infinity());
+    g.lane_cy.assign(lanes, std::numeric_limits<T>::infinity());
+    g.lane_radius.assign(lanes, T(0));
+    g.lane_tolerance.assign(lanes, T(0));
+    for (std::size_t c = 0; c + 1 < g.start.size(); ++c) {
+        for (std::uint32_t e = g.start[c]; e < g.start[c + 1]; ++e) {
+            const std::size_t lane = c * g.width + (e - g.start[c]);
+            const std::uint32_t k = g.id[e];
+            g.lane_cx[lane] = ob.cx[k];
+            g.lane_cy[lane] = ob.cy[k];
+            g.lane_radius[lane] = ob.radius[k];
+            g.lane_tolerance[lane] = ob.tolerance[k];
+        }
+    }
     for (std::uint32_t k : g.id) {
         g.cx.push_back(ob.cx[k]);
         g.cy.push_back(ob.cy[k]);

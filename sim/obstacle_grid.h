@@ -33,9 +33,14 @@ struct ObstacleGrid {
     double inv_cell = 0.0;           // 1/m
     T box_x0 = T(0), box_y0 = T(0), box_x1 = T(0), box_y1 = T(0);  // m: the grid's box
     std::int32_t nx = 0, ny = 0;     // cells along x and y (0: no obstacles)
-    std::vector<std::uint32_t> start;   // nx·ny + 1 offsets into the entries
+    std::vector<std::uint32_t> start;   // nx·ny + 2 offsets into the entries (the last cell empty)
     std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
     std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
+    // The same lists padded to `width` lanes per cell (the longest list, rounded up to a
+    // multiple of 8) with entries no test can pass (centre at +inf), for the branch-free
+    // first look of every particle at its whole cell: cell c is lanes [c·width, (c+1)·width).
+    std::uint32_t width = 0;
+    std::vector<T> lane_cx, lane_cy, lane_radius, lane_tolerance;
     bool empty() const { return nx == 0; }
 };
 
@@ -55,6 +60,20 @@ inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
     fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
     fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
     return static_cast<std::int64_t>(fy) * g.nx + static_cast<std::int64_t>(fx);
+}
+
+// The cell of (x, y) as grid_cell, without branches, and the empty cell nx·ny (the
+// offsets' last, holding no entry) outside the grid.
+template <class T>
+inline std::uint32_t grid_cell_or_none(const ObstacleGrid<T>& g, T x, T y) {
+    const bool in = (x >= g.box_x0) & (x <= g.box_x1) & (y >= g.box_y0) & (y <= g.box_y1);
+    double fx = (double(x) - g.x0) * g.inv_cell, fy = (double(y) - g.y0) * g.inv_cell;
+    fx = fx > 0.0 ? fx : 0.0;
+    fy = fy > 0.0 ? fy : 0.0;
+    fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
+    fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
+    const std::uint32_t c = static_cast<std::uint32_t>(fy) * std::uint32_t(g.nx) + static_cast<std::uint32_t>(fx);
+    return in ? c : std::uint32_t(g.nx) * std::uint32_t(g.ny);
 }
 
 extern template ObstacleGrid<float> build_obstacle_grid(const Plan<float>&);

@@ -29,6 +29,10 @@ World<T> make_world(const Plan<T>& plan, bool record_events) {
     w.forces = build_force_pipeline(plan, true);
     w.explicit_forces = build_force_pipeline(plan, false);
     w.grid = build_obstacle_grid(plan);
+    if (!w.grid.empty()) {
+        w.near.resize(plan.particle_count());
+        w.near_cell.resize(plan.particle_count());
+    }
     w.adaptive_h = static_cast<T>(plan.run.dt);
     const AeroDrag<T> air = aero_drag(plan);
     if (plan.run.integrator == IntegratorKind::substep && air.present) {

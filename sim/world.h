@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <memory>
 #include <vector>
@@ -49,6 +50,7 @@ struct World {
     ForcePipeline<T> forces;           // every present force
     ForcePipeline<T> explicit_forces;  // without the aerodynamic drag (implicit integrator)
     ObstacleGrid<T> grid;              // broadphase of the discrete obstacle test
+    std::vector<std::uint32_t> near, near_cell;  // N: particles in a non-empty cell, and the cell
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken

@@ -1,0 +1,157 @@
+#include "sim/fused_kick.h"
+
+#include <cmath>
+#include <type_traits>
+
+#include "sim/lane_select.h"
+
+namespace eulerlab {
+
+namespace {
+
+enum class DragForm { none, clean, listing };
+enum class Impacts { none, replace, add };
+
+template <class T>
+struct KickConstants {
+    T gx = T(0), gy = T(0);
+    T half_rho = T(0), cd = T(0);        // clean drag
+    double half_rho_wide = 0.0, cd_wide = 0.0;  // the listing's drag, in double
+    T wind_x = T(0), wind_y = T(0);
+    T h = T(0);
+};
+
+// The arrays are passed one by one as __restrict parameters (GCC honours restrict on
+// parameters, not on struct members), so that the loop vectorises.
+template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev>
+void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict area,
+               const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
+               const T* __restrict iy, const unsigned char* __restrict hit, T* __restrict x, T* __restrict y,
+               T* __restrict vx, T* __restrict vy, T* __restrict px, T* __restrict py) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const T u = vx[i], v = vy[i];
+        T fx, fy;
+        if constexpr (Gravity) {
+            fx = m[i] * c.gx;
+            fy = m[i] * c.gy;
+        } else {
+            fx = T(0);
+            fy = T(0);
+        }
+        if constexpr (Drag == DragForm::clean) {
+            const T speed = std::sqrt(u * u + v * v);
+            const T mag = c.half_rho * speed * speed * area[i] * c.cd;
+            const T norm = speed > T(0) ? speed : T(1);
+            fx += (-u / norm) * mag;
+            fy += (-v / norm) * mag;
+        } else if constexpr (Drag == DragForm::listing) {
+            constexpr float tol = listing::tolerance;
+            const float speed = std::sqrt(u * u + v * v);
+            const float mag = static_cast<float>(c.half_rho_wide * double(speed) * double(speed) * area_wide[i] * c.cd_wide);
+            const float len = speed <= tol ? 1.0f : speed;
+            float dx = (0.0f - u) / len, dy = (0.0f - v) / len;
+            dx = std::fabs(dx) < tol ? 0.0f : dx;
+            dy = std::fabs(dy) < tol ? 0.0f : dy;
+            fx += dx * mag;
+            fy += dy * mag;
+        }
+        if constexpr (Wind) {
+            fx += wind_force[i] * c.wind_x;
+            fy += wind_force[i] * c.wind_y;
+        }
+        if constexpr (Imp == Impacts::replace) {
+            fx = lane_select(hit[i] != 0, ix[i], fx);
+            fy = lane_select(hit[i] != 0, iy[i], fy);
+        } else if constexpr (Imp == Impacts::add) {
+            fx += ix[i];
+            fy += iy[i];
+        }
+        if constexpr (Prev) {
+            px[i] = x[i];
+            py[i] = y[i];
+        }
+        const T nvx = u + (fx / m[i]) * c.h;
+        const T nvy = v + (fy / m[i]) * c.h;
+        vx[i] = nvx;
+        vy[i] = nvy;
+        x[i] = x[i] + nvx * c.h;
+        y[i] = y[i] + nvy * c.h;
+    }
+}
+
+// Turns the run-time choices into the template arguments, one at a time.
+template <class T, class F>
+void with_bool(bool b, F&& f) {
+    if (b) f(std::true_type{});
+    else f(std::false_type{});
+}
+
+}  // namespace
+
+template <class T>
+bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
+    const Plan<T>& p = *w.plan;
+    if (p.wind && p.wind->model == WindModel::relative) return false;
+    KickConstants<T> c;
+    c.h = h;
+    if (p.gravity) {
+        c.gx = p.gravity->gx;
+        c.gy = p.gravity->gy;
+    }
+    DragForm drag = DragForm::none;
+    const double* area_wide = nullptr;
+    if (p.drag) {
+        drag = DragForm::clean;
+        c.half_rho = p.drag->half_rho;
+        c.cd = p.drag->cd;
+        if (p.listing) {
+            drag = DragForm::listing;
+            c.half_rho_wide = p.listing->half_rho;
+            c.cd_wide = p.listing->cd;
+            area_wide = p.listing->area.data();
+        }
+    }
+    if (p.wind) {
+        c.wind_x = p.wind->dir_x;
+        c.wind_y = p.wind->dir_y;
+    }
+    const Impacts imp = !impacts_as_forces ? Impacts::none
+                        : p.run.contact_loads == ContactLoads::keep ? Impacts::add
+                                                                    : Impacts::replace;
+    State<T>& s = w.state;
+    StepScratch<T>& sc = w.scratch;
+    const T* wind_force = p.wind ? p.wind->force.data() : nullptr;
+    const auto run = [&](auto gravity, auto wind, auto prev, auto drag_c, auto imp_c) {
+        kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value, decltype(imp_c)::value,
+                  decltype(prev)::value>(s.size(), c, p.props.mass.data(), p.props.area.data(), area_wide, wind_force,
+                                         sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(),
+                                         s.vx.data(), s.vy.data(), w.px.data(), w.py.data());
+    };
+    const auto with_drag_and_impacts = [&](auto gravity, auto wind, auto prev) {
+        const auto with_impacts = [&](auto drag_c) {
+            switch (imp) {
+                case Impacts::none: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::none>{}); break;
+                case Impacts::replace: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::replace>{}); break;
+                case Impacts::add: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::add>{}); break;
+            }
+        };
+        switch (drag) {
+            case DragForm::none: with_impacts(std::integral_constant<DragForm, DragForm::none>{}); break;
+            case DragForm::clean: with_impacts(std::integral_constant<DragForm, DragForm::clean>{}); break;
+            case DragForm::listing:
+                if constexpr (std::is_same_v<T, float>) with_impacts(std::integral_constant<DragForm, DragForm::listing>{});
+                break;
+        }
+    };
+    with_bool<T>(bool(p.gravity), [&](auto gravity) {
+        with_bool<T>(bool(p.wind), [&](auto wind) {
+            with_bool<T>(keep_previous, [&](auto prev) { with_drag_and_impacts(gravity, wind, prev); });
+        });
+    });
+    return true;
+}
+
+template bool fused_kick_then_drift(World<float>&, float, bool, bool);
+template bool fused_kick_then_drift(World<double>&, double, bool, bool);
+
+}  // namespace eulerlab

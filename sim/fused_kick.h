@@ -1,0 +1,25 @@
+// The semi-implicit Euler update with the force stages folded into its loop: one pass
+// over the particles forms the weight, the still-air drag and the book's wind, replaces
+// them by the impact force where a contact responded (or adds it), keeps the previous
+// position and kicks and drifts. The separate stages write every force to memory and read
+// it back, pass after pass; at 10^4 particles their arrays no longer fit the L2 cache.
+//
+// Each term is the force stage's own expression (sim/force_stages.cpp), in the stages'
+// order (weight, drag, wind, impacts), so the bits are those of the staged update. An
+// absent effect is left out at compile time, not multiplied by zero (0 + (-0) would turn
+// a signed zero). Relative wind has no fused form: the staged update runs then.
+#pragma once
+
+#include "sim/world.h"
+
+namespace eulerlab {
+
+// True if it did the update (forces of all present effects, the impacts as forces when
+// impacts_as_forces, prev = p when keep_previous, then v += (F/m) h; p += v h).
+template <class T>
+bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous);
+
+extern template bool fused_kick_then_drift(World<float>&, float, bool, bool);
+extern template bool fused_kick_then_drift(World<double>&, double, bool, bool);
+
+}  // namespace eulerlab
