@@ -18,17 +18,23 @@ template <class T>
 BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int threads) {
     BlockedWorld<T> bw;
     const std::size_t n = plan.particle_count();
-    const std::size_t blocks = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(n, 1));
+    const std::size_t workers = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(n, 1));
+    const bool one_step_size = plan.run.integrator == IntegratorKind::substep || plan.run.integrator == IntegratorKind::adaptive;
+    const std::size_t by_cache = one_step_size ? 1 : (n + cache_block_particles - 1) / cache_block_particles;
+    const std::size_t blocks = std::max(workers, by_cache);
     for (std::size_t b = 0; b <= blocks; ++b) bw.first.push_back(n * b / blocks);
     if (blocks == 1) {
         bw.worlds.push_back(make_world(plan, record_events));
     } else {
+        // One broadphase for all blocks: the whole plan's largest particle bounds each block's.
+        const auto grid = std::make_shared<const ObstacleGrid<T>>(build_obstacle_grid(plan));
         for (std::size_t b = 0; b < blocks; ++b) {
             bw.plans.push_back(std::make_unique<Plan<T>>(slice_plan(plan, bw.first[b], bw.first[b + 1])));
-            bw.worlds.push_back(make_world(*bw.plans.back(), record_events));
+            bw.worlds.push_back(make_world(*bw.plans.back(), record_events, grid));
         }
-        bw.pool = std::make_unique<WorkerPool>(static_cast<int>(blocks));
     }
+    bw.threads = static_cast<int>(workers);
+    if (workers > 1) bw.pool = std::make_unique<WorkerPool>(static_cast<int>(workers));
     bw.marks.resize(blocks);
     bw.bad_step.assign(blocks, -1);
     bw.bad.resize(blocks);
@@ -65,8 +71,7 @@ void merge_events(BlockedWorld<T>& bw, long long steps, EventLog& log) {
 
 template <class T>
 std::optional<Instability> advance(BlockedWorld<T>& bw, long long k, bool check, EventLog& log) {
-    const auto job = [&bw, k, check](int block) {
-        const std::size_t b = static_cast<std::size_t>(block);
+    const auto block_job = [&bw, k, check](std::size_t b) {
         World<T>& w = bw.worlds[b];
         std::vector<std::size_t>& marks = bw.marks[b];
         marks.clear();
@@ -81,6 +86,10 @@ std::optional<Instability> advance(BlockedWorld<T>& bw, long long k, bool check,
                 return;
             }
         }
+    };
+    const auto job = [&bw, &block_job](int thread) {
+        const std::size_t t = static_cast<std::size_t>(thread), threads = static_cast<std::size_t>(bw.threads);
+        for (std::size_t b = bw.size() * t / threads; b < bw.size() * (t + 1) / threads; ++b) block_job(b);
     };
     if (bw.pool) bw.pool->run(job);
     else job(0);

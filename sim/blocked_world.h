@@ -8,6 +8,12 @@
 // events of each step by (time, id) with a particle's own events in the order its step
 // made them, the first unstable state by (step, id).
 //
+// Blocks are also what keeps a step in cache: a thread runs all k steps of one block,
+// then of its next, so a block of cache_block_particles stays in the core's L2 cache for
+// the whole chunk instead of every array streaming from memory once per step. A run has
+// at least one block per thread and at most that many particles per block; the blocks
+// are shared out to the threads in contiguous runs.
+//
 // Substep and adaptive share one step size over all particles (the worst particle sets
 // it), so splitting them would change their numbers: they always run as one block.
 #pragma once
@@ -29,6 +35,10 @@ namespace eulerlab {
 inline constexpr std::size_t auto_block_particles = 1000;
 int resolve_threads(int requested, std::size_t particles, IntegratorKind integrator);
 
+// At most this many particles per block (float: about 60 bytes of state, scratch and
+// properties each, so a block fills a quarter of a 512 KiB L2 cache).
+inline constexpr std::size_t cache_block_particles = 2048;
+
 template <class T>
 struct BlockedWorld {
     std::vector<std::size_t> first;                 // blocks + 1 bounds: block b is [first[b], first[b+1])
@@ -38,6 +48,7 @@ struct BlockedWorld {
     std::vector<long long> bad_step;                // per block: step of its first unstable state, or -1
     std::vector<std::optional<Instability>> bad;
     std::unique_ptr<WorkerPool> pool;
+    int threads = 1;                                // blocks [b0(t), b0(t+1)) run on thread t
     long long steps = 0;                            // steps every block has completed
     std::size_t size() const { return worlds.size(); }
 };

@@ -140,7 +140,7 @@ std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_
 // loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h).
 template <class T, ResponseMode R>
 void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, double h_wide) {
-    const ObstacleGrid<T>& g = w.grid;
+    const ObstacleGrid<T>& g = *w.grid;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
@@ -205,7 +205,7 @@ bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
 // ordered test, from the same position, so skipping the others changes no bit.
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
-    const ObstacleGrid<T>& g = w.grid;
+    const ObstacleGrid<T>& g = *w.grid;
     const State<T>& s = w.state;
     const T* radius = w.plan->props.radius.data();
     const std::size_t n = s.size();

@@ -13,7 +13,7 @@ void StepScratch<T>::resize(std::size_t n) {
 }
 
 template <class T>
-World<T> make_world(const Plan<T>& plan, bool record_events) {
+World<T> make_world(const Plan<T>& plan, bool record_events, std::shared_ptr<const ObstacleGrid<T>> grid) {
     World<T> w;
     w.plan = &plan;
     w.state = plan.initial;
@@ -28,8 +28,8 @@ World<T> make_world(const Plan<T>& plan, bool record_events) {
     w.scratch.resize(plan.particle_count());
     w.forces = build_force_pipeline(plan, true);
     w.explicit_forces = build_force_pipeline(plan, false);
-    w.grid = build_obstacle_grid(plan);
-    if (!w.grid.empty()) {
+    w.grid = grid ? std::move(grid) : std::make_shared<const ObstacleGrid<T>>(build_obstacle_grid(plan));
+    if (!w.grid->empty()) {
         w.near.resize(plan.particle_count());
         w.near_cell.resize(plan.particle_count());
     }
@@ -47,7 +47,7 @@ World<T> make_world(const Plan<T>& plan, bool record_events) {
 
 template struct StepScratch<float>;
 template struct StepScratch<double>;
-template World<float> make_world(const Plan<float>&, bool);
-template World<double> make_world(const Plan<double>&, bool);
+template World<float> make_world(const Plan<float>&, bool, std::shared_ptr<const ObstacleGrid<float>>);
+template World<double> make_world(const Plan<double>&, bool, std::shared_ptr<const ObstacleGrid<double>>);
 
 }  // namespace eulerlab

@@ -49,7 +49,7 @@ struct World {
     StepScratch<T> scratch;
     ForcePipeline<T> forces;           // every present force
     ForcePipeline<T> explicit_forces;  // without the aerodynamic drag (implicit integrator)
-    ObstacleGrid<T> grid;              // broadphase of the discrete obstacle test
+    std::shared_ptr<const ObstacleGrid<T>> grid;  // broadphase of the discrete obstacle test
     std::vector<std::uint32_t> near, near_cell;  // N: particles in a non-empty cell, and the cell
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
@@ -64,10 +64,12 @@ struct World {
     EventLog events;
 };
 
+// grid: a broadphase built over the same obstacles for particles at least as large
+// (blocks of one run share one); null builds the world's own.
 template <class T>
-World<T> make_world(const Plan<T>& plan, bool record_events);
+World<T> make_world(const Plan<T>& plan, bool record_events, std::shared_ptr<const ObstacleGrid<T>> grid = nullptr);
 
-extern template World<float> make_world(const Plan<float>&, bool);
-extern template World<double> make_world(const Plan<double>&, bool);
+extern template World<float> make_world(const Plan<float>&, bool, std::shared_ptr<const ObstacleGrid<float>>);
+extern template World<double> make_world(const Plan<double>&, bool, std::shared_ptr<const ObstacleGrid<double>>);
 
 }  // namespace eulerlab
