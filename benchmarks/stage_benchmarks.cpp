@@ -7,6 +7,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/contacts.h"
 #include "sim/integrators.h"
@@ -21,20 +23,22 @@ using namespace eulerlab;
 
 constexpr long long kWarmSteps = 200;
 
-// The plan outlives the world that points to it: one per particle count, kept.
-const Plan<float>& code_preset(long long particles) {
-    static std::map<long long, Plan<float>> plans;
-    auto it = plans.find(particles);
+// The plan outlives the world that points to it: one per particle count and layout, kept.
+// crowded: the thousand small obstacles of issue 11 (count 1000, radius 2) instead of 15.
+const Plan<float>& code_preset(long long particles, bool crowded = false) {
+    static std::map<std::pair<long long, bool>, Plan<float>> plans;
+    auto it = plans.find({particles, crowded});
     if (it == plans.end()) {
-        const Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml",
-                                        {"particles.count=" + std::to_string(particles)});
-        it = plans.emplace(particles, compile_plan<float>(s)).first;
+        std::vector<std::string> set = {"particles.count=" + std::to_string(particles)};
+        if (crowded) set.insert(set.end(), {"obstacles.count=1000", "obstacles.radius=2"});
+        const Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-code.toml", set);
+        it = plans.emplace(std::make_pair(particles, crowded), compile_plan<float>(s)).first;
     }
     return it->second;
 }
 
-World<float> mid_fall(long long particles) {
-    World<float> w = make_world(code_preset(particles), false);
+World<float> mid_fall(long long particles, bool crowded = false) {
+    World<float> w = make_world(code_preset(particles, crowded), false);
     for (long long k = 0; k < kWarmSteps; ++k) step(w);
     return w;
 }
@@ -98,11 +102,23 @@ void BM_WholeStep(benchmark::State& st) {
     finish(st, st.range(0));
 }
 
+// The whole step among 1000 obstacles of radius 2: its time over BM_WholeStep's is what a
+// particle-step costs with the crowded layout against the preset's 15 obstacles.
+void BM_WholeStepCrowded(benchmark::State& st) {
+    World<float> w = mid_fall(st.range(0), true);
+    for (auto _ : st) {
+        step(w);
+        benchmark::ClobberMemory();
+    }
+    finish(st, st.range(0));
+}
+
 BENCHMARK(BM_Forces)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_DiscreteContacts)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_Integrate)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_Wrap)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_WholeStep)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_WholeStepCrowded)->Arg(1000)->Arg(10000);
 
 }  // namespace
 

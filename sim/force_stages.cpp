@@ -41,31 +41,24 @@ void add_still_air_drag(const ForceArgs<T>& a) {
     }
 }
 
-// The listing's still-air drag: vDrag = Normalize(0 - v) * fDrag, with fDrag formed in
-// double (sim/listing.h) from the speed |v| (the listing's fSpeed, kept equal to |v|).
-// Written branch-free over __restrict arrays so that it vectorises: the float sqrt and
-// divisions and the double products are the same IEEE operations in every lane, and
-// -ffp-contract=off keeps them unfused, so the bits are those of the scalar expressions
-// (listing::aero_magnitude, listing::normalize).
-void listing_drag_kernel(std::size_t n, double half_rho, double cd, const double* __restrict area,
+// The listing's still-air drag (listing::drag): fDrag formed in double from the speed
+// |v| (the listing's fSpeed, kept equal to |v|). The arrays are __restrict parameters so
+// that the loop vectorises: the float sqrt and divisions and the double products are
+// the same IEEE operations in every lane (-ffp-contract=off keeps them unfused).
+void listing_drag_kernel(std::size_t n, const listing::Constants& c, const double* __restrict area,
                          const float* __restrict vx, const float* __restrict vy, float* __restrict fx,
                          float* __restrict fy) {
-    constexpr float tol = listing::tolerance;
     for (std::size_t i = 0; i < n; ++i) {
-        const float speed = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]);
-        const float mag = static_cast<float>(half_rho * double(speed) * double(speed) * area[i] * cd);
-        const float len = speed <= tol ? 1.0f : speed;  // |0 - v| is |v|, bit for bit
-        float dx = (0.0f - vx[i]) / len, dy = (0.0f - vy[i]) / len;
-        dx = std::fabs(dx) < tol ? 0.0f : dx;
-        dy = std::fabs(dy) < tol ? 0.0f : dy;
-        fx[i] += dx * mag;
-        fy[i] += dy * mag;
+        float dx, dy;
+        listing::drag(c, area[i], vx[i], vy[i], dx, dy);
+        fx[i] += dx;
+        fy[i] += dy;
     }
 }
 
 void add_listing_drag(const ForceArgs<float>& a) {
     const listing::Constants& c = *a.plan->listing;
-    listing_drag_kernel(a.n, c.half_rho, c.cd, c.area.data(), a.vx, a.vy, a.fx, a.fy);
+    listing_drag_kernel(a.n, c, c.area.data(), a.vx, a.vy, a.fx, a.fy);
 }
 
 template <class T>

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "sim/forces.h"
 #include "sim/lane_select.h"
 
 namespace eulerlab {
@@ -16,7 +17,7 @@ template <class T>
 struct KickConstants {
     T gx = T(0), gy = T(0);
     T half_rho = T(0), cd = T(0);        // clean drag
-    double half_rho_wide = 0.0, cd_wide = 0.0;  // the listing's drag, in double
+    const listing::Constants* listing = nullptr;  // the listing's drag, in double
     T wind_x = T(0), wind_y = T(0);
     T h = T(0);
 };
@@ -39,21 +40,15 @@ void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, c
             fy = T(0);
         }
         if constexpr (Drag == DragForm::clean) {
-            const T speed = std::sqrt(u * u + v * v);
-            const T mag = c.half_rho * speed * speed * area[i] * c.cd;
-            const T norm = speed > T(0) ? speed : T(1);
-            fx += (-u / norm) * mag;
-            fy += (-v / norm) * mag;
+            T dx, dy;
+            drag_force(u, v, c.half_rho, area[i], c.cd, dx, dy);
+            fx += dx;
+            fy += dy;
         } else if constexpr (Drag == DragForm::listing) {
-            constexpr float tol = listing::tolerance;
-            const float speed = std::sqrt(u * u + v * v);
-            const float mag = static_cast<float>(c.half_rho_wide * double(speed) * double(speed) * area_wide[i] * c.cd_wide);
-            const float len = speed <= tol ? 1.0f : speed;
-            float dx = (0.0f - u) / len, dy = (0.0f - v) / len;
-            dx = std::fabs(dx) < tol ? 0.0f : dx;
-            dy = std::fabs(dy) < tol ? 0.0f : dy;
-            fx += dx * mag;
-            fy += dy * mag;
+            float dx, dy;
+            listing::drag(*c.listing, area_wide[i], u, v, dx, dy);
+            fx += dx;
+            fy += dy;
         }
         if constexpr (Wind) {
             fx += wind_force[i] * c.wind_x;
@@ -106,8 +101,7 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
         c.cd = p.drag->cd;
         if (p.listing) {
             drag = DragForm::listing;
-            c.half_rho_wide = p.listing->half_rho;
-            c.cd_wide = p.listing->cd;
+            c.listing = &*p.listing;
             area_wide = p.listing->area.data();
         }
     }

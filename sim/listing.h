@@ -48,6 +48,20 @@ inline void normalize(float& x, float& y, float length) {
     if (std::fabs(y) < tolerance) y = 0.0f;
 }
 
+// The listing's still-air drag on one particle, Normalize(0 - v) * fDrag, as the two
+// functions above form it, written without branches so that a loop over particles
+// vectorises (the selects pick one of two computed values; the bits are the same).
+inline void drag(const Constants& c, double area, float vx, float vy, float& fx, float& fy) {
+    const float speed = std::sqrt(vx * vx + vy * vy);
+    const float mag = static_cast<float>(c.half_rho * double(speed) * double(speed) * area * c.cd);
+    const float len = speed <= tolerance ? 1.0f : speed;  // |0 - v| is |v|, bit for bit
+    float dx = (0.0f - vx) / len, dy = (0.0f - vy) / len;
+    dx = std::fabs(dx) < tolerance ? 0.0f : dx;
+    dy = std::fabs(dy) < tolerance ? 0.0f : dy;
+    fx = dx * mag;
+    fy = dy * mag;
+}
+
 // J / _TIMESTEP with a float impulse and a double step, cast to float where it scales
 // the normal (Vector::operator*=(float)).
 inline float impact_force(float impulse, double dt) { return static_cast<float>(double(impulse) / dt); }
