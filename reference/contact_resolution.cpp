@@ -19,6 +19,10 @@ constexpr int kProjectionPasses = 64;
 constexpr double kPlacementTolerance = 1e-13;  // m
 constexpr double kParallel = 1e-9;             // |n1 x n2| below it: the normals are parallel
 constexpr double kAccelerationSlack = 1e-12;   // m/s², rounding in the resting test
+constexpr int kNone = -2;                      // no contact (kGroundContact is -1)
+// Rounds of step 4 in one resolution (reference/contact_resolution.h): as split's
+// kMaxSplitContacts, far more than a notch needs (2).
+constexpr int kShellRounds = 64;
 
 struct Touch {
     int contact;
@@ -217,6 +221,28 @@ ActiveSet choose_resting(const Plan<double>& plan, std::size_t id, ParticleState
     return out;
 }
 
+// The contacts at s: those the particle was on (`active`) and every surface it touches.
+std::vector<Touch> touching(const Plan<double>& plan, std::size_t id, const ParticleState& s, const ActiveSet& active) {
+    std::vector<Touch> touch;
+    for (int c : plan_contacts(plan)) {
+        const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+        // Overlapping and separating (spawned inside, or below the ground after a y wrap):
+        // not a contact, the particle leaves as it would in the book.
+        const bool near = g.gap <= kTouchDistance && (g.gap >= -kTouchDistance || normal_speed(s, g) < 0.0);
+        if (active.has(c) || near) touch.push_back({c, g});
+    }
+    return touch;
+}
+
+// Along obstacle c's normal in to touching, |p - c| = r + R (the book's p -= n s).
+void move_in(const Plan<double>& plan, std::size_t id, ParticleState& s, int c) {
+    const std::size_t k = static_cast<std::size_t>(c);
+    const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+    const double rho = plan.props.radius[id] + plan.obstacles.radius[k];
+    s.x = plan.obstacles.cx[k] + g.nx * rho;
+    s.y = plan.obstacles.cy[k] + g.ny * rho;
+}
+
 // Step 0: into touching from the contact shell. Already on (or in) the surface: nothing
 // to move, the impulse law and placement below deal with it.
 void enter_from_shell(const Plan<double>& plan, std::size_t id, ParticleState& s, const std::vector<int>& returns) {
@@ -228,10 +254,74 @@ void enter_from_shell(const Plan<double>& plan, std::size_t id, ParticleState& s
         if (g.gap <= kTouchDistance || shell_gap > kTouchDistance) continue;
         const bool returning = std::find(returns.begin(), returns.end(), c) != returns.end();
         if (!returning && !(normal_speed(s, g) < -kApproachSpeed)) continue;
-        const double rho = plan.props.radius[id] + plan.obstacles.radius[k];
-        s.x = plan.obstacles.cx[k] + g.nx * rho;
-        s.y = plan.obstacles.cy[k] + g.ny * rho;
+        move_in(plan, id, s, c);
     }
+}
+
+// Obstacles not in `touch` whose contact shell holds the particle (0 < gap <= tol) and
+// that the velocity v0 (before the impulses) or the current one approaches: the book's
+// test s <= tol with v.n < 0 holds for them at this same instant, a simultaneous contact.
+std::vector<int> approached_shells(const Plan<double>& plan, std::size_t id, const ParticleState& s,
+                                   double v0x, double v0y, const std::vector<Touch>& touch) {
+    std::vector<int> out;
+    for (std::size_t k = 0; k < plan.obstacles.size(); ++k) {
+        if (!(plan.obstacles.tolerance[k] > 0.0)) continue;
+        const int c = static_cast<int>(k);
+        if (std::any_of(touch.begin(), touch.end(), [c](const Touch& t) { return t.contact == c; })) continue;
+        const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+        if (g.gap <= kTouchDistance || g.gap - plan.obstacles.tolerance[k] > kTouchDistance) continue;
+        if (v0x * g.nx + v0y * g.ny < -kApproachSpeed || normal_speed(s, g) < -kApproachSpeed) out.push_back(c);
+    }
+    return out;
+}
+
+// Moves the particle onto the corner where the surfaces of contacts a and b meet, by
+// Newton's method on their two gaps (gradients: the normals), from its position near
+// both. Returns false (nothing moved) for parallel normals or no convergence.
+bool place_on_corner(const Plan<double>& plan, std::size_t id, ParticleState& s, int a, int b) {
+    ParticleState q = s;
+    for (int it = 0; it < 50; ++it) {
+        const ContactGeometry ga = contact_geometry(plan, id, a, q.x, q.y);
+        const ContactGeometry gb = contact_geometry(plan, id, b, q.x, q.y);
+        if (std::fabs(ga.gap) <= kPlacementTolerance && std::fabs(gb.gap) <= kPlacementTolerance) {
+            s.x = q.x;
+            s.y = q.y;
+            return true;
+        }
+        const double det = ga.nx * gb.ny - ga.ny * gb.nx;
+        if (!(std::fabs(det) > kParallel)) return false;
+        // [na; nb] dp = -(gap_a, gap_b), by Cramer's rule.
+        q.x += (-ga.gap * gb.ny + gb.gap * ga.ny) / det;
+        q.y += (-gb.gap * ga.nx + ga.gap * gb.nx) / det;
+    }
+    return false;
+}
+
+// The contact the particle hit (first with an impulse, else the first in touch) whose
+// normal is independent of contact c's: the other side of the corner.
+int corner_partner(const std::vector<Touch>& touch, const ContactGeometry& gc) {
+    for (int pass = 0; pass < 2; ++pass)
+        for (const Touch& t : touch)
+            if ((pass == 1 || t.event >= 0) && independent(t.g, gc)) return t.contact;
+    return kNone;
+}
+
+// Steps 1-3 on the contacts in `touch`.
+void resolve_touching(const Plan<double>& plan, std::size_t id, double t, ParticleState& s, std::vector<Touch>& touch,
+                      const ActiveSet& released, double rest_speed, EventLog& events, ResolveOutcome& out) {
+    if (!apply_impulses(plan, id, t, s, touch, events, out.impacts)) {
+        project_inelastic(s, touch);
+        out.fallback = true;
+    }
+    for (Touch& c : touch)
+        c.candidate = !released.has(c.contact) && std::fabs(normal_speed(s, c.g)) < rest_speed;
+    place(plan, id, s, touch, [](const Touch& c) { return c.event >= 0 || c.candidate; });
+    out.active = choose_resting(plan, id, s, touch);
+}
+
+void set_rebounds(const ParticleState& s, const std::vector<Touch>& touch, EventLog& events) {
+    for (const Touch& c : touch)
+        if (c.event >= 0) events[c.event].vn_out = normal_speed(s, c.g);
 }
 
 }  // namespace
@@ -241,28 +331,58 @@ ResolveOutcome resolve_contacts(const Plan<double>& plan, std::size_t id, double
                                 const std::vector<int>& shell_returns, double rest_speed, EventLog& events) {
     ResolveOutcome out;
     enter_from_shell(plan, id, s, shell_returns);
-    std::vector<Touch> touch;
-    for (int c : plan_contacts(plan)) {
-        const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
-        // Overlapping and separating (spawned inside, or below the ground after a y wrap):
-        // not a contact, the particle leaves as it would in the book.
-        const bool near = g.gap <= kTouchDistance && (g.gap >= -kTouchDistance || normal_speed(s, g) < 0.0);
-        if (active.has(c) || near) touch.push_back({c, g});
-    }
+    std::vector<Touch> touch = touching(plan, id, s, active);
     if (touch.empty()) {
         out.state = s;
         return out;
     }
-    if (!apply_impulses(plan, id, t, s, touch, events, out.impacts)) {
-        project_inelastic(s, touch);
+    // Steps 1-3, then step 4: redone while the result leaves the particle in another
+    // obstacle's shell approaching it. Joining rounds add a contact each; sequential ones
+    // (no corner) are impacts at the same instant, as split meets that shell at the start
+    // of its next sub-step. The bound ends a ping-pong between two shells (e = 1).
+    ParticleState from = s;  // this round's start: position (the corner) and velocity
+    std::size_t logged = events.size();
+    int impacts_before = 0;
+    std::vector<int> joined;
+    for (int round = 0; round < kShellRounds; ++round) {
+        s = from;
+        out.fallback = false;
+        out.impacts = impacts_before;
+        events.resize(logged);  // a joining round re-logs its impacts at the corner's normals
+        for (Touch& c : touch) c.event = -1;
+        resolve_touching(plan, id, t, s, touch, released, rest_speed, events, out);
+        joined = approached_shells(plan, id, s, from.vx, from.vy, touch);
+        if (joined.empty()) break;
+        const int c = joined.front();
+        const ContactGeometry g = contact_geometry(plan, id, c, from.x, from.y);
+        const int partner = corner_partner(touch, g);
+        if (partner != kNone && place_on_corner(plan, id, from, partner, c)) {
+            touch.push_back({c, g});
+            refresh(plan, id, from, touch);
+            continue;
+        }
+        // No corner (the surfaces do not meet, only the shells overlap): this round's
+        // impacts stand, and the particle is moved in to touching c from where they left it.
+        set_rebounds(s, touch, events);
+        logged = events.size();
+        impacts_before = out.impacts;
+        from = s;
+        move_in(plan, id, from, c);
+        touch = touching(plan, id, from, ActiveSet{});  // c, and what else it touches there
+    }
+    if (!joined.empty()) {
+        // Out of rounds: the approach to the shells left is removed (inelastic).
+        for (int c : joined) {
+            const ContactGeometry g = contact_geometry(plan, id, c, s.x, s.y);
+            const double vn = normal_speed(s, g);
+            if (vn < 0.0) {
+                s.vx -= vn * g.nx;
+                s.vy -= vn * g.ny;
+            }
+        }
         out.fallback = true;
     }
-    for (Touch& c : touch)
-        c.candidate = !released.has(c.contact) && std::fabs(normal_speed(s, c.g)) < rest_speed;
-    place(plan, id, s, touch, [](const Touch& c) { return c.event >= 0 || c.candidate; });
-    out.active = choose_resting(plan, id, s, touch);
-    for (const Touch& c : touch)
-        if (c.event >= 0) events[c.event].vn_out = normal_speed(s, c.g);
+    set_rebounds(s, touch, events);
     out.state = s;
     return out;
 }

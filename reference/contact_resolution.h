@@ -43,7 +43,14 @@ struct ResolveOutcome {
 //  2. placement: the particle is put exactly on the surfaces it hit or rests on, outside;
 //  3. resting: a contact whose normal speed is below rest_speed gets zero normal velocity,
 //     and the particle stays on it if the surface has to push (reaction N >= 0, found by
-//     trying the sets of contacts in turn: none, one, two) and leaves it otherwise.
+//     trying the sets of contacts in turn: none, one, two) and leaves it otherwise;
+//  4. a second shell: when the velocity before the impulses or the one after steps 1-3
+//     approaches an obstacle whose shell holds the particle (0 < gap <= tol; the book's
+//     s <= tol with v.n < 0, at this instant), that obstacle joins the contacts, the
+//     particle is put on the corner where its surface meets the one hit, and steps 1-3
+//     are redone from the velocity before the impulses (a simultaneous contact, as the
+//     split contacts resolve a notch). Every round adds a contact: at most one round per
+//     contact, so a particle held in a notch cannot loop; it rests by the rest rule.
 // `active` are the contacts the particle was on; `released` contacts are excluded from
 // resting (the particle is lifting off them). Impacts are appended to `events`.
 ResolveOutcome resolve_contacts(const Plan<double>& plan, std::size_t id, double t, ParticleState s,

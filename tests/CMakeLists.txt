@@ -23,6 +23,7 @@ gtest_discover_tests(eulerlab_tests DISCOVERY_TIMEOUT 60)
 add_executable(eulerlab_reference_tests
   test_closed_forms.cpp
   test_reference_events.cpp
+  test_reference_notch.cpp
   test_reference.cpp
   test_split_order.cpp
   test_split_shell.cpp
