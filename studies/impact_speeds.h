@@ -1,8 +1,9 @@
-// Impacts split by approach speed: why the book's run counts more impacts than the
-// reference. Under the book's scheme a particle resting or sliding on a surface falls
-// g·dt² into it during each step and re-contacts at an approach speed of order g·dt,
-// while the reference's particle comes to rest (sim/rest_rule.h) and stops counting;
-// counting the impacts above and below g·dt separately shows where the difference is.
+// Impacts split by approach speed, for the report's comparison of impact counts. Slow
+// contacts are where the book's scheme and the reference count different things: under
+// the book's one-step force a particle resting on a surface touches it again every few
+// steps at about g·dt, while the reference's exact impulses run the Zeno sequence of
+// ever smaller bounces down to its rest speed (sim/rest_rule.h). The report splits at
+// 2 g·dt, a bounce lasting at least four of the book's steps.
 #pragma once
 
 #include <cstddef>

@@ -95,25 +95,22 @@ PresetComparison compare_preset(const std::string& preset, const ReportOptions& 
     return p;
 }
 
-// Where the book's and the reference's impact counts differ: above and below g·dt.
+// Where the book's and the reference's impact counts differ: above and below 2 g·dt
+// (a bounce that lasts at least four of the book's steps). Below it the two contact
+// models count different things, so the counts there are not compared as bounces.
 std::string impact_count_finding(const PresetComparison& pc) {
-    const double gdt = std::fabs(pc.scene.gravity ? pc.scene.gravity->acceleration.y : 9.8) * pc.scene.run.dt;
-    const ImpactSpeedCounts b = count_impacts_by_speed(pc.c.sim.events, gdt);
-    const ImpactSpeedCounts r = count_impacts_by_speed(pc.c.reference.trajectory.events, gdt);
+    const double slow = 2.0 * std::fabs(pc.scene.gravity ? pc.scene.gravity->acceleration.y : 9.8) * pc.scene.run.dt;
+    const ImpactSpeedCounts b = count_impacts_by_speed(pc.c.sim.events, slow);
+    const ImpactSpeedCounts r = count_impacts_by_speed(pc.c.reference.trajectory.events, slow);
     const auto n = [](std::size_t v) { return std::to_string(v); };
-    std::string where;
-    const long fast_gap = std::labs(long(b.fast) - long(r.fast)), slow_gap = std::labs(long(b.slow) - long(r.slow));
-    if (fast_gap == 0 && slow_gap == 0)
-        where = " The counts agree.";
-    else if (fast_gap >= slow_gap)
-        where = " Most of the difference is in the fast impacts.";
-    else
-        where = " Most of the difference is in the slow contacts: under the book's scheme a particle resting or "
-                "sliding on a surface falls g·dt² into it in every step and touches it again at about g·dt, while "
-                "the reference's particle comes to rest (below 1e-4 m/s) and stops counting.";
+    const double fast_gap = r.fast > 0 ? 100.0 * (double(b.fast) - double(r.fast)) / double(r.fast) : NAN;
     return pc.preset + ": the book's run counts " + n(b.slow + b.fast) + " impacts, the reference " +
-           n(r.slow + r.fast) + ". Faster than g·dt = " + fmt_value(gdt) + " m/s they count " + n(b.fast) + " and " +
-           n(r.fast) + "; slower, " + n(b.slow) + " and " + n(r.slow) + "." + where;
+           n(r.slow + r.fast) + ". Approaching at 2 g·dt = " + fmt_value(slow) + " m/s or faster they count " +
+           n(b.fast) + " and " + n(r.fast) + " (" + fmt_value(fast_gap) + " % apart); slower, " + n(b.slow) +
+           " and " + n(r.slow) + ". Below that speed the two contact models count different things: the book's "
+           "one-step force leaves a resting particle touching the surface again every few steps at about g·dt, "
+           "while the reference's exact impulses run the Zeno sequence of ever smaller bounces down to its rest "
+           "speed of 1e-4 m/s.";
 }
 
 struct Page {

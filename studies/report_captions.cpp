@@ -57,8 +57,9 @@ const std::map<std::string, Caption>& captions() {
           "drawn at it), while the five Euler-type schemes coincide at slope 1."}},
         {"stability/stability-error-impact.png",
          {"Error against dt through one impact with the ground, discrete contacts, against the reference.",
-          "Every integrator, RK4 included, falls to local slope 1: a contact resolved at a step boundary costs "
-          "O(dt)."}},
+          "Every integrator, RK4 included, follows slope 1 overall (against the order guides): a contact resolved at "
+          "a step boundary costs O(dt). The local slopes scatter widely because the phase of the contact within "
+          "its step changes from one dt to the next."}},
         {"stability/stability-error-impact_swept.png",
          {"Error against dt through one impact with swept contacts.",
           "Still slope 1 for every integrator: the swept test finds the contact point but throws away the rest of "
@@ -69,7 +70,8 @@ const std::map<std::string, Caption>& captions() {
         {"stability/stability-error-drag_bounce.png",
          {"Error against dt for a 10 m drop with drag and a sideways speed, e = 0.6, three bounces, discrete "
           "contacts.",
-          "The lines run parallel at slope 1 (local-slope panel): the impacts, not the integrator, set the error."}},
+          "The lines run together at slope 1 overall: the impacts, not the integrator, set the error; the local "
+          "slopes scatter with the phase of each contact in its step."}},
         {"stability/stability-error-drag_bounce_swept.png",
          {"The bouncing drop with drag, swept contacts.", "Slope 1 again for every integrator."}},
         {"stability/stability-error-drag_bounce_split.png",
@@ -135,8 +137,8 @@ const std::map<std::string, Caption>& captions() {
           "reference of the same contact law, over CPU time, for the book's scheme, semi-implicit Euler, Heun and "
           "RK4 (colours) with discrete, swept and split contacts (line styles).",
           "On book-text, split contacts with Heun and RK4 fall orders of magnitude below every other line; on "
-          "book-code, with its 1 m overlap shell, the lines bunch near 1 m and only RK4 with split contacts gets "
-          "well below it at the smallest dt."}},
+          "book-code, with its 1 m overlap shell, no integrator or contact mode stands out: the lines bunch "
+          "together and fall at about first order."}},
         {"cost/cost-effects.png",
          {"Left: time per particle-step of the book-code preset with effects added one at a time. Right: the time "
           "with an effect absent over the time with it present but idle.",
@@ -178,13 +180,13 @@ const std::map<std::string, Caption>& captions() {
           "Split contacts with Heun and RK4 sit at round-off; everything else drifts by tens of per cent."}},
 
         {"tuning/tuning-book-text.png",
-         {"Largest error against dt on the text preset for every candidate integrator and contact mode, in double "
-          "and float, with the recommended setting per tolerance starred.",
+         {"Largest error against dt on the text preset for every candidate integrator (colours) and contact mode "
+          "(line styles), in float and double, with the recommended setting per tolerance starred.",
           "The star is the cheapest point under each tolerance line."}},
         {"tuning/tuning-book-code.png",
          {"As above for the code preset.",
-          "The errors do not fall below the book code's collision tolerance with the contact laws that move a "
-          "particle in to touching."}},
+          "Most settings level off near 1 m, the size of the book code's collision tolerance (contact on the shell, "
+          "then moved in to touching); only a few, split contacts with Heun among them, get well below it."}},
     };
     return table;
 }

@@ -424,10 +424,10 @@ std::vector<std::string> findings_of(const StudySummary& s, const std::vector<Pr
                 "for a second or more (longest " + g3(st.longest) + " s) while moving and while the reference moves "
                 "them: a step below half an ulp moves nothing (double: " + std::to_string(st.control) + ").");
     f.push_back("The book code's collision tolerance (contact at s <= 1 m, then moved in to touching) is part of "
-                "its contact law; the reference, the discrete test and the swept test all solve it. On book-code "
+                "its contact law; the reference and the discrete, swept and split tests all solve it. On book-code "
                 "discrete settings in double reach " + g3(fig("best_error_discrete_double_book_code")) +
-                " m at best and swept ones " + g3(fig("best_error_swept_double_book_code")) +
-                " m; on book-text (tolerance 0) discrete settings reach " +
+                " m at best, swept ones " + g3(fig("best_error_swept_double_book_code")) + " m and split ones " +
+                g3(fig("best_error_split_double_book_code")) + " m; on book-text (tolerance 0) discrete settings reach " +
                 g3(fig("best_error_discrete_double_book_text")) + " m.");
     return f;
 }

@@ -10,33 +10,48 @@
 #   target  the error target drawn as a line (m)
 #   particles  number of particles (for the title)
 #   out     output path without extension; fmt "png" or "svg"
-if (fmt eq "svg") { set terminal svg size 900,680 dynamic font "sans,12"; set output out.".svg" } \
-else { set terminal pngcairo size 900,680 font "sans,11"; set output out.".png" }
+if (fmt eq "svg") { set terminal svg size 1200,740 dynamic font "sans,12"; set output out.".svg" } \
+else { set terminal pngcairo size 1200,740 font "sans,11"; set output out.".png" }
 set datafile separator ","
 set grid lc rgb "#dddddd"
 set logscale xy
 set format y "10^{%L}"
 set format x "10^{%L}"
-set ylabel "max position error against the reference (m)"
+# Two panels, so that no key has more than eight entries: the first-order schemes (the
+# book's and its stabilised variants) and the higher-order ones beside the reference. Both
+# panels share the axes (the ranges are taken from all the data), and the key sits below.
 if (xcol == 8) { \
-  set xlabel "CPU time per particle per simulated second (s, minimum of the repetitions)"; \
-  set title sprintf("Work-precision: error against CPU time (%d drag-fall particles; lower left is better)", particles) \
+  set xlabel "CPU s per particle per simulated second (min. of repeats)"; \
+  heading = sprintf("Work-precision: error against CPU time (%d drag-fall particles; lower left is better)", particles) \
 } else { \
-  set xlabel "force / right-hand-side evaluations per particle per simulated second"; \
-  set title sprintf("Error against function evaluations (the same runs, %d particles)", particles) }
-set key inside right bottom box opaque font ",9" spacing 1.05 samplen 2.5
-set xrange [*:*]
-set offsets 0, 0, 0, 0
-if (xcol == 8) { set xrange [1e-8:1] } else { set xrange [3:1e8] }
+  set xlabel "force (RHS) evaluations per particle per simulated second"; \
+  heading = sprintf("Error against function evaluations (the same runs, %d particles; lower left is better)", particles) }
+set key below box opaque font ",9" spacing 1.05 samplen 2.5 maxrows 4
 names = "book euler symplectic heun rk4 adaptive implicit substep reference"
 colors = "#000000 #c0392b #e67e22 #2e7d32 #1f4e9a #8e44ad #16a085 #7f8c8d #b7950b"
 points = "7 5 9 11 13 4 6 8 3"
+panel1 = "1 2 3 7 8"
+panel2 = "4 5 6 9"
 translucent(c) = "#a0".c[2:7]
 sel(i) = strcol(1) eq word(names, i) && $11 == 1
-plot front skip 1 using (xcol == 8 ? $5 : NaN):6 with lines lw 12 lc rgb translucent("#f1c40f") \
-         title (xcol == 8 ? "Pareto front" : ""), \
-     for [i=1:9] data using (sel(i) ? column(xcol) : NaN):12 every ::1 with linespoints lw 1.5 ps 1.0 \
-         pt int(word(points, i)) lc rgb word(colors, i) title word(names, i), \
-     for [i=1:9] data using (sel(i) ? column(xcol) : NaN):15 every ::1 with points pt 10 ps 1.1 lc rgb word(colors, i) notitle, \
-     NaN with points pt 10 lc rgb "black" title "below 10x reference estimate (bound)", \
-     target with lines lw 1.5 dt 2 lc rgb "gray40" title sprintf("target %g m", target)
+# The common ranges: every stable point's cost, its error and its bound.
+stats data using (column(11) == 1 ? column(xcol) : NaN) every ::1 nooutput name "X"
+stats data using ($11 == 1 ? ($16 == 1 ? $12 : $15) : NaN) every ::1 nooutput name "Y"
+set xrange [10**floor(log10(X_min)) : 10**ceil(log10(X_max))]
+set yrange [10**floor(log10(Y_min)) : 10**ceil(log10(Y_max))]
+set multiplot layout 1,2 title heading font ",12"
+do for [panel=1:2] {
+  members = (panel == 1 ? panel1 : panel2)
+  set title (panel == 1 ? "first order: the book's scheme and its variants" : "higher order, adaptive and the reference")
+  if (panel == 1) { set ylabel "max position error against the reference (m)" } else { unset ylabel }
+  plot front skip 1 using (xcol == 8 ? $5 : NaN):6 with lines lw 12 lc rgb translucent("#f1c40f") \
+           title (xcol == 8 ? "Pareto front (all methods)" : ""), \
+       for [k=1:words(members)] data using (sel(int(word(members, k))) ? column(xcol) : NaN):12 every ::1 \
+           with linespoints lw 1.5 ps 1.0 pt int(word(points, int(word(members, k)))) \
+           lc rgb word(colors, int(word(members, k))) title word(names, int(word(members, k))), \
+       for [k=1:words(members)] data using (sel(int(word(members, k))) ? column(xcol) : NaN):15 every ::1 \
+           with points pt 10 ps 1.1 lc rgb word(colors, int(word(members, k))) notitle, \
+       NaN with points pt 10 lc rgb "black" title "below 10x reference estimate (bound)", \
+       target with lines lw 1.5 dt 2 lc rgb "gray40" title sprintf("target %g m", target)
+}
+unset multiplot

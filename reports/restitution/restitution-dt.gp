@@ -2,7 +2,7 @@
 # dt (max over e and the phase of impact), log-log.
 # Variables set with -e:
 #   data  CSV dt,arc_force,arc_impulse,height_force,height_impulse,event_force,event_impulse,
-#         obstacle_event,half_kick_over_v
+#         obstacle_event,arc_error_model ((1 + e) |g| dt / (2V), max over e and phase)
 #   out   output path without extension; fmt "png" or "svg"
 if (fmt eq "svg") { set terminal svg size 900,620 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 900,620 font "sans,11"; set output out.".png" }
@@ -21,7 +21,7 @@ plot data using 1:2 every ::1 with linespoints lw 2 pt 7 lc rgb "#c0392b" title 
      data using 1:3 every ::1 with linespoints lw 2 pt 5 lc rgb "#1f4e9a" title "|arc ratio - e|, impulse", \
      data using 1:4 every ::1 with linespoints lw 1.5 dt 2 pt 6 lc rgb "#c0392b" title "|h_{out}/h_{in} - e^2|, force", \
      data using 1:5 every ::1 with linespoints lw 1.5 dt 2 pt 4 lc rgb "#1f4e9a" title "|h_{out}/h_{in} - e^2|, impulse", \
-     data using 1:9 every ::1 with lines lw 1 lc rgb "gray40" title "|g| dt / (2 V), V the approach speed", \
+     data using 1:9 every ::1 with lines lw 1 lc rgb "gray40" title "(1 + e) |g| dt / (2 V), V the approach speed", \
      data using 1:6 every ::1 with points pt 9 ps 1.3 lc rgb "#c0392b" title "|event ratio - e|, force", \
      data using 1:7 every ::1 with points pt 8 ps 1.3 lc rgb "#1f4e9a" title "|event ratio - e|, impulse", \
      data using 1:8 every ::1 with points pt 3 ps 1.3 lc rgb "#2e7d32" title "|event ratio - formula|, obstacles"

@@ -1,6 +1,6 @@
 # Stability study: the adaptive integrator (step doubling around semi-implicit Euler)
 # swept over its tolerance at the outer dt = 0.1 s; max position error against the
-# reference, log-log.
+# closed form (drag and free fall) or the reference (drop), log-log.
 # Variables set with -e:
 #   data  CSV as in stability-error.gp; rows with integrator "adaptive" are used
 #   out   output path without extension; fmt "png" or "svg"
@@ -12,14 +12,14 @@ set logscale xy
 set format y "10^{%L}"
 set format x "10^{%L}"
 set xlabel "run.adaptive\\_atol (per-step bound on the position (m) and velocity (m/s) error)"
-set ylabel "max position error against the reference (m)"
-set key left top box opaque font ",10" spacing 1.1
+set ylabel "max position error (m): against the closed form (falls), the reference (drop)"
+set key below horizontal box font ",10" spacing 1.1 width 1
 set title "Adaptive step doubling: error against its tolerance (outer dt = 0.1 s)"
 scenes = "drag free impact"
 labels = "drag\\ fall free\\ fall drop\\ on\\ ground"
 colors = "#1f4e9a #c0392b #2e7d32"
 sel(i) = strcol(1) eq word(scenes, i) && strcol(2) eq "adaptive"
-plot for [i=1:3] data using (sel(i) ? $5 : NaN):10 every ::1 with linespoints lw 2 pt 7 lc rgb word(colors, i) \
+plot for [i=1:3] data using (sel(i) && $23 == 1 ? $5 : NaN):21 every ::1 with linespoints lw 2 pt 7 lc rgb word(colors, i) \
          title word(scenes, i)." scene", \
-     for [i=1:3] data using (sel(i) ? $5 : NaN):13 every ::1 with points pt 10 ps 1.2 lc rgb word(colors, i) notitle, \
-     NaN with points pt 10 lc rgb "black" title "below 10x reference estimate (bound)"
+     for [i=1:3] data using (sel(i) && $9 == 1 && $23 == 0 ? $5 : NaN):22 every ::1 with points pt 10 ps 1.2 lc rgb word(colors, i) notitle, \
+     NaN with points pt 10 lc rgb "black" title "below the resolution floor (drawn at it)"

@@ -14,7 +14,8 @@ set format y "10^{%L}"
 set format x "%g"
 set xlabel "time step dt (s)"
 set ylabel "max position error against the reference (m)"
-set key left top box opaque font ",10" spacing 1.1
+set bmargin 8
+set key at screen 0.5, screen 0.02 center bottom horizontal maxrows 3 box font ",10" spacing 1.1 width 1
 set label 1 sprintf("float floor: %.3g m at dt = %.3g s", floor_error, floor_dt) at floor_dt, floor_error / 2.5 center font ",10"
 set title "Round-off floor: float stops improving, double goes on (drag fall)"
 sel(n, s) = strcol(1) eq "drag" && strcol(2) eq n && strcol(3) eq s
