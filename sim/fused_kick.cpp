@@ -87,6 +87,10 @@ template <class T>
 bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
     const Plan<T>& p = *w.plan;
     if (p.wind && p.wind->model == WindModel::relative) return false;
+    // The listing's drag exists only in float plans (sim/plan.cpp); should a double plan
+    // ever carry it, the staged update runs rather than a loop without drag.
+    if constexpr (!std::is_same_v<T, float>)
+        if (p.listing) return false;
     KickConstants<T> c;
     c.h = h;
     if (p.gravity) {

@@ -51,6 +51,7 @@ constexpr double gy = -9.8;          // m/s²
 constexpr double g_abs = 9.8;        // m/s²
 constexpr double Yc = G + r;         // m: the centre's contact line
 constexpr double book_dt = 0.1;      // s
+constexpr double resting_e = 0.6;   // restitution of the resting-contact runs
 constexpr double fine_dt = 0.01;     // s: a tenth of the book's step, where headline figures are taken
 constexpr double zeno_dt = 0.001;    // s: the step at which both responses come to rest
 constexpr double ratio_drop = 5.0;   // m: drop height of the first-impact runs
@@ -353,7 +354,7 @@ struct RestingStats {
 };
 
 RestingStats rest_on_ground(const Contact& c, double dt, long long steps, int keep) {
-    const Plan<double> plan = compile_plan<double>(ground_scene(c, dt, 0.6, Yc));
+    const Plan<double> plan = compile_plan<double>(ground_scene(c, dt, resting_e, Yc));
     World<double> w = make_world(plan, true);
     RestingStats st;
     st.response = c.name;
@@ -392,7 +393,7 @@ struct WindShare {
 };
 
 double vx_after_wind(const Contact& c, double dt, bool with_ground) {
-    Scene s = ground_scene(c, dt, 0.6, Yc);
+    Scene s = ground_scene(c, dt, resting_e, Yc);
     if (!with_ground) s.ground.reset();
     WindDef wind;
     wind.speed = 10.0;
@@ -708,7 +709,7 @@ void add_findings(StudySummary& s) {
     // The impulse response's rest state is a fixed point: at each step's start the ball is
     // in contact and approaching, v -> -e v, then the step adds -g dt, so v = -e v - g dt
     // gives v = -g dt/(1 + e), and y = G + r + v dt after the snap.
-    const double vy_fixed = -g_abs * book_dt / 1.6, y_fixed = vy_fixed * book_dt;
+    const double vy_fixed = -g_abs * book_dt / (1.0 + resting_e), y_fixed = vy_fixed * book_dt;
     auto fmt = [](double v, int digits) {
         char b[32];
         std::snprintf(b, sizeof b, "%.*g", digits, v);
