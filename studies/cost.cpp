@@ -8,20 +8,27 @@
 //   error  max position error over every particle and sample against the reference at
 //          rtol = atol = 1e-12 (its own estimate, the run at 100x tighter tolerance, is
 //          stated; an error below 10x the estimate is not reported: NaN, with the bound);
-//   time   CPU seconds per particle per simulated second: the world is stepped by hand
+//   work   counted work per particle per simulated second in the fixed cost model's work
+//          units (studies/work_cost.h: particle-steps, force evaluations, contact tests;
+//          the reference's steps, right-hand-side and root evaluations). Every decision
+//          (the cheapest point, the Pareto front, ratios at equal accuracy) is taken on
+//          it, so the study concludes the same on any machine under any load;
+//   time   measured, reported beside the work and deciding nothing (README, "Output
+//          files": measured columns end in _measured_s, ratios in _measured_ratio).
+//          CPU seconds per particle per simulated second: the world is stepped by hand
 //          between two clock_gettime(CLOCK_PROCESS_CPUTIME_ID) calls (run_simulation's
 //          own timer reads the clock twice per step, about 3 us, more than a small step
 //          costs), each measurement the mean of as many runs as fill a minimum time,
 //          repeated R times (3 quick, 5 full) with every configuration measured once per
 //          round, so that a slow spell of the shared machine hits them alike. The table
-//          gives the minimum and the median of the R; the plots and the Pareto front use
-//          the MINIMUM: noise from other processes only ever adds time.
+//          gives the minimum and the median of the R; the CPU plot uses the minimum:
+//          noise from other processes only ever adds time.
 //   reference  the same scene by the reference solver (CVODE Adams) at rtol = atol from
 //          1e-4 to 1e-12, timed by its own per-thread CPU clock (ReferenceStats), with its
 //          right-hand-side evaluations per particle per simulated second beside the time.
 //
-// Pareto front: the points that no other point beats in both error and time (an error
-// below the resolution counts as the bound: it cannot be ranked below it).
+// Pareto front: the points that no other point beats in both error and counted work (an
+// error below the resolution counts as the bound: it cannot be ranked below it).
 //
 // Through impacts (studies/cost_bounce.h) and on the two presets (studies/cost_presets.h):
 // the same diagram per integrator and collision mode, split contacts included.
@@ -32,8 +39,8 @@
 // the time without it. That an absent effect costs nothing is shown by the ratio of the
 // time with the effect ABSENT to the time with it present but doing nothing (drag with
 // Cd = 0, wind of speed 0, a ground 10^6 m below, obstacles 10^6 m away, gravity (0, 0)):
-// below 1, the absent effect is never computed. Speed figures are ratios within one run,
-// never absolute times (the machine is shared).
+// below 1, the absent effect is never computed. These are measured ratios within one run
+// (the machine is shared), labelled as measured; no decision rests on them.
 #include "studies/cost.h"
 
 #include <algorithm>
@@ -57,6 +64,7 @@
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
+#include "studies/work_cost.h"
 
 namespace eulerlab {
 
@@ -143,7 +151,8 @@ struct WorkPoint {
     double dt = nan_v, tolerance = nan_v, rtol = nan_v;
     long long steps = 0, substeps = 0;
     double evals = nan_v;               // force / RHS evaluations per particle per simulated second
-    std::vector<double> times;          // s per particle per simulated second, one per repetition
+    double work = nan_v;                // wu per particle per simulated second (the cost model)
+    std::vector<double> times;          // measured s per particle per simulated second, one per repetition
     bool stable = true;
     TrajectoryError err;
     double floor = nan_v;               // m: 10x the reference estimate
@@ -172,16 +181,6 @@ Truth truth_for(const Plan<double>& plan, const std::vector<double>& times) {
     ReferenceResult r = integrate_reference(plan, times, o);
     const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
     return {std::move(r.trajectory), est.max_position_error, r.stats, est.tight_stats};
-}
-
-// Force evaluations per particle per step of each integrator (adaptive and substep: one
-// per substep, counted by the world).
-double evals_per_step(IntegratorKind k) {
-    switch (k) {
-        case IntegratorKind::heun: return 2.0;
-        case IntegratorKind::rk4: return 4.0;
-        default: return 1.0;
-    }
 }
 
 struct SimConfig {
@@ -220,6 +219,7 @@ void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Progress
         p.substeps = r.substeps;
         const double evals = r.substeps > 0 ? double(r.substeps) : evals_per_step(c.plan.run.integrator) * double(r.steps);
         p.evals = evals / c.plan.run.t_end;
+        p.work = plan_work_per_particle_second(c.plan, r.steps, r.substeps);
         p.floor = resolution_factor * truth.estimate;
         p.stable = !r.bad && r.traj.t.size() == truth.traj.t.size();
         if (p.stable) {
@@ -245,6 +245,7 @@ std::vector<WorkPoint> reference_points(const Plan<double>& plan, const std::vec
             p.rtol = reference_rtols[i];
             p.steps = r.stats.steps;
             p.evals = double(r.stats.rhs_evals) / per;
+            p.work = work_units(r.stats) / per;
             p.floor = resolution_factor * truth.estimate;
             // At truth_rtol this is the yardstick's own run: error 0, below the resolution
             // like every other point there (its estimate is reference_truth_error_estimate).
@@ -272,8 +273,8 @@ void mark_pareto(std::vector<WorkPoint>& pts) {
         p.pareto = true;
         for (const WorkPoint& q : pts) {
             if (&q == &p || !q.stable) continue;
-            const bool no_worse = q.t_min() <= p.t_min() && q.ranked_error() <= p.ranked_error();
-            const bool better = q.t_min() < p.t_min() || q.ranked_error() < p.ranked_error();
+            const bool no_worse = q.work <= p.work && q.ranked_error() <= p.ranked_error();
+            const bool better = q.work < p.work || q.ranked_error() < p.ranked_error();
             if (no_worse && better) {
                 p.pareto = false;
                 break;
@@ -288,20 +289,22 @@ const WorkPoint* find_point(const std::vector<WorkPoint>& pts, const std::string
     return nullptr;
 }
 
-// The cheapest (minimum time) point of a method whose max error is at most the target.
+// The cheapest (least counted work) point of a method whose max error is at most the
+// target; the empty method means any.
 const WorkPoint* cheapest_meeting(const std::vector<WorkPoint>& pts, const std::string& method) {
     const WorkPoint* best = nullptr;
     for (const WorkPoint& p : pts)
-        if (p.method == method && p.stable && p.ranked_error() <= target_error && (!best || p.t_min() < best->t_min()))
+        if ((method.empty() || p.method == method) && p.stable && p.ranked_error() <= target_error &&
+            (!best || p.work < best->work))
             best = &p;
     return best;
 }
 
-// For a method that never meets the target: the time it would take, extrapolated along
-// the line through its two most accurate resolved points in log(time)-log(error) (a power
+// For a method that never meets the target: the work it would take, extrapolated along
+// the line through its two most accurate resolved points in log(work)-log(error) (a power
 // law, which is what a fixed-order method follows in its asymptotic range). An estimate,
 // labelled as one; NaN when the method meets the target or has fewer than two points.
-double extrapolated_time(const std::vector<WorkPoint>& pts, const std::string& method) {
+double extrapolated_work(const std::vector<WorkPoint>& pts, const std::string& method) {
     if (cheapest_meeting(pts, method)) return nan_v;
     std::vector<const WorkPoint*> r;
     for (const WorkPoint& p : pts)
@@ -309,9 +312,9 @@ double extrapolated_time(const std::vector<WorkPoint>& pts, const std::string& m
     std::sort(r.begin(), r.end(),
               [](const WorkPoint* a, const WorkPoint* b) { return a->err.max_position_error < b->err.max_position_error; });
     if (r.size() < 2) return nan_v;
-    // time = C error^p through the two points (fit::power of time on error).
+    // work = C error^p through the two points (fit::power of work on error).
     const fit::Power pw = fit::power({r[0]->err.max_position_error, r[1]->err.max_position_error},
-                                     {r[0]->t_min(), r[1]->t_min()});
+                                     {r[0]->work, r[1]->work});
     if (!(pw.p < 0.0)) return nan_v;
     return pw.at(target_error);
 }
@@ -435,33 +438,37 @@ std::vector<EffectRatio> absent_ratios(const std::vector<EffectConfig>& cs) {
 
 // ------------------------------------------------------------------ tables
 
+// Measured columns end in _measured_s (README, "Output files"); the rest is the same on
+// any machine under any load. The front is by counted work, so it is among the latter.
 void write_work(std::FILE* f, const std::vector<WorkPoint>& pts) {
-    std::fputs("method,dt,tolerance,rtol,steps,substeps,evals_per_particle_second,time_min,time_median,repeats,stable,"
-               "max_error,rms_error,final_error,bound,resolved,pareto\n", f);
+    std::fputs("method,dt,tolerance,rtol,steps,substeps,evals_per_particle_second,work_wu,time_min_measured_s,repeats,"
+               "stable,max_error,rms_error,final_error,bound,resolved,pareto,time_median_measured_s\n", f);
     for (const WorkPoint& p : pts) {
         const bool shown = p.stable && p.resolved;
-        std::fprintf(f, "%s,%s,%s,%s,%lld,%lld,%s,%s,%s,%zu,%d,%s,%s,%s,%s,%d,%d\n", p.method.c_str(),
+        std::fprintf(f, "%s,%s,%s,%s,%lld,%lld,%s,%s,%s,%zu,%d,%s,%s,%s,%s,%d,%d,%s\n", p.method.c_str(),
                      num(p.dt).c_str(), num(p.tolerance).c_str(), num(p.rtol).c_str(), p.steps, p.substeps,
-                     num(p.evals).c_str(), num(p.t_min()).c_str(), num(p.t_median()).c_str(), p.times.size(),
+                     num(p.evals).c_str(), num(p.work).c_str(), num(p.t_min()).c_str(), p.times.size(),
                      int(p.stable), num(shown ? p.err.max_position_error : nan_v).c_str(),
                      num(shown && p.err.rms_position_error >= p.floor ? p.err.rms_position_error : nan_v).c_str(),
                      num(shown && p.err.final_position_error >= p.floor ? p.err.final_position_error : nan_v).c_str(),
-                     num(p.stable && !p.resolved ? p.floor : nan_v).c_str(), int(p.resolved), int(p.pareto));
+                     num(p.stable && !p.resolved ? p.floor : nan_v).c_str(), int(p.resolved), int(p.pareto),
+                     num(p.t_median()).c_str());
     }
 }
 
-// The front in order of time, as a staircase-free polyline for the plot.
+// The front in order of counted work, as a staircase-free polyline for the plot.
 void write_pareto(std::FILE* f, std::vector<WorkPoint> pts) {
-    std::fputs("method,dt,tolerance,rtol,time_min,error\n", f);
-    std::sort(pts.begin(), pts.end(), [](const WorkPoint& a, const WorkPoint& b) { return a.t_min() < b.t_min(); });
+    std::fputs("method,dt,tolerance,rtol,work_wu,error\n", f);
+    std::stable_sort(pts.begin(), pts.end(), [](const WorkPoint& a, const WorkPoint& b) { return a.work < b.work; });
     for (const WorkPoint& p : pts)
         if (p.pareto)
             std::fprintf(f, "%s,%s,%s,%s,%s,%s\n", p.method.c_str(), num(p.dt).c_str(), num(p.tolerance).c_str(),
-                         num(p.rtol).c_str(), num(p.t_min()).c_str(), num(p.ranked_error()).c_str());
+                         num(p.rtol).c_str(), num(p.work).c_str(), num(p.ranked_error()).c_str());
 }
 
 void write_effects(std::FILE* f, const std::vector<EffectConfig>& cs) {
-    std::fputs("config,particles,steps,ns_per_particle_step_min,ns_per_particle_step_median,repeats\n", f);
+    std::fputs("config,particles,steps,time_per_particle_step_min_measured_ns,time_per_particle_step_median_measured_ns,"
+               "repeats\n", f);
     for (const EffectConfig& c : cs)
         std::fprintf(f, "%s,%zu,%s,%s,%s,%zu\n", c.name.c_str(), c.plan.particle_count(),
                      num(double(*step_count(c.plan.run.t_end, c.plan.run.dt))).c_str(), num(c.t_min()).c_str(),
@@ -469,7 +476,7 @@ void write_effects(std::FILE* f, const std::vector<EffectConfig>& cs) {
 }
 
 void write_ratios(std::FILE* f, const std::vector<EffectRatio>& added, const std::vector<EffectRatio>& absent) {
-    std::fputs("kind,effect,numerator,denominator,ratio\n", f);
+    std::fputs("kind,effect,numerator,denominator,time_measured_ratio\n", f);
     for (const EffectRatio& r : added)
         std::fprintf(f, "added,%s,%s,%s,%s\n", r.effect.c_str(), r.with.c_str(), r.without.c_str(), num(r.ratio).c_str());
     for (const EffectRatio& r : absent)
@@ -483,16 +490,18 @@ void add_work_figures(StudySummary& s, const std::vector<WorkPoint>& pts, const 
     for (const WorkPoint& p : pts) front += p.pareto;
     s.add("pareto_front_size", front, "1",
           "points of the work-precision diagram (every integrator and dt, the reference at every rtol) that no "
-          "other point beats in both max position error and minimum CPU time");
+          "other point beats in both max position error and counted work (the cost model)");
     s.add("reference_truth_error_estimate", truth.estimate, "m",
           "the yardstick (reference at rtol = atol = 1e-12) against itself at 100x tighter tolerance");
     const WorkPoint* book = find_point(pts, "book", ratio_dt);
     for (IntegratorKind k : {IntegratorKind::euler, IntegratorKind::symplectic, IntegratorKind::heun,
                              IntegratorKind::rk4, IntegratorKind::implicit, IntegratorKind::substep}) {
         const WorkPoint* p = find_point(pts, to_string(k), ratio_dt);
-        s.add(std::string("cost_ratio_") + to_string(k) + "_vs_book", p->t_min() / book->t_min(), "1",
-              std::string("CPU time of ") + to_string(k) + " over the book's at equal dt = 0.01 s (minimum of the "
-              "repetitions, measured interleaved in one run)");
+        s.add(std::string("work_ratio_") + to_string(k) + "_vs_book", p->work / book->work, "1",
+              std::string("counted work (the cost model) of ") + to_string(k) + " over the book's at equal dt = 0.01 s");
+        s.add(std::string("time_ratio_") + to_string(k) + "_vs_book_measured_ratio", p->t_min() / book->t_min(), "1",
+              std::string("measured CPU time of ") + to_string(k) + " over the book's at equal dt = 0.01 s (minimum of "
+              "the repetitions, measured interleaved in one run; reported, not decided on)");
     }
     std::vector<std::string> methods;
     for (IntegratorKind k : integrators) methods.push_back(to_string(k));
@@ -500,19 +509,22 @@ void add_work_figures(StudySummary& s, const std::vector<WorkPoint>& pts, const 
     for (const std::string& m : methods) {
         const WorkPoint* c = cheapest_meeting(pts, m);
         s.add("error_at_cheapest_1mm_" + m, c ? c->ranked_error() : nan_v, "m",
-              "max position error at the cheapest point of " + m + " whose error is at most 1e-3 m (NaN: none in "
-              "the sweep)");
-        s.add("time_at_cheapest_1mm_" + m, c ? c->t_min() : nan_v, "s",
-              "its CPU time per particle per simulated second (minimum of the repetitions)");
+              "max position error at the point of " + m + " with the least counted work whose error is at most "
+              "1e-3 m (NaN: none in the sweep)");
+        s.add("work_at_cheapest_1mm_" + m, c ? c->work : nan_v, "wu",
+              "its counted work per particle per simulated second (the cost model)");
+        s.add("time_at_cheapest_1mm_" + m + "_measured_s", c ? c->t_min() : nan_v, "s",
+              "its measured CPU time per particle per simulated second (minimum of the repetitions; reported, not "
+              "decided on)");
         const bool ref = m == "reference";
         const bool adaptive = m == "adaptive";
         s.add(std::string(ref ? "rtol" : adaptive ? "tolerance" : "dt") + "_at_cheapest_1mm_" + m,
               c ? (ref ? c->rtol : adaptive ? c->tolerance : c->dt) : nan_v, ref ? "1" : adaptive ? "m/s" : "s",
               ref ? "its rtol" : adaptive ? "its tolerance" : "its dt");
-        s.add("time_1mm_extrapolated_" + m, extrapolated_time(pts, m), "s",
-              "for a method that does not reach 1e-3 m in the sweep: the CPU time per particle per simulated second "
-              "it would need, extrapolated along the power law through its two most accurate points (an estimate; "
-              "NaN when it reaches 1e-3 m)");
+        s.add("work_1mm_extrapolated_" + m, extrapolated_work(pts, m), "wu",
+              "for a method that does not reach 1e-3 m in the sweep: the counted work per particle per simulated "
+              "second it would need, extrapolated along the power law through its two most accurate points (an "
+              "estimate; NaN when it reaches 1e-3 m)");
     }
     for (double rtol : {1e-8, 1e-10, 1e-12}) {
         for (const WorkPoint& p : pts)
@@ -529,17 +541,17 @@ void add_work_figures(StudySummary& s, const std::vector<WorkPoint>& pts, const 
 
 void add_effect_figures(StudySummary& s, const std::vector<EffectRatio>& added, const std::vector<EffectRatio>& absent) {
     for (const EffectRatio& r : added)
-        s.add("effect_cost_ratio_" + r.effect, r.ratio, "1",
-              "book-code preset (1000 particles, float, book integrator): time per particle-step with " + r.effect +
-                  " (" + r.with + ") over without it (" + r.without + ")");
+        s.add("effect_time_ratio_" + r.effect + "_measured_ratio", r.ratio, "1",
+              "book-code preset (1000 particles, float, book integrator): measured time per particle-step with " +
+                  r.effect + " (" + r.with + ") over without it (" + r.without + ")");
     double worst = 0.0;
     for (const EffectRatio& r : absent) {
-        s.add("absent_effect_cost_ratio_" + r.effect, r.ratio, "1",
-              "time with " + r.effect + " absent (" + r.with + ") over the same scene with it present but doing "
-              "nothing (" + r.without + "); below 1: an absent effect is not computed");
+        s.add("absent_effect_time_ratio_" + r.effect + "_measured_ratio", r.ratio, "1",
+              "measured time with " + r.effect + " absent (" + r.with + ") over the same scene with it present but "
+              "doing nothing (" + r.without + "); below 1: the absent effect is not computed");
         if (r.effect != "gravity") worst = std::max(worst, r.ratio);
     }
-    s.add("absent_effect_cost_ratio", worst, "1",
+    s.add("absent_effect_time_ratio_measured_ratio", worst, "1",
           "largest of those ratios over drag, wind, ground and obstacles (gravity is apart: its stage assigns the "
           "force sum, so an absent gravity assigns zeros at the same cost)");
 }
@@ -550,12 +562,12 @@ std::string method_label(const WorkPoint& p) {
     return p.method + " at dt = " + fmt(p.dt) + " s";
 }
 
-// Evaluations against CPU time: the reference spends the fewest right-hand-side
-// evaluations for an accuracy, but each of its evaluations carries the solver's work
-// (error estimate, step and order control, event checks), so per evaluation it costs far
-// more than an explicit step's force evaluation. "At every accuracy" is checked, not
-// assumed: for each stable simulator point, is there a reference point at least as
-// accurate with no more evaluations?
+// Evaluations against cost: the reference spends the fewest right-hand-side evaluations
+// for an accuracy, but each of its evaluations carries the solver's work (error
+// estimate, step and order control, event checks), so per evaluation it costs far more
+// than an explicit step's force evaluation. "At every accuracy" is checked, not assumed:
+// for each stable simulator point, is there a reference point at least as accurate with
+// no more evaluations?
 std::string evaluations_finding(const std::vector<WorkPoint>& pts, const WorkPoint& ref, const WorkPoint& rk4) {
     int sim_points = 0, beaten = 0;
     for (const WorkPoint& p : pts) {
@@ -572,45 +584,51 @@ std::string evaluations_finding(const std::vector<WorkPoint>& pts, const WorkPoi
                                  ? "The reference needs the fewest right-hand-side evaluations at every accuracy: "
                                  : "The reference does not always need the fewest right-hand-side evaluations: ";
     return lead + "for " + std::to_string(beaten) + " of " + std::to_string(sim_points) +
-           " simulator points a reference tolerance is at least as accurate with no more evaluations; at rtol 1e-10 it uses " + fmt(ref.evals, 3) + " per particle per simulated second "
-           "against " + fmt(rk4.evals, 3) + " for RK4's cheapest 1 mm point (dt = " + fmt(rk4.dt) + " s). Yet it "
-           "costs " + times_text(ref.t_min() / rk4.t_min()) + "x RK4's CPU time, because each of its evaluations "
-           "costs " + fmt(ref_per_eval * 1e9, 3) + " ns with the solver's work around it against " +
-           fmt(rk4_per_eval * 1e9, 3) + " ns for RK4's (the cost-evals plot shows the same runs against "
-           "evaluations).";
+           " simulator points a reference tolerance is at least as accurate with no more evaluations; at rtol 1e-10 "
+           "it uses " + fmt(ref.evals, 3) + " per particle per simulated second against " + fmt(rk4.evals, 3) +
+           " for RK4's cheapest 1 mm point (dt = " + fmt(rk4.dt) + " s). Yet it costs " + times_text(ref.work / rk4.work) +
+           "x RK4's counted work, because each of its evaluations carries the solver's work around it (the cost "
+           "model prices a reference step and right-hand side at " + fmt(cost_model::reference_rhs, 4) +
+           " wu each against " + fmt(cost_model::rhs_eval, 2) + " wu for a force evaluation) (measured: " +
+           times_text(ref.t_min() / rk4.t_min()) + "x RK4's CPU time, " + fmt(ref_per_eval * 1e9, 3) +
+           " ns per evaluation against " + fmt(rk4_per_eval * 1e9, 3) + " ns). The cost-evals plot shows the same "
+           "runs against evaluations.";
 }
 
 void add_findings(StudySummary& s, const std::vector<WorkPoint>& pts, const std::vector<EffectRatio>& added,
                   const std::vector<EffectRatio>& absent, int particles) {
-    const WorkPoint* best = nullptr;
-    for (const WorkPoint& p : pts)
-        if (p.stable && p.ranked_error() <= target_error && (!best || p.t_min() < best->t_min())) best = &p;
+    const WorkPoint* best = cheapest_meeting(pts, "");
     const WorkPoint* book = cheapest_meeting(pts, "book");
     const WorkPoint* rk4 = cheapest_meeting(pts, "rk4");
     std::string book_text;
-    if (book) {
-        book_text = "; the book's scheme needs dt = " + fmt(book->dt) + " s and " + times_text(book->t_min() / best->t_min()) +
-                    "x the time";
+    if (book && best) {
+        book_text = "; the book's scheme needs dt = " + fmt(book->dt) + " s and " + times_text(book->work / best->work) +
+                    "x the work";
     } else {
         const WorkPoint* finest = nullptr;
         for (const WorkPoint& p : pts)
             if (p.method == "book" && p.stable && (!finest || p.dt < finest->dt)) finest = &p;
-        const double t = extrapolated_time(pts, "book");
+        const double w = extrapolated_work(pts, "book");
         book_text = "; the book's scheme does not reach it in the sweep (" + error_text(*finest) + " at dt = " +
                     fmt(finest->dt) + " s)" +
-                    (best && std::isfinite(t) ? " and would need about " + times_text(t / best->t_min()) +
-                                                    "x the time by extrapolation"
+                    (best && std::isfinite(w) ? " and would need about " + times_text(w / best->work) +
+                                                    "x that work by extrapolation"
                                               : "");
     }
     if (best)
-        s.findings.push_back("The cheapest way to 1 mm on " + std::to_string(particles) + " drag-fall particles is " +
-                             method_label(*best) + ": " + fmt(best->t_min() * 1e6) +
-                             " us per particle per simulated second, max error " + error_text(*best) + book_text + ".");
+        s.findings.push_back("Counted in the cost model's work units, the cheapest way to 1 mm on " +
+                             std::to_string(particles) + " drag-fall particles is " + method_label(*best) + ": " +
+                             fmt(best->work) + " wu per particle per simulated second (measured: " +
+                             fmt(best->t_min() * 1e6) + " us of CPU), max error " + error_text(*best) + book_text + ".");
     const WorkPoint* r4 = find_point(pts, "rk4", ratio_dt);
     const WorkPoint* bk = find_point(pts, "book", ratio_dt);
-    s.findings.push_back("At equal dt = 0.01 s an RK4 step costs " + fmt(r4->t_min() / bk->t_min(), 3) +
-                         "x the book's, and its error is " + error_text(*r4) + " against the book's " + error_text(*bk) +
-                         ".");
+    s.findings.push_back("At equal dt = 0.01 s an RK4 step is " + fmt(r4->work / bk->work, 3) +
+                         "x the book's counted work (four force evaluations against one, on the same " +
+                         fmt(cost_model::particle_step, 2) + " wu per particle-step), and its error is " +
+                         error_text(*r4) + " against the book's " + error_text(*bk) + ". Measured CPU time puts "
+                         "the ratio elsewhere (measured: " + fmt(r4->t_min() / bk->t_min(), 3) + "x): the model's "
+                         "weights are fitted to the presets' runs, whose particle-steps carry contact tests, events "
+                         "and sampling besides the forces (README, cost model).");
     int front = 0;
     std::string members;
     for (const WorkPoint& p : pts)
@@ -618,7 +636,8 @@ void add_findings(StudySummary& s, const std::vector<WorkPoint>& pts, const std:
             ++front;
             if (members.find(p.method) == std::string::npos) members += (members.empty() ? "" : ", ") + p.method;
         }
-    s.findings.push_back(std::to_string(front) + " points form the Pareto front; they come from " + members + ".");
+    s.findings.push_back(std::to_string(front) + " points form the Pareto front of error against counted work; they "
+                         "come from " + members + ".");
     for (const WorkPoint& p : pts)
         if (p.method == "reference" && p.rtol == 1e-10 && rk4)
             s.findings.push_back(evaluations_finding(pts, p, *rk4));
@@ -628,12 +647,12 @@ void add_findings(StudySummary& s, const std::vector<WorkPoint>& pts, const std:
     for (const EffectRatio& r : absent)
         if (r.effect != "gravity") worst = std::max(worst, r.ratio);
         else gravity = r.ratio;
-    s.findings.push_back("On the book-code preset each effect multiplies the time per particle-step by: " + effects +
-                         ". Leaving an effect out of the scene is cheaper than keeping it at zero strength (zero "
-                         "wind, say): the time without it is at most " + fmt(worst, 3) +
-                         "x the time with it present but doing nothing, because the plan drops an absent effect "
-                         "from the step (gravity aside: one constant addition per particle-step, its ratio " +
-                         fmt(gravity, 3) + " is timing noise).");
+    s.findings.push_back("On the book-code preset each effect multiplies the time per particle-step (measured: " +
+                         effects + "). The plan drops an effect that the scene leaves out from the step, so it costs "
+                         "nothing, not even the price of an effect kept at zero strength (zero wind, say); the time "
+                         "without it over the time with it present but doing nothing shows it (measured: at most " +
+                         fmt(worst, 3) + "x over drag, wind, ground and obstacles; gravity " + fmt(gravity, 3) +
+                         "x, one constant addition per particle-step, within timing noise).");
 }
 
 std::string explanation(const std::vector<WorkPoint>& pts, const std::vector<EffectRatio>& added) {
@@ -643,38 +662,42 @@ std::string explanation(const std::vector<WorkPoint>& pts, const std::vector<Eff
     for (const EffectRatio& r : added)
         if (r.effect == "obstacles") obstacles = r.ratio;
     std::string s =
-        "We timed every integrator at every time step on a few hundred falling particles with air drag, measured "
-        "how far each ends up from an accurate reference, and plotted error against CPU time: the lower left is "
-        "better. A step of RK4 costs several simple steps, but its error falls so fast with dt that it reaches a "
-        "millimetre with far larger steps";
-    const double book_t = extrapolated_time(pts, "book");
+        "We ran every integrator at every time step on a few hundred falling particles with air drag, measured how "
+        "far each ends up from an accurate reference, and plotted error against cost, counted (a fixed price per "
+        "step, force evaluation and contact test, the same on any machine) and as measured CPU time: the lower "
+        "left is better. An RK4 step makes four force evaluations where a simple step makes one, but its error "
+        "falls so fast with dt that it reaches a millimetre with far larger steps";
+    const double book_w = extrapolated_work(pts, "book");
     if (rk4 && book)
         s += " (dt = " + fmt(rk4->dt) + " s against " + fmt(book->dt) + " s for the book's scheme, " +
-             times_text(book->t_min() / rk4->t_min()) + "x cheaper)";
+             times_text(book->work / rk4->work) + "x less work)";
     else if (rk4)
         s += " (dt = " + fmt(rk4->dt) + " s; the book's scheme does not get there even at the smallest step tried" +
-             (std::isfinite(book_t) ? ", and would need about " + times_text(book_t / rk4->t_min()) + "x RK4's time" : "") +
+             (std::isfinite(book_w) ? ", and would need about " + times_text(book_w / rk4->work) + "x RK4's work" : "") +
              ")";
-    s += ". The reference solver is the most accurate but costs more per particle: use it to check, not to run a "
-         "game. Effects cost time only when they are in the scene: obstacles multiply the step's cost by " +
-         fmt(obstacles, 2) + " in the book's scene, and an effect that is left out costs nothing.";
+    s += ". The fixed prices are fitted to the presets' runs (README, cost model), whose steps also test "
+         "contacts, record events and write samples; a step of these bare scenes costs less than its price, so the "
+         "measured time ratios between a simple scheme and RK4 or the reference differ from the counted ones (the "
+         "measured CPU plot shows by how much). The reference solver is the most accurate but costs more per "
+         "particle: use it to check, not to run a game. Effects cost time only when they are in the scene: an effect that is left out is not computed "
+         "(measured: obstacles multiply the time of a step by " + fmt(obstacles, 2) + " in the book's scene).";
     return s;
 }
 
 void plot_all(const StudyContext& ctx, StudySummary& s, int particles, std::size_t preset_particles) {
     const std::string dir = ctx.out_dir + "/";
     auto csv = [&](const char* name) { return gp_string(dir + name); };
-    study_files::plot(ctx, s, "cost-work.gp", "cost-work",
-                      {{"data", csv("cost-work.csv")}, {"front", csv("cost-pareto.csv")}, {"xcol", "8"},
-                       {"target", num(target_error)}, {"particles", std::to_string(particles)}});
-    study_files::plot(ctx, s, "cost-work.gp", "cost-evals",
-                      {{"data", csv("cost-work.csv")}, {"front", csv("cost-pareto.csv")}, {"xcol", "7"},
-                       {"target", num(target_error)}, {"particles", std::to_string(particles)}});
+    // Columns of cost-work.csv: 7 evaluations, 8 counted work, 9 measured CPU time.
+    for (const auto& [base, col] : {std::pair{"cost-work", "8"}, std::pair{"cost-evals", "7"},
+                                    std::pair{"cost-cpu-measured", "9"}})
+        study_files::plot(ctx, s, "cost-work.gp", base,
+                          {{"data", csv("cost-work.csv")}, {"front", csv("cost-pareto.csv")}, {"xcol", col},
+                           {"target", num(target_error)}, {"particles", std::to_string(particles)}});
     study_files::plot(ctx, s, "cost-bounce.gp", "cost-bounce",
                       {{"data", csv("cost-bounce.csv")}, {"target", num(target_error)}});
     study_files::plot(ctx, s, "cost-presets.gp", "cost-presets",
                       {{"data", csv("cost-presets.csv")}, {"particles", std::to_string(preset_particles)}});
-    study_files::plot(ctx, s, "cost-effects.gp", "cost-effects",
+    study_files::plot(ctx, s, "cost-effects.gp", "cost-effects-measured",
                       {{"effects", csv("cost-effects.csv")}, {"ratios", csv("cost-effect-ratios.csv")}});
 }
 
@@ -725,15 +748,17 @@ StudySummary run_cost_study(const StudyContext& ctx) {
     add_findings(s, pts, added, absent, z.particles);
     s.findings.push_back(
         "Through impacts (drops with drag onto the ground, e = 0.6) only split contacts keep the integrators' order: "
-        "the cheapest way to 1 mm is " + s.extra.value("bounce_cheapest_1mm", std::string("none in the sweep")) +
+        "in counted work the cheapest way to 1 mm is " +
+        s.extra.value("bounce_cheapest_1mm", std::string("none in the sweep")) +
         "; semi-implicit Euler with swept contacts, at its most accurate dt in the sweep (error " +
         fmt(s.extra.value("bounce_symplectic_swept_best_error_m", nan_v)) + " m), costs " +
-        s.text("bounce_cost_ratio_symplectic_swept_best_vs_rk4_split") +
-        "x RK4 with split contacts at least as accurate.");
+        s.text("bounce_work_ratio_symplectic_swept_best_vs_rk4_split") +
+        "x the work of RK4 with split contacts at least as accurate (measured: " +
+        s.text("bounce_time_ratio_symplectic_swept_best_vs_rk4_split_measured_ratio") + "x its CPU time).");
     const std::size_t preset_particles = presets.empty() ? 0 : presets.front().particles;
     s.findings.push_back(
         "On the presets (their first particles over 30 s, double, against the reference that solves the same "
-        "contact law): the cheapest way to 1 m on book-code is " +
+        "contact law): in counted work, the cheapest way to 1 m on book-code is " +
         s.extra.value("preset_cheapest_1m_book_code", std::string("none in the sweep")) + " and to 0.1 m " +
         s.extra.value("preset_cheapest_0p1m_book_code", std::string("none in the sweep")) + "; on book-text " +
         s.extra.value("preset_cheapest_1m_book_text", std::string("none in the sweep")) + " and " +
@@ -742,10 +767,12 @@ StudySummary run_cost_study(const StudyContext& ctx) {
         " m on book-code and " + s.text("preset_best_error_split_book_text") + " m on book-text (swept: " +
         s.text("preset_best_error_swept_book_code") + " m and " + s.text("preset_best_error_swept_book_text") + " m).");
     s.explanation = explanation(pts, added);
-    s.extra["timing"] = "CPU time (CLOCK_PROCESS_CPUTIME_ID) around the stepping loop only, each measurement the mean "
-                        "of as many runs as fill " + fmt(z.min_seconds) + " s, repeated " + std::to_string(z.repeats) +
-                        " times interleaved; plots and the Pareto front use the minimum, the tables give the median "
-                        "too. The reference is timed by its own per-thread CPU clock.";
+    s.extra["timing"] = "Decisions (the cheapest points, the Pareto front, ratios at equal accuracy) on counted work "
+                        "in the cost model (README). Measured CPU time (CLOCK_PROCESS_CPUTIME_ID) around the stepping "
+                        "loop only, each measurement the mean of as many runs as fill " + fmt(z.min_seconds) +
+                        " s, repeated " + std::to_string(z.repeats) + " times interleaved; the CPU plot uses the "
+                        "minimum, the tables give the median too. The reference is timed by its own per-thread CPU "
+                        "clock.";
     s.extra["setup"] = std::to_string(z.particles) + " particles m = 1 kg, r = 0.1 m, velocities uniform in [-20, 20]^2 "
                        "m/s (seed " + std::to_string(ctx.seed) + "), gravity + drag, t_end " + fmt(z.t_end) +
                        " s, samples every 0.1 s; reference CVODE Adams, atol = rtol; effects on the book-code preset, "

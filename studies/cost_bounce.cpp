@@ -10,6 +10,7 @@
 #include "sim/rng.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
+#include "studies/work_cost.h"
 
 namespace eulerlab {
 
@@ -88,6 +89,7 @@ std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed) {
             p.dt = s.run.dt;
             p.floor = floor;
             p.error = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable).max_position_error;
+            p.work = fixed_step_work(plans.back());
             p.time = INFINITY;
             pts.push_back(p);
         }
@@ -115,21 +117,22 @@ std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans
 }
 
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts) {
-    std::fputs("integrator,collisions,label,dt,time,error,bound,resolved,stable\n", f);
+    std::fputs("integrator,collisions,label,dt,work_wu,error,bound,resolved,stable,time_measured_s\n", f);
     for (const BouncePoint& p : pts) {
         const bool resolved = p.stable && p.error >= p.floor;
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%d\n", p.integrator.c_str(), p.collisions.c_str(), p.label().c_str(),
-                     num(p.dt).c_str(), num(p.time).c_str(), num(resolved ? p.error : NAN).c_str(),
-                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable));
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%d,%d,%s\n", p.integrator.c_str(), p.collisions.c_str(),
+                     p.label().c_str(), num(p.dt).c_str(), num(p.work).c_str(), num(resolved ? p.error : NAN).c_str(),
+                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable), num(p.time).c_str());
     }
 }
 
 void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts) {
-    // The cheapest point of configuration t within the target (nullptr: none in the sweep).
+    // The point of configuration t with the least counted work within the target (nullptr:
+    // none in the sweep).
     auto cheapest_of = [&](const std::string& t, double target) {
         const BouncePoint* best = nullptr;
         for (const BouncePoint& q : pts)
-            if ((t.empty() || tag(q) == t) && q.stable && q.error <= target && (!best || q.time < best->time)) best = &q;
+            if ((t.empty() || tag(q) == t) && q.stable && q.error <= target && (!best || q.work < best->work)) best = &q;
         return best;
     };
     for (const double target : {1e-3, 1e-2}) {
@@ -142,8 +145,10 @@ void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts) {
             const std::string what = " of " + p.label() + " reaching " + num(target) +
                                      " m max position error on the bouncing drops (NaN: none in the sweep)";
             s.add("bounce_dt_at_" + at + "_" + tag(p), best ? best->dt : NAN, "s", "dt of the cheapest point" + what);
-            s.add("bounce_time_at_" + at + "_" + tag(p), best ? best->time : NAN, "s",
-                  "CPU time per particle per simulated second of the cheapest point" + what);
+            s.add("bounce_work_at_" + at + "_" + tag(p), best ? best->work : NAN, "wu",
+                  "counted work per particle per simulated second of the cheapest point" + what);
+            s.add("bounce_time_at_" + at + "_" + tag(p) + "_measured_s", best ? best->time : NAN, "s",
+                  "measured CPU time per particle per simulated second of that point (reported, not decided on)");
         }
         if (const BouncePoint* c = cheapest_of("", target))
             s.extra["bounce_cheapest_" + at] = c->label() + " at dt = " + num(c->dt) + " s";
@@ -154,9 +159,11 @@ void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts) {
     for (const BouncePoint& q : pts)
         if (tag(q) == "symplectic_swept" && q.stable && (!a || q.error < a->error)) a = &q;
     const BouncePoint* b = a ? cheapest_of("rk4_split", a->error) : nullptr;
-    s.add("bounce_cost_ratio_symplectic_swept_best_vs_rk4_split", a && b ? a->time / b->time : NAN, "1",
-          "CPU time of semi-implicit Euler with swept contacts at its most accurate dt in the sweep over that of RK4 "
-          "with split contacts at its cheapest dt that is at least as accurate (a ratio within one run)");
+    s.add("bounce_work_ratio_symplectic_swept_best_vs_rk4_split", a && b ? a->work / b->work : NAN, "1",
+          "counted work of semi-implicit Euler with swept contacts at its most accurate dt in the sweep over that of "
+          "RK4 with split contacts at its cheapest dt that is at least as accurate");
+    s.add("bounce_time_ratio_symplectic_swept_best_vs_rk4_split_measured_ratio", a && b ? a->time / b->time : NAN, "1",
+          "the same two points' measured CPU times (a ratio within one run; reported, not decided on)");
     if (a) s.extra["bounce_symplectic_swept_best_error_m"] = a->error;
 }
 

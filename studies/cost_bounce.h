@@ -4,8 +4,9 @@
 // each; every integrator of the Euler family, Heun and RK4 with discrete, swept and split
 // contacts (the book's scheme with its own force), dt = 0.1/k. Error: max position error
 // against the reference (CVODE, rtol = atol = 1e-12; below 10x its own estimate it is
-// only a bound); cost: CPU seconds of the stepping per particle per simulated second, the
-// minimum of the repetitions (as in the drag-fall diagram).
+// only a bound); cost: counted work per particle per simulated second in the cost model
+// (studies/work_cost.h), on which the cheapest points are chosen, and beside it the
+// measured CPU seconds of the stepping, the minimum of the repetitions (reported only).
 #pragma once
 
 #include <string>
@@ -22,7 +23,8 @@ struct BouncePoint {
     double dt = 0.0;
     double error = 0.0;     // m
     double floor = 0.0;     // m: 10x the reference estimate
-    double time = 0.0;      // s per particle per simulated second (minimum)
+    double work = 0.0;      // wu per particle per simulated second (the cost model)
+    double time = 0.0;      // measured s per particle per simulated second (minimum)
     bool stable = true;
     std::string label() const { return integrator + "/" + collisions; }
 };
@@ -39,11 +41,12 @@ TrajectoryError sampled_error(const Plan<double>& plan, long long every, const T
 // the mean of as many runs as fill min_seconds.
 std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds);
 
-// CSV integrator,collisions,label,dt,time,error,bound,resolved,stable
+// CSV integrator,collisions,label,dt,work_wu,error,bound,resolved,stable,time_measured_s
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts);
 
-// Per configuration: the dt and cost of its cheapest point within 1 mm and within 1 cm,
-// the cheapest configuration, and the cost ratio of swept semi-implicit Euler to split RK4.
+// Per configuration: the dt and counted work (and measured time) of its cheapest point
+// within 1 mm and within 1 cm, the cheapest configuration, and the work ratio of swept
+// semi-implicit Euler to split RK4 (and the measured time ratio).
 void add_bounce_figures(StudySummary& s, const std::vector<BouncePoint>& pts);
 
 }  // namespace eulerlab

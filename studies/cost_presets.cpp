@@ -11,6 +11,7 @@
 #include "studies/gnuplot.h"
 #include "studies/study_files.h"
 #include "studies/tune.h"
+#include "studies/work_cost.h"
 
 namespace eulerlab {
 
@@ -83,6 +84,7 @@ void sweep_preset(const std::string& name, const Size& z, std::vector<PresetPoin
             const TrajectoryError e = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable);
             p.error = e.max_position_error;
             p.rms = e.rms_position_error;
+            p.work = fixed_step_work(plans.back());
             p.time = INFINITY;
             pts.push_back(p);
         }
@@ -101,13 +103,13 @@ std::vector<PresetPoint> preset_work_precision(bool quick) {
 }
 
 void write_preset_work(std::FILE* f, const std::vector<PresetPoint>& pts) {
-    std::fputs("preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable\n", f);
+    std::fputs("preset,integrator,collisions,label,dt,work_wu,error,rms,bound,resolved,stable,time_measured_s\n", f);
     for (const PresetPoint& p : pts) {
         const bool resolved = p.stable && p.error >= p.floor;
-        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%d\n", p.preset.c_str(), p.integrator.c_str(),
-                     p.collisions.c_str(), p.label().c_str(), num(p.dt).c_str(), num(p.time).c_str(),
+        std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%d,%s\n", p.preset.c_str(), p.integrator.c_str(),
+                     p.collisions.c_str(), p.label().c_str(), num(p.dt).c_str(), num(p.work).c_str(),
                      num(resolved ? p.error : NAN).c_str(), num(p.stable ? p.rms : NAN).c_str(),
-                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable));
+                     num(resolved ? NAN : p.floor).c_str(), int(resolved), int(p.stable), num(p.time).c_str());
     }
 }
 
@@ -126,10 +128,11 @@ void add_preset_figures(StudySummary& s, const std::vector<PresetPoint>& pts) {
         for (const double target : {1.0, 0.1}) {
             const PresetPoint* best = nullptr;
             for (const PresetPoint& q : pts)
-                if (q.preset == preset && q.stable && q.error <= target && (!best || q.time < best->time)) best = &q;
+                if (q.preset == preset && q.stable && q.error <= target && (!best || q.work < best->work)) best = &q;
             s.extra["preset_cheapest_" + std::string(target < 0.5 ? "0p1m_" : "1m_") + p] =
                 best ? best->label() + " at dt = " + g3(best->dt) + " s (" + g3(best->error) + " m, " +
-                           g3(best->time * 1e6) + " us per particle per simulated second)"
+                           g3(best->work) + " wu per particle per simulated second) (measured: " +
+                           g3(best->time * 1e6) + " us of CPU)"
                      : std::string("none in the sweep");
         }
     }

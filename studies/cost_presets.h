@@ -21,14 +21,15 @@ struct PresetPoint {
     double dt = 0.0;
     double error = 0.0, rms = 0.0;  // m
     double floor = 0.0;             // m: 10x the reference estimate
-    double time = 0.0;              // s per particle per simulated second (minimum)
+    double work = 0.0;              // wu per particle per simulated second (the cost model)
+    double time = 0.0;              // measured s per particle per simulated second (minimum)
     bool stable = true;
     std::string label() const { return integrator + "/" + collisions; }
 };
 
 std::vector<PresetPoint> preset_work_precision(bool quick);
 
-// CSV preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable
+// CSV preset,integrator,collisions,label,dt,work_wu,error,rms,bound,resolved,stable,time_measured_s
 void write_preset_work(std::FILE* f, const std::vector<PresetPoint>& pts);
 
 // Per preset: the smallest error of swept and of split contacts, and the cheapest

@@ -288,7 +288,7 @@ void comparison_section(Page& p, const std::vector<PresetComparison>& presets, b
           {"preset", "particles", "t_end (s)", "max position error (m)", "rms (m)", "final (m)",
            "reference error estimate (m)", "impacts book / reference", "mean first-impact time error (s)",
            "horizon 10 % / median / 90 % (s)",
-           "book CPU per particle (µs)", "reference CPU per particle (µs)"},
+           "book CPU per particle, µs (measured)", "reference CPU per particle, µs (measured)"},
           rows);
     for (const PresetComparison& pc : presets) figure(p, pc.plot, quick);
     chaos_section(p, presets, quick);

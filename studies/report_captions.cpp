@@ -115,33 +115,43 @@ const std::map<std::string, Caption>& captions() {
           "speed."}},
 
         {"cost/cost-work.png",
-         {"Work-precision on the drag fall: largest error against CPU time per particle per simulated second, every "
-          "integrator at every dt and the reference at every tolerance, in two panels on the same axes (first-order "
-          "schemes; higher order, adaptive and the reference), with the Pareto front over all methods in both.",
+         {"Work-precision on the drag fall: largest error against counted work per particle per simulated second "
+          "(the cost model's work units, the same on any machine), every integrator at every dt and the reference "
+          "at every tolerance, in two panels on the same axes (first-order schemes; higher order, adaptive and the "
+          "reference), with the Pareto front over all methods in both.",
           "Lower left is better: for a target error, the cheapest method is the leftmost point under the target "
           "line. The book's scheme, semi-implicit Euler and the substepped variant lie almost on one line."}},
+        {"cost/cost-cpu-measured.png",
+         {"Measured: the same runs against measured CPU time per particle per simulated second (the minimum of the "
+          "repetitions); this figure changes from run to run with the machine and its load, the others do not.",
+          "Against CPU time the simple first-order schemes sit further left of RK4 than in counted work: a bare "
+          "drag-fall step costs less than the cost model's fixed price of a particle-step. No decision is taken "
+          "on this figure."}},
         {"cost/cost-evals.png",
          {"The same runs with right-hand-side (force) evaluations per particle per simulated second on the x axis "
-          "instead of CPU time.",
-          "Against evaluations the reference is the leftmost at every accuracy; against CPU time it is not, because "
+          "instead of counted work.",
+          "Against evaluations the reference is the leftmost at every accuracy; against counted work it is not, "
+          "because "
           "each of its evaluations carries the solver's work. On the left, lines that share their evaluations and "
           "errors lie on top of each other (the book's scheme, semi-implicit Euler and the substeps; explicit Euler "
           "and implicit drag)."}},
         {"cost/cost-bounce.png",
-         {"Work-precision through impacts (drops with drag onto the ground, e = 0.6): error against CPU time per "
-          "integrator, one panel per contact mode on common axes.",
+         {"Work-precision through impacts (drops with drag onto the ground, e = 0.6): error against counted work "
+          "(the cost model) per integrator, one panel per contact mode on common axes.",
           "With discrete and swept contacts every integrator runs at slope 1 and none reaches the target; with "
           "split contacts Heun and RK4 fall steeply below it."}},
         {"cost/cost-presets.png",
          {"Work-precision on the two presets (their first particles over 30 s, double): largest error against the "
-          "reference of the same contact law, over CPU time, for the book's scheme, semi-implicit Euler, Heun and "
+          "reference of the same contact law, over counted work (the cost model), for the book's scheme, "
+          "semi-implicit Euler, Heun and "
           "RK4 (colours) with discrete, swept and split contacts (line styles).",
           "On book-text, split contacts with Heun and RK4 fall orders of magnitude below every other line; on "
           "book-code, with its 1 m overlap shell, no integrator or contact mode stands out: the lines bunch "
           "together and fall at about first order."}},
-        {"cost/cost-effects.png",
-         {"Left: time per particle-step of the book-code preset with effects added one at a time. Right: the time "
-          "with an effect absent over the time with it present but idle.",
+        {"cost/cost-effects-measured.png",
+         {"Measured: left, CPU time per particle-step of the book-code preset with effects added one at a time; "
+          "right, the time with an effect absent over the time with it present but idle. Measured time: the bars "
+          "change from run to run.",
           "Right panel below 1: an effect left out of the scene is never computed."}},
 
         {"tunnelling/tunnelling-ratio.png",

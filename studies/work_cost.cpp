@@ -1,5 +1,9 @@
 #include "studies/work_cost.h"
 
+#include <stdexcept>
+
+#include "sim/run.h"
+
 namespace eulerlab {
 
 double evals_per_step(IntegratorKind k) {
@@ -18,6 +22,20 @@ RunWork run_work(IntegratorKind k, CollisionMode m, std::size_t particles, std::
     if (k == IntegratorKind::substep) ps = double(substeps) * double(particles);
     if (k == IntegratorKind::adaptive) ps = double(substeps);
     return {ps, ps * evals_per_step(k), ps * double(surfaces), k, m};
+}
+
+double plan_work_per_particle_second(const Plan<double>& plan, long long steps, long long substeps) {
+    const std::size_t n = plan.particle_count();
+    const std::size_t surfaces = plan.obstacles.size() + (plan.ground ? 1 : 0);
+    const RunWork w = run_work(plan.run.integrator, plan.run.collisions, n, surfaces, steps, substeps);
+    return work_units(w) / (double(n) * plan.run.t_end);
+}
+
+double fixed_step_work(const Plan<double>& plan) {
+    const std::optional<long long> steps = step_count(plan.run.t_end, plan.run.dt);
+    if (!steps || plan.run.integrator == IntegratorKind::substep || plan.run.integrator == IntegratorKind::adaptive)
+        throw std::logic_error("fixed_step_work: not a fixed-step run of a whole number of steps");
+    return plan_work_per_particle_second(plan, *steps, 0);
 }
 
 double work_units(const RunWork& w) {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "reference/reference.h"
+#include "sim/plan.h"
 #include "sim/scene.h"
 
 namespace eulerlab {
@@ -48,6 +49,14 @@ double evals_per_step(IntegratorKind k);
 // the ground), from the run's outer steps and inner steps (RunOutcome::steps, substeps).
 RunWork run_work(IntegratorKind k, CollisionMode m, std::size_t particles, std::size_t surfaces, long long steps,
                  long long substeps);
+
+// The work of a run of a plan (its integrator, contact mode, particles, obstacles and
+// ground), in wu per particle per simulated second.
+double plan_work_per_particle_second(const Plan<double>& plan, long long steps, long long substeps);
+
+// The same for a fixed-step run to the plan's t_end (integrators other than substep and
+// adaptive), whose steps are known before it runs.
+double fixed_step_work(const Plan<double>& plan);
 
 // In wu.
 double work_units(const RunWork& w);

@@ -64,10 +64,6 @@ gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.tune
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
-# Reproducible decisions: the quick tuning study twice, once beside a CPU hog, writes the
-# same files but for the columns named as measured time (README, "Output files").
-add_test(NAME report.repro_tuning COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_tuning.sh $<TARGET_FILE:eulerlab>)
-set_tests_properties(report.repro_tuning PROPERTIES TIMEOUT 600)
 
 # Quick studies and their regression thresholds: each study runs at its quick size into
 # one results folder; the check then compares every summary with tests/thresholds.toml.
@@ -100,6 +96,12 @@ set_tests_properties(report.hygiene PROPERTIES FIXTURES_REQUIRED quick_studies)
 add_test(NAME report.page
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh $<TARGET_FILE:eulerlab> ${CMAKE_BINARY_DIR}/quick-report)
 set_tests_properties(report.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Reproducible report: the quick report again, beside a CPU hog, has the same bytes as the
+# page test's once measured time is taken out (README, "Output files"); after report.page,
+# whose report it reuses.
+add_test(NAME report.repro
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_report.sh $<TARGET_FILE:eulerlab> ${CMAKE_BINARY_DIR}/quick-report)
+set_tests_properties(report.repro PROPERTIES DEPENDS report.page TIMEOUT 900)
 
 # `eulerlab check`, the CI gate: input it refuses (exit 2, the file named), its JUnit
 # report, and the recipe of gating a scene of one's own with compare's summary.
