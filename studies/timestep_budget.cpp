@@ -76,7 +76,11 @@ AccuracyFit fit_accuracy(const std::vector<std::pair<double, double>>& dt_error)
     if (!std::isfinite(pw.p)) return f;  // every dt equal
     f.p = pw.p;
     f.c = pw.c;
-    f.converges = f.p >= 0.1;
+    // Every integrator here is of order 1 or more; a pilot slope below half of that is a
+    // pilot outside the asymptotic range (at a rounding floor, or a chaotic scene's error
+    // at its saturation), and extrapolating it gives nonsense (slope 0.24 put float Heun's
+    // 1 mm budget at 2e-21 s).
+    f.converges = f.p >= min_converged_order;
     return f;
 }
 
@@ -137,7 +141,7 @@ std::string legend_of(const TimestepBudget& b) {
            " m/s (interval 2 for euler, symplectic, book, heun; 2.785 for rk4); tunnelling = discrete collisions "
            "miss at most " + g3(100.0 * b.miss) + " % of uniformly spread passes at v_max; accuracy = (tol/C)^(1/p) "
            "with err = C·dt^p fitted to the max position error of a pilot on this scene at dt = " + pilot +
-           " s (unknown when the pilot shows no convergence, p < 0.1; \"at least\": every pilot error is within the "
+           " s (unknown when the pilot shows no convergence, p < 0.5; \"at least\": every pilot error is within the "
            "tolerance, the largest pilot dt is a lower bound); budget = the smallest of the three. The "
            "accuracy column extrapolates a fit to a chaotic scene's error: the sweep below measures.";
 }

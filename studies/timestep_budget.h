@@ -39,8 +39,9 @@ double stability_dt(const Plan<double>& plan, IntegratorKind k, double v_max);
 struct AccuracyFit {
     double c = 0.0, p = 0.0;
     int points = 0;
-    bool converges = false;  // p >= 0.1 from at least two points
+    bool converges = false;  // p >= min_converged_order from at least two points
 };
+inline constexpr double min_converged_order = 0.5;  // half the lowest order of the integrators
 AccuracyFit fit_accuracy(const std::vector<std::pair<double, double>>& dt_error);
 
 // (tol/C)^(1/p); NaN when the fit does not converge.

@@ -302,6 +302,9 @@ TEST(TimestepBudget, TunnellingColumnAndAccuracyFit) {
     EXPECT_EQ(l.limit[1], "accuracy");
     // No convergence: unknown.
     EXPECT_FALSE(fit_accuracy({{0.1, 5.0}, {0.05, 5.0}}).converges);
+    // A slope of 0.3 (error at a floor) is not convergence either: half the lowest order.
+    EXPECT_FALSE(fit_accuracy({{0.1, 1.0}, {0.01, std::pow(10.0, -0.3)}}).converges);
+    EXPECT_TRUE(fit_accuracy({{0.1, 1.0}, {0.01, std::pow(10.0, -0.6)}}).converges);
 }
 
 }  // namespace
