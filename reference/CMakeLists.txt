@@ -6,6 +6,7 @@ add_library(eulerlab_reference STATIC
   contact_resolution.cpp
   bracket_root.cpp
   sundials_common.cpp
+  serial_ops.cpp
   cvode_backend.cpp
   arkode_backend.cpp
   gsl_backend.cpp

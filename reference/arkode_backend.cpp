@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "reference/backend.h"
+#include "reference/serial_ops.h"
 #include "reference/sundials_common.h"
 
 namespace eulerlab {
@@ -27,8 +28,10 @@ public:
     explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(c.root_count, 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
+        sundials::install_serial_ops(y_);  // before ERKStepCreate: the solver's vectors are clones of y_
         dky_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(dky_, "N_VNew_Serial");
+        sundials::install_serial_ops(dky_);
         N_VConst(0.0, y_);
         create(0.0);
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "reference/backend.h"
+#include "reference/serial_ops.h"
 #include "reference/sundials_common.h"
 
 namespace eulerlab {
@@ -25,8 +26,10 @@ public:
     CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(c.root_count, 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
+        sundials::install_serial_ops(y_);  // before CVodeInit: the solver's vectors are clones of y_
         dky_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(dky_, "N_VNew_Serial");
+        sundials::install_serial_ops(dky_);
         N_VConst(0.0, y_);
         mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.ctx);
         check_pointer(mem_, "CVodeCreate");
