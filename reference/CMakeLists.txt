@@ -3,6 +3,7 @@ add_library(eulerlab_reference STATIC
   loads.cpp
   geometry.cpp
   particle_problem.cpp
+  merged_roots.cpp
   contact_resolution.cpp
   bracket_root.cpp
   sundials_common.cpp

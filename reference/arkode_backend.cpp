@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "reference/backend.h"
+#include "reference/merged_roots.h"
 #include "reference/serial_ops.h"
 #include "reference/sundials_common.h"
 
@@ -25,7 +26,7 @@ using sundials::check_setup;
 
 class ArkodeBackend final : public Backend {
 public:
-    explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(c.root_count, 0) {
+    explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(merged_root_count(c.boundary_count, c.shells), 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
         sundials::install_serial_ops(y_);  // before ERKStepCreate: the solver's vectors are clones of y_
@@ -91,7 +92,7 @@ public:
         if (flag == ARK_ROOT_RETURN) {
             out.root = true;
             check_run(ERKStepGetRootInfo(mem_, roots_found_.data()), "ERKStepGetRootInfo");
-            out.flags = roots_found_;
+            expand_merged_flags(*p_, y, roots_found_, out.flags);
         }
         return out;
     }
@@ -131,8 +132,8 @@ private:
         check_setup(ERKStepSStolerances(mem_, c_.rtol, c_.atol), "ERKStepSStolerances");
         check_setup(ERKStepSetMaxNumSteps(mem_, c_.max_steps), "ERKStepSetMaxNumSteps");
         if (std::isfinite(c_.max_step)) check_setup(ERKStepSetMaxStep(mem_, c_.max_step), "ERKStepSetMaxStep");
-        check_setup(ERKStepRootInit(mem_, c_.root_count, sundials::roots), "ERKStepRootInit");
-        std::vector<int> dir = c_.root_directions;
+        check_setup(ERKStepRootInit(mem_, static_cast<int>(roots_found_.size()), sundials::roots), "ERKStepRootInit");
+        std::vector<int> dir = merged_root_directions(c_.boundary_count, c_.shells);
         check_setup(ERKStepSetRootDirection(mem_, dir.data()), "ERKStepSetRootDirection");
         check_setup(ERKStepSetNoInactiveRootWarn(mem_), "ERKStepSetNoInactiveRootWarn");
     }

@@ -42,6 +42,7 @@ struct BackendConfig {
     int boundary_count;  // B of particle_problem.h
     int root_count;
     std::vector<int> root_directions;
+    bool shells;         // the re-approach block exists (plan_has_shells)
 };
 
 std::unique_ptr<Backend> make_cvode_backend(const BackendConfig& c, bool bdf);

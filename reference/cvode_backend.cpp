@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "reference/backend.h"
+#include "reference/merged_roots.h"
 #include "reference/serial_ops.h"
 #include "reference/sundials_common.h"
 
@@ -23,7 +24,7 @@ using sundials::check_setup;
 
 class CvodeBackend final : public Backend {
 public:
-    CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(c.root_count, 0) {
+    CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(merged_root_count(c.boundary_count, c.shells), 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
         sundials::install_serial_ops(y_);  // before CVodeInit: the solver's vectors are clones of y_
@@ -38,8 +39,8 @@ public:
         check_setup(CVodeSStolerances(mem_, c.rtol, c.atol), "CVodeSStolerances");
         check_setup(CVodeSetMaxNumSteps(mem_, c.max_steps), "CVodeSetMaxNumSteps");
         if (std::isfinite(c.max_step)) check_setup(CVodeSetMaxStep(mem_, c.max_step), "CVodeSetMaxStep");
-        check_setup(CVodeRootInit(mem_, c.root_count, sundials::roots), "CVodeRootInit");
-        std::vector<int> dir = c.root_directions;
+        check_setup(CVodeRootInit(mem_, static_cast<int>(roots_found_.size()), sundials::roots), "CVodeRootInit");
+        std::vector<int> dir = merged_root_directions(c.boundary_count, c.shells);
         check_setup(CVodeSetRootDirection(mem_, dir.data()), "CVodeSetRootDirection");
         // Masked root functions are the constant 1; an active contact's turning function on
         // the ground may be exactly 0 at a segment start. Neither deserves a warning.
@@ -108,7 +109,7 @@ public:
         if (flag == CV_ROOT_RETURN) {
             out.root = true;
             check_run(CVodeGetRootInfo(mem_, roots_found_.data()), "CVodeGetRootInfo");
-            out.flags = roots_found_;
+            expand_merged_flags(*p_, y, roots_found_, out.flags);
         }
         return out;
     }

@@ -358,6 +358,7 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
     cfg.boundary_count = static_cast<int>(boundaries.size());
     cfg.root_count = root_function_count(cfg.boundary_count, shells);
     cfg.root_directions = root_directions(cfg.boundary_count, shells);
+    cfg.shells = shells;
 
     const std::size_t n = plan.particle_count();
     std::vector<ParticleRun> runs(n);

@@ -74,6 +74,7 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.c0.assign(nb, 0.0);
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
+    p.merged_out.assign(nb, 0);
     p.shell_masked.assign(nb, 1);
     p.shell.assign(nb, 0.0);
     p.shells = plan_has_shells(plan);
@@ -120,11 +121,15 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
         // On the ground vy is identically zero: its y turning points would be a root
         // function that is zero everywhere.
         p.turning_masked[b] = own || stuck || (on_ground && y_edge);
+        p.merged_out[b] = on_ground && y_edge;
     }
     y0[0] = 0.0;
     y0[1] = 0.0;
     y0[2] = s.vx;
     y0[3] = s.vy;
+    // Below zero at the start (spawned inside): out of the merged boundary function.
+    for (int b = 0; b < p.boundary_count(); ++b)
+        if (!p.masked[b] && boundary_value(p, b, y0) < 0.0) p.merged_out[b] = 1;
 }
 
 ParticleState absolute_state(const ParticleProblem& p, const double* y) {
@@ -197,19 +202,51 @@ double turning_value(const ParticleProblem& p, int b, const double* y) {
     return 1.0;
 }
 
+double boundary_and_rate(const ParticleProblem& p, int b, const double* y, double& rate) {
+    if ((*p.boundaries)[b].kind != BoundaryKind::obstacle) {
+        rate = turning_value(p, b, y);
+        return boundary_value(p, b, y);
+    }
+    // One square root for the distance and its rate (turning_value's).
+    const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+    const double dist = std::sqrt(px * px + py * py);
+    rate = dist > 0.0 ? (px * y[2] + py * y[3]) / dist : 0.0;
+    return obstacle_gap(p, b, y, dist);
+}
+
+void liftoff_values(const ParticleProblem& p, const double* y, double* g) {
+    g[0] = g[1] = 1.0;
+    if (p.active.n == 0) return;
+    const Plan<double>& plan = *p.plan;
+    const double m = plan.props.mass[p.id];
+    ContactGeometry geo[2];
+    for (int j = 0; j < p.active.n; ++j) geo[j] = active_geometry(p, p.active.contact[j], y);
+    const Force2 f = p.active.n == 2 ? net_force(plan, p.id, 0.0, 0.0) : net_force(plan, p.id, y[2], y[3]);
+    double N[2];
+    reaction_forces(p.active.n, geo, m, y[2], y[3], f.x, f.y, N);
+    for (int j = 0; j < p.active.n; ++j) g[j] = N[j] / m;
+}
+
+bool roots_finite(ParticleProblem& p, double t, const double* y, const double* g, int n) {
+    for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(g[i])) {
+            record_failure(p, t, y, "non-finite root (event) function");
+            return false;
+        }
+    }
+    return true;
+}
+
 bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
     ++p.root_calls;
     const int nb = p.boundary_count();
     for (int b = 0; b < nb; ++b) {
+        double rate = 0.0;
+        const double value = boundary_and_rate(p, b, y, rate);
+        g[b] = p.masked[b] ? 1.0 : value;
         if ((*p.boundaries)[b].kind == BoundaryKind::obstacle) {
-            // One square root for the distance and its rate (turning_value's), and the
-            // turning function gated by the distance (see particle_problem.h).
-            const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
-            const double dist = std::sqrt(px * px + py * py);
-            const double gap = obstacle_gap(p, b, y, dist);
-            const double rate = dist > 0.0 ? (px * y[2] + py * y[3]) / dist : 0.0;
-            g[b] = p.masked[b] ? 1.0 : gap;
-            g[nb + b] = p.turning_masked[b] || !(gap < p.turning_gate) ? 1.0 : rate;
+            // The turning function gated by the distance (see particle_problem.h).
+            g[nb + b] = p.turning_masked[b] || !(value < p.turning_gate) ? 1.0 : rate;
             // Outside the shell the re-approach function is 1: a maximum of the distance
             // out there is no contact, and a root that is not acted on costs a restart of
             // the step sequence (GSL: measured 9e-9 m of drift from one such root). It
@@ -218,28 +255,11 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g) {
             if (p.shells) g[p.shell_root(b)] = p.shell_masked[b] || !(g[b] < 0.0) ? 1.0 : rate;
             continue;
         }
-        g[b] = p.masked[b] ? 1.0 : boundary_value(p, b, y);
-        g[nb + b] = p.turning_masked[b] ? 1.0 : turning_value(p, b, y);
+        g[nb + b] = p.turning_masked[b] ? 1.0 : rate;
         if (p.shells) g[p.shell_root(b)] = 1.0;  // only obstacles have a shell
     }
-    g[2 * nb] = g[2 * nb + 1] = 1.0;
-    if (p.active.n > 0) {
-        const Plan<double>& plan = *p.plan;
-        const double m = plan.props.mass[p.id];
-        ContactGeometry geo[2];
-        for (int j = 0; j < p.active.n; ++j) geo[j] = active_geometry(p, p.active.contact[j], y);
-        const Force2 f = p.active.n == 2 ? net_force(plan, p.id, 0.0, 0.0) : net_force(plan, p.id, y[2], y[3]);
-        double N[2];
-        reaction_forces(p.active.n, geo, m, y[2], y[3], f.x, f.y, N);
-        for (int j = 0; j < p.active.n; ++j) g[2 * nb + j] = N[j] / m;
-    }
-    for (int i = 0; i < p.root_count(); ++i) {
-        if (!std::isfinite(g[i])) {
-            record_failure(p, t, y, "non-finite root (event) function");
-            return false;
-        }
-    }
-    return true;
+    liftoff_values(p, y, g + 2 * nb);
+    return roots_finite(p, t, y, g, p.root_count());
 }
 
 bool plan_has_shells(const Plan<double>& plan) {

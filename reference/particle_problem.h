@@ -75,6 +75,7 @@ struct ParticleProblem {
     std::vector<char> masked;          // boundary disabled (an active contact)
     std::vector<char> turning_masked;  // its turning-point function disabled
     std::vector<char> shell_masked;    // its re-approach function disabled
+    std::vector<char> merged_out;      // left out of the merged functions (merged_roots.h)
     std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
     double turning_gate = std::numeric_limits<double>::infinity();  // m, see above
     bool shells = true;                // the re-approach block [2B+2, 3B+2) exists
@@ -111,6 +112,12 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g);
 
 double boundary_value(const ParticleProblem& p, int b, const double* y);
 double turning_value(const ParticleProblem& p, int b, const double* y);
+// Boundary b's value, and its rate of change (turning_value's) in `rate`.
+double boundary_and_rate(const ParticleProblem& p, int b, const double* y, double& rate);
+// The two lift-off functions (1 for an unused slot).
+void liftoff_values(const ParticleProblem& p, const double* y, double* g);
+// False (and the failure recorded) if one of g[0..n) is not finite.
+bool roots_finite(ParticleProblem& p, double t, const double* y, const double* g, int n);
 
 // Whether some obstacle of the plan has an overlap tolerance (> 0): the root functions
 // then include the re-approach block.

@@ -12,6 +12,20 @@ sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
 
 realtype* get_array(N_Vector v) { return NV_DATA_S(v); }
 
+// z[i] = f(i) for every element; the reference's state has 4, unrolled. Element i is read
+// before it is written, so z may alias the inputs.
+template <class F>
+inline void each(double* z, sunindextype n, F f) {
+    if (n == 4) {
+        z[0] = f(0);
+        z[1] = f(1);
+        z[2] = f(2);
+        z[3] = f(3);
+        return;
+    }
+    for (sunindextype i = 0; i < n; ++i) z[i] = f(i);
+}
+
 // z = a x + b y. The library's special cases (axpy in place, a or b = ±1) all give the
 // value of a x + b y exactly, since multiplying by ±1 is exact; only a = b and a = -b are
 // formed differently, as a (x + y) and a (x - y), and are kept so.
@@ -21,11 +35,11 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
     double* zd = data(z);
     const sunindextype n = length(z);
     if (a == b) {
-        for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+        each(zd, n, [&](sunindextype i) { return a * (xd[i] + yd[i]); });
     } else if (a == -b) {
-        for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+        each(zd, n, [&](sunindextype i) { return a * (xd[i] - yd[i]); });
     } else {
-        for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+        each(zd, n, [&](sunindextype i) { return a * xd[i] + b * yd[i]; });
     }
 }
 
@@ -52,7 +66,7 @@ void quotient(N_Vector x, N_Vector y, N_Vector z) {
 void scale(realtype c, N_Vector x, N_Vector z) {
     const double* xd = data(x);
     double* zd = data(z);
-    for (sunindextype i = 0, n = length(z); i < n; ++i) zd[i] = c * xd[i];
+    each(zd, length(z), [&](sunindextype i) { return c * xd[i]; });
 }
 
 void absolute(N_Vector x, N_Vector z) {

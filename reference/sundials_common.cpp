@@ -1,5 +1,7 @@
 #include "reference/sundials_common.h"
 
+#include "reference/merged_roots.h"
+
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 
@@ -15,7 +17,7 @@ int rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
 
 int roots(double t, N_Vector y, double* gout, void* user_data) {
     auto* p = static_cast<ParticleProblem*>(user_data);
-    return particle_roots(*p, t, N_VGetArrayPointer(y), gout) ? 0 : -1;
+    return particle_roots_merged(*p, t, N_VGetArrayPointer(y), gout) ? 0 : -1;
 }
 
 void error_handler(int error_code, const char* module, const char* function, char* msg, void* sink) {

@@ -15,7 +15,7 @@ namespace eulerlab::sundials {
 // CVRhsFn / ARKRhsFn. A non-finite value is an unrecoverable failure (-1): retrying with
 // a smaller step cannot repair it, and the solver stops instead of shrinking h forever.
 int rhs(double t, N_Vector y, N_Vector ydot, void* user_data);
-// CVRootFn / ARKRootFn.
+// CVRootFn / ARKRootFn: the merged root functions of merged_roots.h.
 int roots(double t, N_Vector y, double* gout, void* user_data);
 
 // Receives SUNDIALS' error and warning messages (CVErrHandlerFn / ARKErrHandlerFn).

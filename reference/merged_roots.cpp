@@ -1,0 +1,83 @@
+#include "reference/merged_roots.h"
+
+namespace eulerlab {
+
+namespace {
+
+constexpr int kG = 0, kT = 1, kLift = 2, kShells = 4;  // merged layout
+
+bool eligible(const ParticleProblem& p, int b) { return !p.masked[b] && !p.merged_out[b]; }
+
+}  // namespace
+
+int merged_root_count(int boundary_count, bool shells) { return kShells + (shells ? boundary_count : 0); }
+
+std::vector<int> merged_root_directions(int boundary_count, bool shells) {
+    std::vector<int> dir(merged_root_count(boundary_count, shells), -1);
+    dir[kT] = +1;
+    return dir;
+}
+
+bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double* g) {
+    ++p.root_calls;
+    const int nb = p.boundary_count();
+    double g_min = 1.0;
+    int arg = -1;
+    for (int b = 0; b < nb; ++b) {
+        const bool shell = p.shells && !p.shell_masked[b];
+        const bool in_min = eligible(p, b);
+        if (p.shells) g[kShells + b] = 1.0;
+        if (shell) {
+            double rate = 0.0;
+            const double value = boundary_and_rate(p, b, y, rate);
+            if (value < 0.0) g[kShells + b] = rate;  // as in particle_roots
+            if (in_min && (arg < 0 || value < g_min)) {
+                g_min = value;
+                arg = b;
+            }
+            continue;
+        }
+        if (!in_min) continue;
+        if (arg >= 0 && (*p.boundaries)[b].kind == BoundaryKind::obstacle) {
+            // An obstacle whose centre is farther than rho + G (+ 1 um, far above the
+            // rounding of either form of the gap) cannot be the minimum: no square root.
+            const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+            const double reach = p.shell[b] + g_min + 1e-6;
+            if (reach > 0.0 && px * px + py * py > reach * reach) continue;
+        }
+        const double value = boundary_value(p, b, y);
+        if (arg < 0 || value < g_min) {
+            g_min = value;
+            arg = b;
+        }
+    }
+    g[kG] = g_min;
+    g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? turning_value(p, arg, y) : 1.0;
+    liftoff_values(p, y, g + kLift);
+    return roots_finite(p, t, y, g, merged_root_count(nb, p.shells));
+}
+
+void expand_merged_flags(const ParticleProblem& p, const double* y, const std::vector<int>& merged,
+                         std::vector<int>& full) {
+    const int nb = p.boundary_count();
+    full.assign(static_cast<std::size_t>(p.root_count()), 0);
+    int arg = -1;
+    double g_min = 0.0;
+    for (int b = 0; b < nb; ++b) {
+        if (!eligible(p, b)) continue;
+        double rate = 0.0;
+        const double value = boundary_and_rate(p, b, y, rate);
+        if (merged[kG] != 0 && value <= 0.0) full[b] = -1;
+        if (arg < 0 || value < g_min) {
+            g_min = value;
+            arg = b;
+        }
+    }
+    if (merged[kT] != 0 && arg >= 0) full[nb + arg] = merged[kT];
+    full[2 * nb] = merged[kLift];
+    full[2 * nb + 1] = merged[kLift + 1];
+    if (p.shells)
+        for (int b = 0; b < nb; ++b) full[p.shell_root(b)] = merged[kShells + b];
+}
+
+}  // namespace eulerlab
