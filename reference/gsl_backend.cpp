@@ -5,9 +5,11 @@
 //    sign change in the function's direction is an event in the step (zero counts as
 //    positive: a function that is exactly zero at a segment start, the particle placed on
 //    a surface, is found when it first becomes negative);
-//  - the event time is located by Brent's method on g(y(t)), where y(t) is obtained by
-//    re-integrating from the step start (ta, ya) with one rk8pd step of size t - ta, to
-//    1e-13 s: the earliest root over all functions is reported, past the crossing;
+//  - the event time is located on g(y(t)), where y(t) is obtained by re-integrating from
+//    the step start (ta, ya) with one rk8pd step of size t - ta, to 1e-13 s: a boundary's
+//    crossing by Newton's method from a guess on the step's cubic Hermite position, checked
+//    by a bracket one tolerance wide; anything else (or a check that fails) by Brent's
+//    method. The earliest root over all functions is reported, past the crossing;
 //  - a turning point (root functions [B, 2B)) whose boundary is out of reach over the
 //    step is not located at all (see turning_out_of_reach): the driver only checks a
 //    boundary at its minimum, and this one cannot be negative there;
@@ -251,6 +253,8 @@ private:
                 return zero_as_positive(boundary_value(*p_, i, yh));
             };
             const double guess = brent_bracket(cheap, whole, kEventTimeTolerance).hi;
+            double t_newton = 0.0;
+            if (newton_root(i, guess, tb, whole, t_newton)) return t_newton;
             double width = 1e-7 * (tb - ta_);
             for (int k = 0; k < 4; ++k, width *= 30.0) {
                 const double lo = std::max(ta_, guess - width), hi = std::min(tb, guess + width);
@@ -261,6 +265,45 @@ private:
             }
         }
         return brent_bracket(exact, whole, kEventTimeTolerance).hi;
+    }
+
+    // Newton's method on the exact (probe) solution from the Hermite guess, with the
+    // boundary's rate (its time derivative, read off the probe's velocity). The guess is
+    // off by ~1e-7 s; convergence is quadratic (the error goes as (g''/2g') dt², g''/g' ~
+    // a/v), so the second or third iterate is within the tolerance. Once the correction is
+    // below half the tolerance, the probed point is one end of a bracket one tolerance wide
+    // (on the side its sign says) and one more probe, just past the corrected root on the
+    // other side, checks the other end: three or four probes in all, where the bracket
+    // search below takes five or more. False if that check fails or the iteration does not
+    // settle (the caller then searches as before).
+    bool newton_root(int i, double guess, double tb, const Bracket& whole, double& t_root) {
+        constexpr int kIterations = 4;
+        const double tol = kEventTimeTolerance;
+        double t = guess;
+        for (int k = 0; k < kIterations; ++k) {
+            double y[4];
+            probe(t, y);
+            double rate = 0.0;
+            const double value = zero_as_positive(boundary_and_rate(*p_, i, y, rate));
+            if (!(rate < 0.0) || !std::isfinite(value)) return false;  // not falling through zero here
+            const double dt = -value / rate;
+            if (std::fabs(dt) <= 0.5 * tol) {
+                if (value > 0.0) {  // t is the bracket's positive end
+                    const double hi = std::min(tb, t + dt + 0.5 * tol);
+                    const double f_hi = hi == tb ? whole.f_hi : zero_as_positive(root_value(i, hi));
+                    if (!(f_hi < 0.0)) return false;
+                    t_root = hi;
+                } else {            // t is its negative end
+                    const double lo = std::max(ta_, t + dt - 0.5 * tol);
+                    const double f_lo = lo == ta_ ? whole.f_lo : zero_as_positive(root_value(i, lo));
+                    if (!(f_lo > 0.0)) return false;
+                    t_root = t;
+                }
+                return true;
+            }
+            t = std::clamp(t + dt, ta_, tb);
+        }
+        return false;
     }
 
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
