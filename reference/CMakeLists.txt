@@ -3,9 +3,11 @@ add_library(eulerlab_reference STATIC
   loads.cpp
   geometry.cpp
   particle_problem.cpp
+  merged_roots.cpp
   contact_resolution.cpp
   bracket_root.cpp
   sundials_common.cpp
+  serial_ops.cpp
   cvode_backend.cpp
   arkode_backend.cpp
   gsl_backend.cpp
