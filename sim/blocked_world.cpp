@@ -21,7 +21,10 @@ BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int 
     const std::size_t workers = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(n, 1));
     const bool one_step_size = plan.run.integrator == IntegratorKind::substep || plan.run.integrator == IntegratorKind::adaptive;
     const std::size_t by_cache = one_step_size ? 1 : (n + cache_block_particles - 1) / cache_block_particles;
-    const std::size_t blocks = std::max(workers, by_cache);
+    // A whole number of blocks per thread: with 5 blocks on 2 threads one thread steps 3
+    // while the other waits after 2, and two threads run at most 5/3 of one.
+    const std::size_t per_thread = (std::max(workers, by_cache) + workers - 1) / workers;
+    const std::size_t blocks = std::min(per_thread * workers, std::max<std::size_t>(n, 1));
     for (std::size_t b = 0; b <= blocks; ++b) bw.first.push_back(n * b / blocks);
     if (blocks == 1) {
         bw.worlds.push_back(make_world(plan, record_events));

@@ -11,8 +11,9 @@
 // Blocks are also what keeps a step in cache: a thread runs all k steps of one block,
 // then of its next, so a block of cache_block_particles stays in the core's L2 cache for
 // the whole chunk instead of every array streaming from memory once per step. A run has
-// at least one block per thread and at most that many particles per block; the blocks
-// are shared out to the threads in contiguous runs.
+// the same number of blocks on every thread (so that no thread waits for another's
+// extra block) and at most that many particles per block; the blocks are shared out to
+// the threads in contiguous runs.
 //
 // Substep and adaptive share one step size over all particles (the worst particle sets
 // it), so splitting them would change their numbers: they always run as one block.
