@@ -24,8 +24,10 @@ struct KickConstants {
 
 // The arrays are passed one by one as __restrict parameters (GCC honours restrict on
 // parameters, not on struct members), so that the loop vectorises.
-template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev>
-void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict area,
+// Pow2: every mass a power of two (Properties::masses_powers_of_two), F·(1/m) for F/m.
+template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2>
+void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
+               const T* __restrict area,
                const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
                const T* __restrict iy, const unsigned char* __restrict hit, T* __restrict x, T* __restrict y,
                T* __restrict vx, T* __restrict vy, T* __restrict px, T* __restrict py) {
@@ -65,8 +67,16 @@ void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, c
             px[i] = x[i];
             py[i] = y[i];
         }
-        const T nvx = u + (fx / m[i]) * c.h;
-        const T nvy = v + (fy / m[i]) * c.h;
+        T ax, ay;
+        if constexpr (Pow2) {
+            ax = fx * inv_m[i];
+            ay = fy * inv_m[i];
+        } else {
+            ax = fx / m[i];
+            ay = fy / m[i];
+        }
+        const T nvx = u + ax * c.h;
+        const T nvy = v + ay * c.h;
         vx[i] = nvx;
         vy[i] = nvy;
         x[i] = x[i] + nvx * c.h;
@@ -120,10 +130,14 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
     StepScratch<T>& sc = w.scratch;
     const T* wind_force = p.wind ? p.wind->force.data() : nullptr;
     const auto run = [&](auto gravity, auto wind, auto prev, auto drag_c, auto imp_c) {
-        kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value, decltype(imp_c)::value,
-                  decltype(prev)::value>(s.size(), c, p.props.mass.data(), p.props.area.data(), area_wide, wind_force,
-                                         sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(),
-                                         s.vx.data(), s.vy.data(), w.px.data(), w.py.data());
+        const auto go = [&](auto pow2) {
+            kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
+                      decltype(imp_c)::value, decltype(prev)::value, decltype(pow2)::value>(
+                s.size(), c, p.props.mass.data(), p.props.inv_mass.data(), p.props.area.data(), area_wide, wind_force,
+                sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
+                w.px.data(), w.py.data());
+        };
+        with_bool<T>(p.props.masses_powers_of_two, go);
     };
     const auto with_drag_and_impacts = [&](auto gravity, auto wind, auto prev) {
         const auto with_impacts = [&](auto drag_c) {

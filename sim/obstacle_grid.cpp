@@ -18,6 +18,8 @@ constexpr double shell_margin = 1e-4;
 constexpr double cells_per_obstacle = 16.0;
 constexpr double min_cells = 1024.0;
 constexpr double max_cells = double(1 << 22);
+// Cells per largest shell radius, k (measured on book-code, 10^4 particles: k = 1, 2, 3).
+constexpr double cells_per_shell = 2.0;
 
 // Distance from (px, py) to the rectangle [x0, x1] x [y0, y1] (0 inside).
 double distance_to_rect(double px, double py, double x0, double y0, double x1, double y1) {
@@ -79,10 +81,12 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
     if (!bounded) {
         single_cell(g, m);
     } else {
-        // Cells as wide as the largest shell: a shell then reaches into at most 3 x 3 cells.
+        // Cells a fraction of the largest shell wide: a particle in a cell that a shell only
+        // grazes pays the cell's lane test for nothing, and smaller cells leave fewer such
+        // (a shell then reaches into at most (2k + 1)^2 cells, within the cell budget).
         const double w = x1 - x0, h = y1 - y0;
         const double budget = std::min(max_cells, std::max(min_cells, cells_per_obstacle * double(m)));
-        cell = std::max({cell, std::sqrt(w * h / budget), w / budget, h / budget, 1e-300});
+        cell = std::max({cell / cells_per_shell, std::sqrt(w * h / budget), w / budget, h / budget, 1e-300});
         g.nx = static_cast<std::int32_t>(std::max(1.0, std::ceil(w / cell)));
         g.ny = static_cast<std::int32_t>(std::max(1.0, std::ceil(h / cell)));
         g.x0 = x0;
@@ -118,7 +122,7 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
     g.start.push_back(g.start.back());  // the empty cell nx·ny: outside the grid
     std::uint32_t longest = 0;
     for (std::size_t c = 0; c + 1 < g.start.size(); ++c) longest = std::max(longest, g.start[c + 1] - g.start[c]);
-    g.width = (longest + 7) / 8 * 8;
+    g.width = (longest + 3) / 4 * 4;
     const std::size_t lanes = std::size_t(g.width) * (g.start.size() - 1);
     g.lane_cx.assign(lanes, std::numeric_limits<T>::infinity());
     g.lane_cy.assign(lanes, std::numeric_limits<T>::infinity());

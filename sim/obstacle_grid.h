@@ -37,7 +37,7 @@ struct ObstacleGrid {
     std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
     std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
     // The same lists padded to `width` lanes per cell (the longest list, rounded up to a
-    // multiple of 8) with entries no test can pass (centre at +inf), for the branch-free
+    // multiple of 4, one SSE register of floats) with entries no test can pass (centre at +inf), for the branch-free
     // first look of every particle at its whole cell: cell c is lanes [c·width, (c+1)·width).
     std::uint32_t width = 0;
     std::vector<T> lane_cx, lane_cy, lane_radius, lane_tolerance;

@@ -1,5 +1,6 @@
 #include "sim/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -127,6 +128,11 @@ Plan<T> compile_plan(const Scene& scene) {
         plan.props.radius[i] = r;
         plan.props.area[i] = projected_area(r);
     }
+    plan.props.masses_powers_of_two = std::all_of(plan.props.mass.begin(), plan.props.mass.end(), [](T m) {
+        int e = 0;
+        const T mantissa = std::frexp(m, &e);
+        return std::isnormal(m) && std::isnormal(T(1) / m) && mantissa == T(0.5);
+    });
 
     // Air properties are shared by drag and wind (the book uses one _AIRDENSITY and one
     // _DRAGCOEFFICIENT for both); the defaults are the book's when [drag] is absent.

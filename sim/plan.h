@@ -29,6 +29,9 @@ struct Properties {
     std::vector<T> inv_mass;  // 1/kg
     std::vector<T> radius;    // m
     std::vector<T> area;      // m², pi r² as the book forms it
+    // Every mass and its inverse a normal power of two (the presets' 1 kg): then f/m and
+    // f·(1/m) are the same real number, rounded once, so the kick multiplies (same bits).
+    bool masses_powers_of_two = false;
     std::size_t size() const { return mass.size(); }
 };
 

@@ -3,6 +3,7 @@
 // the published program itself (digests of its final state).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -20,31 +21,39 @@ Scene preset_scene(const std::string& preset, std::vector<std::string> overrides
     return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + preset, overrides);
 }
 
+// Returns the wraps the port made (a jump of more than half the window in x or y).
 template <class T>
-void expect_identical_runs(const std::string& preset, int steps, const std::string& scalar) {
-    const Scene scene = preset_scene(preset, {"run.scalar=\"" + scalar + "\""});
+long long expect_identical_runs(const std::string& preset, int steps, const std::string& scalar,
+                                std::vector<std::string> overrides = {}) {
+    overrides.push_back("run.scalar=\"" + scalar + "\"");
+    const Scene scene = preset_scene(preset, overrides);
     const Plan<T> plan = compile_plan<T>(scene);
-    ASSERT_EQ(plan.run.integrator, IntegratorKind::book);
-    ASSERT_EQ(plan.response, ResponseMode::force);
+    EXPECT_EQ(plan.run.integrator, IntegratorKind::book);
+    EXPECT_EQ(plan.response, ResponseMode::force);
     book::Simulation<T> port = book::make_simulation(plan);
     World<T> fast = make_world(plan, false);
-    long long contacts = 0;
+    long long contacts = 0, wraps = 0;
     for (int k = 1; k <= steps; ++k) {
+        const State<T> before = book::units_state(port);
         port.UpdateSimulation();
         step(fast);
         for (const auto& u : port.Units) contacts += u.bCollision;
         const State<T> ref = book::units_state(port);
         for (std::size_t i = 0; i < ref.size(); ++i) {
+            wraps += std::abs(double(ref.x[i]) - double(before.x[i])) > 0.5 * plan.world.width ||
+                     std::abs(double(ref.y[i]) - double(before.y[i])) > 0.5 * plan.world.height;
             const bool same = same_bits(ref.x[i], fast.state.x[i]) && same_bits(ref.y[i], fast.state.y[i]) &&
                               same_bits(ref.vx[i], fast.state.vx[i]) && same_bits(ref.vy[i], fast.state.vy[i]);
-            ASSERT_TRUE(same) << preset << " step " << k << " particle " << i << ": port (" << ref.x[i] << ", "
+            if (!same) ADD_FAILURE() << preset << " step " << k << " particle " << i << ": port (" << ref.x[i] << ", "
                               << ref.y[i] << ", " << ref.vx[i] << ", " << ref.vy[i] << ") fast ("
                               << fast.state.x[i] << ", " << fast.state.y[i] << ", " << fast.state.vx[i] << ", "
                               << fast.state.vy[i] << ")";
+            if (!same) return wraps;
         }
     }
     // The comparison covered impacts, not only free fall.
     EXPECT_GT(contacts, 1000) << preset;
+    return wraps;
 }
 
 TEST(BookPort, FastPathMatchesPortBookTextListing) { expect_identical_runs<float>("book-text.toml", 300, "listing"); }
@@ -53,6 +62,22 @@ TEST(BookPort, FastPathMatchesPortBookTextFloat) { expect_identical_runs<float>(
 TEST(BookPort, FastPathMatchesPortBookCodeFloat) { expect_identical_runs<float>("book-code.toml", 300, "float"); }
 TEST(BookPort, FastPathMatchesPortBookTextDouble) { expect_identical_runs<double>("book-text.toml", 300, "double"); }
 TEST(BookPort, FastPathMatchesPortBookCodeDouble) { expect_identical_runs<double>("book-code.toml", 300, "double"); }
+
+// The presets' units never leave the window in 300 steps: a 50 m/s wind and a launch
+// upwards from the top make them wrap in x and in y (the text wraps both; back at y = 0
+// they meet the ground from below), and the fast path's
+// branch-free wrap must keep the port's bits there too.
+void expect_wrapping_runs(const std::string& scalar) {
+    const std::vector<std::string> wrap = {"wind.speed=50.0", "particles.velocity=[0.0, 150.0]",
+                                           "particles.spawn_min=[412.0, 700.0]", "particles.spawn_max=[612.0, 760.0]"};
+    const long long wraps = scalar == "double" ? expect_identical_runs<double>("book-text.toml", 300, scalar, wrap)
+                                               : expect_identical_runs<float>("book-text.toml", 300, scalar, wrap);
+    EXPECT_GT(wraps, 1000) << scalar;
+}
+
+TEST(BookPort, FastPathMatchesPortWhenUnitsWrapListing) { expect_wrapping_runs("listing"); }
+TEST(BookPort, FastPathMatchesPortWhenUnitsWrapFloat) { expect_wrapping_runs("float"); }
+TEST(BookPort, FastPathMatchesPortWhenUnitsWrapDouble) { expect_wrapping_runs("double"); }
 
 // FNV-1a (64 bit) over the little-endian bytes of the float bits of x, y, vx, vy of
 // every unit, units in order.
