@@ -9,6 +9,8 @@ add_executable(eulerlab
   report_command.cpp
   study_command.cpp
   tune_command.cpp
+  merge_command.cpp
+  sweep_options.cpp
   bench_command.cpp
 )
 target_include_directories(eulerlab PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 
 #include "cli/bench_command.h"
 #include "cli/cli_common.h"
+#include "cli/merge_command.h"
 #include "cli/reference_command.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
     register_study_commands(app, exit_code);
     register_tune_command(app, exit_code);
     register_bench_command(app, exit_code);
+    register_merge_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/cli_common.h"
+#include "cli/sweep_options.h"
 #include "studies/report.h"
 
 namespace eulerlab::cli {
@@ -19,10 +20,13 @@ void make_report(const ReportOptions& a) {
 
 void register_report_command(CLI::App& app, int& exit_code) {
     auto args = std::make_shared<ReportOptions>();
+    auto sweep = std::make_shared<SweepArgs>();
     CLI::App* cmd = app.add_subcommand("report", "every study and the index page");
     cmd->add_flag("--quick", args->quick, "quick sizes (seconds)");
     cmd->add_option("--out", args->out, "output directory (default reports)");
-    cmd->callback([args, &exit_code] {
+    add_sweep_options(*cmd, *sweep, false);
+    cmd->callback([args, sweep, &exit_code] {
+        apply_sweep_options(*sweep);
         make_report(*args);
         exit_code = exit_ok;
     });

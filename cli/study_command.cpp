@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli/cli_common.h"
 #include "cli/output_files.h"
+#include "cli/sweep_options.h"
 #include "studies/junit.h"
 #include "studies/study.h"
 #include "studies/thresholds.h"
@@ -18,6 +20,7 @@ struct StudyArgs {
     bool quick = false;
     std::string out = "results";
     std::uint64_t seed = 1;
+    SweepArgs sweep;
 };
 
 struct CheckArgs {
@@ -73,9 +76,17 @@ void register_study_commands(CLI::App& app, int& exit_code) {
     study->add_flag("--quick", sa->quick, "quick size (seconds; what CI runs)");
     study->add_option("--out", sa->out, "results directory (default results)");
     study->add_option("--seed", sa->seed, "seed of the study's random placements (default 1)");
+    add_sweep_options(*study, sa->sweep, true);
     study->callback([sa, &exit_code] {
         const StudyInfo* info = find_study(sa->name);
         if (!info) throw CommandError(exit_usage, "unknown study '" + sa->name + "' (studies: " + study_names() + ")");
+        if (const std::optional<ShardSpec> shard = apply_sweep_options(sa->sweep)) {
+            const std::string path = run_study_shard(*info, sa->quick, sa->out, sa->seed, *shard);
+            std::fprintf(stderr, "study %s: shard %d/%d written to %s (merge with: eulerlab merge DIR...)\n",
+                         info->name, shard->index, shard->count, path.c_str());
+            exit_code = exit_ok;
+            return;
+        }
         const StudySummary s = run_study(*info, sa->quick, sa->out, sa->seed);
         for (const Figure& f : s.figures)
             std::printf("%s.%s = %.6g %s\n", s.study.c_str(), f.name.c_str(), f.value, f.unit.c_str());

@@ -19,6 +19,8 @@ add_library(eulerlab_studies STATIC
   report_curation.cpp
   impact_speeds.cpp
   study.cpp
+  sweep.cpp
+  archive.cpp
   progress.cpp
   registry.cpp
   thresholds.cpp

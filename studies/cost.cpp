@@ -9,7 +9,8 @@
 //          rtol = atol = 1e-12 (its own estimate, the run at 100x tighter tolerance, is
 //          stated; an error below 10x the estimate is not reported: NaN, with the bound);
 //   time   CPU seconds per particle per simulated second: the world is stepped by hand
-//          between two clock_gettime(CLOCK_PROCESS_CPUTIME_ID) calls (run_simulation's
+//          between two clock_gettime(CLOCK_THREAD_CPUTIME_ID) calls (the thread's clock:
+//          the sweep runs several configurations at once, studies/sweep.h; run_simulation's
 //          own timer reads the clock twice per step, about 3 us, more than a small step
 //          costs), each measurement the mean of as many runs as fill a minimum time,
 //          repeated R times (3 quick, 5 full) with every configuration measured once per
@@ -51,12 +52,14 @@
 #include "sim/rng.h"
 #include "sim/run.h"
 #include "sim/scene_toml.h"
+#include "studies/archive_types.h"
 #include "studies/cost_bounce.h"
 #include "studies/cost_presets.h"
 #include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
 
@@ -167,6 +170,15 @@ ReferenceOptions reference_options(double rtol) {
     return o;
 }
 
+template <class A>
+void fields(A& a, WorkPoint& p) {
+    a(p.method, p.dt, p.tolerance, p.rtol, p.steps, p.substeps, p.evals, p.times, p.stable, p.err, p.floor, p.resolved,
+      p.pareto);
+}
+
+template <class A>
+void fields(A& a, Truth& t) { a(t.traj, t.estimate, t.stats, t.tight_stats); }
+
 Truth truth_for(const Plan<double>& plan, const std::vector<double>& times) {
     const ReferenceOptions o = reference_options(truth_rtol);
     ReferenceResult r = integrate_reference(plan, times, o);
@@ -211,11 +223,12 @@ std::vector<SimConfig> sim_configs(const Scene& base, const Sizes& z) {
     return out;
 }
 
-void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Progress& progress) {
-    for (SimConfig& c : cs) {
+void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Sweep& sweep, Progress& progress) {
+    const std::vector<WorkPoint> measured = sweep.map<WorkPoint>(cs.size(), [&](std::size_t i) {
+        const SimConfig& c = cs[i];
         const long long every = std::llround(sample_dt / c.plan.run.dt);
         const sim_runs::Sampled r = sim_runs::sampled_run(c.plan, every);
-        WorkPoint& p = c.point;
+        WorkPoint p = c.point;
         p.steps = r.steps;
         p.substeps = r.substeps;
         const double evals = r.substeps > 0 ? double(r.substeps) : evals_per_step(c.plan.run.integrator) * double(r.steps);
@@ -227,43 +240,55 @@ void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Progress
             p.resolved = p.err.max_position_error >= p.floor;
         }
         progress.tick();
-    }
+        return p;
+    });
+    for (std::size_t i = 0; i < cs.size(); ++i) cs[i].point = measured[i];
 }
 
 std::vector<WorkPoint> reference_points(const Plan<double>& plan, const std::vector<double>& times,
-                                        const Truth& truth, const Sizes& z, Progress& progress) {
+                                        const Truth& truth, const Sizes& z, Sweep& sweep, Progress& progress) {
     const double per = double(plan.particle_count()) * plan.run.t_end;
-    std::vector<WorkPoint> pts(reference_rtols.size());
-    for (int rep = 0; rep < z.repeats; ++rep)
-        for (std::size_t i = 0; i < reference_rtols.size(); ++i) {
-            const ReferenceResult r = integrate_reference(plan, times, reference_options(reference_rtols[i]));
-            WorkPoint& p = pts[i];
-            p.times.push_back(r.stats.cpu_seconds / per);
-            progress.tick();
-            if (rep > 0) continue;
-            p.method = "reference";
-            p.rtol = reference_rtols[i];
-            p.steps = r.stats.steps;
-            p.evals = double(r.stats.rhs_evals) / per;
-            p.floor = resolution_factor * truth.estimate;
-            // At truth_rtol this is the yardstick's own run: error 0, below the resolution
-            // like every other point there (its estimate is reference_truth_error_estimate).
-            p.err = compare_trajectories(r.trajectory, truth.traj, plan.world);
-            p.resolved = p.err.max_position_error >= p.floor;
-        }
+    const std::size_t n = reference_rtols.size();
+    // Item rep * n + i: tolerance i in repetition rep (the first repetition measures too).
+    const std::vector<WorkPoint> runs = sweep.map<WorkPoint>(std::size_t(z.repeats) * n, [&](std::size_t j) {
+        const std::size_t rep = j / n, i = j % n;
+        const ReferenceResult r = integrate_reference(plan, times, reference_options(reference_rtols[i]));
+        WorkPoint p;
+        p.times.push_back(r.stats.cpu_seconds / per);
+        progress.tick();
+        if (rep > 0) return p;
+        p.method = "reference";
+        p.rtol = reference_rtols[i];
+        p.steps = r.stats.steps;
+        p.evals = double(r.stats.rhs_evals) / per;
+        p.floor = resolution_factor * truth.estimate;
+        // At truth_rtol this is the yardstick's own run: error 0, below the resolution
+        // like every other point there (its estimate is reference_truth_error_estimate).
+        p.err = compare_trajectories(r.trajectory, truth.traj, plan.world);
+        p.resolved = p.err.max_position_error >= p.floor;
+        return p;
+    });
+    std::vector<WorkPoint> pts(runs.begin(), runs.begin() + std::ptrdiff_t(n));
+    for (std::size_t j = n; j < runs.size(); ++j)
+        if (!runs[j].times.empty()) pts[j % n].times.push_back(runs[j].times.front());  // empty: another shard's
     return pts;
 }
 
-// Interleaved repetitions: every configuration once per round.
-void time_sim_configs(std::vector<SimConfig>& cs, const Sizes& z, Progress& progress) {
-    for (int rep = 0; rep < z.repeats; ++rep)
-        for (SimConfig& c : cs) {
-            const double per = double(c.plan.particle_count()) * c.plan.run.t_end;
-            const sim_runs::Timed t = sim_runs::timed_run(c.plan, z.min_seconds);
-            c.point.times.push_back(t.seconds / per);
-            c.point.stable = c.point.stable && t.stable;
+// Interleaved repetitions: every configuration once per round (item rep * n + i).
+void time_sim_configs(std::vector<SimConfig>& cs, const Sizes& z, Sweep& sweep, Progress& progress) {
+    const std::size_t n = cs.size();
+    const std::vector<std::pair<double, bool>> t = sweep.map<std::pair<double, bool>>(
+        std::size_t(z.repeats) * n, [&](std::size_t j) {
+            const Plan<double>& plan = cs[j % n].plan;
+            const sim_runs::Timed r = sim_runs::timed_run(plan, z.min_seconds);
             progress.tick();
-        }
+            return std::pair(r.seconds / (double(plan.particle_count()) * plan.run.t_end), r.stable);
+        });
+    for (std::size_t j = 0; j < t.size(); ++j) {
+        WorkPoint& p = cs[j % n].point;
+        p.times.push_back(t[j].first);
+        p.stable = p.stable && t[j].second;
+    }
 }
 
 void mark_pareto(std::vector<WorkPoint>& pts) {
@@ -391,13 +416,15 @@ std::vector<EffectConfig> effect_configs(const Sizes& z, std::uint64_t seed) {
     return out;
 }
 
-void time_effects(std::vector<EffectConfig>& cs, const Sizes& z, Progress& progress) {
-    for (int rep = 0; rep < z.repeats; ++rep)
-        for (EffectConfig& c : cs) {
-            const sim_runs::Timed t = sim_runs::timed_run(c.plan, z.min_seconds);
-            c.times.push_back(1e9 * t.seconds / (double(c.plan.particle_count()) * double(z.effect_steps)));
-            progress.tick();
-        }
+void time_effects(std::vector<EffectConfig>& cs, const Sizes& z, Sweep& sweep, Progress& progress) {
+    const std::size_t n = cs.size();
+    const std::vector<double> t = sweep.map<double>(std::size_t(z.repeats) * n, [&](std::size_t j) {
+        const EffectConfig& c = cs[j % n];
+        const sim_runs::Timed r = sim_runs::timed_run(c.plan, z.min_seconds);
+        progress.tick();
+        return 1e9 * r.seconds / (double(c.plan.particle_count()) * double(z.effect_steps));
+    });
+    for (std::size_t j = 0; j < t.size(); ++j) cs[j % n].times.push_back(t[j]);
 }
 
 const EffectConfig& effect(const std::vector<EffectConfig>& cs, const std::string& name) {
@@ -692,20 +719,24 @@ StudySummary run_cost_study(const StudyContext& ctx) {
     Progress progress("cost", 1 + long(configs.size()) * (1 + z.repeats) + long(reference_rtols.size()) * z.repeats +
                                   long(effects.size()) * z.repeats);
 
-    const Truth truth = truth_for(ref_plan, times);
+    Sweep& sweep = *ctx.sweep;
+    // Every shard needs the yardstick: each run is compared with it.
+    const Truth truth = sweep.map<Truth>(1, [&](std::size_t) { return truth_for(ref_plan, times); },
+                                         Share::every_shard)[0];
     progress.tick();
-    measure_sim_errors(configs, truth, progress);
-    time_sim_configs(configs, z, progress);
+    measure_sim_errors(configs, truth, sweep, progress);
+    time_sim_configs(configs, z, sweep, progress);
     std::vector<WorkPoint> pts;
     for (SimConfig& c : configs) pts.push_back(std::move(c.point));
     configs.clear();
-    for (WorkPoint& p : reference_points(ref_plan, times, truth, z, progress)) pts.push_back(std::move(p));
+    for (WorkPoint& p : reference_points(ref_plan, times, truth, z, sweep, progress)) pts.push_back(std::move(p));
+
+    const std::vector<BouncePoint> bounce = bounce_work_precision(ctx.quick, ctx.seed, sweep);
+    const std::vector<PresetPoint> presets = preset_work_precision(ctx.quick, sweep);
+
+    time_effects(effects, z, sweep, progress);
+    if (sweep.partial()) return s;
     mark_pareto(pts);
-
-    const std::vector<BouncePoint> bounce = bounce_work_precision(ctx.quick, ctx.seed);
-    const std::vector<PresetPoint> presets = preset_work_precision(ctx.quick);
-
-    time_effects(effects, z, progress);
     const std::vector<EffectRatio> added = effect_ratios(effects);
     const std::vector<EffectRatio> absent = absent_ratios(effects);
 
@@ -742,7 +773,7 @@ StudySummary run_cost_study(const StudyContext& ctx) {
         " m on book-code and " + s.text("preset_best_error_split_book_text") + " m on book-text (swept: " +
         s.text("preset_best_error_swept_book_code") + " m and " + s.text("preset_best_error_swept_book_text") + " m).");
     s.explanation = explanation(pts, added);
-    s.extra["timing"] = "CPU time (CLOCK_PROCESS_CPUTIME_ID) around the stepping loop only, each measurement the mean "
+    s.extra["timing"] = "CPU time of the running thread (CLOCK_THREAD_CPUTIME_ID) around the stepping loop only, each measurement the mean "
                         "of as many runs as fill " + fmt(z.min_seconds) + " s, repeated " + std::to_string(z.repeats) +
                         " times interleaved; plots and the Pareto front use the minimum, the tables give the median "
                         "too. The reference is timed by its own per-thread CPU clock.";

@@ -8,6 +8,7 @@
 #include "reference/reference.h"
 #include "sim/plan.h"
 #include "sim/rng.h"
+#include "studies/archive_types.h"
 #include "studies/sim_runs.h"
 #include "studies/study_files.h"
 
@@ -64,17 +65,23 @@ std::string tag(const BouncePoint& p) { return p.integrator + "_" + p.collisions
 
 }  // namespace
 
-std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed) {
+std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed, Sweep& sweep) {
     const Size z = size_for(quick);
     const Scene base = bounce_scene(z, seed);
     const Plan<double> ref_plan = compile_plan<double>(base);
     const std::vector<double> times = uniform_sample_times(z.t_end, sample_dt);
     ReferenceOptions o;
     o.rtol = o.atol = 1e-12;
-    const ReferenceResult truth = integrate_reference(ref_plan, times, o);
-    const double floor = 10.0 * reference_error_estimate(ref_plan, times, o, truth).max_position_error;
+    const PresetTruth truth = sweep.map<PresetTruth>(1, [&](std::size_t) {
+        PresetTruth t;
+        ReferenceResult r = integrate_reference(ref_plan, times, o);
+        t.floor = 10.0 * reference_error_estimate(ref_plan, times, o, r).max_position_error;
+        t.trajectory = std::move(r.trajectory);
+        return t;
+    }, Share::every_shard)[0];
     std::vector<BouncePoint> pts;
     std::vector<Plan<double>> plans;
+    std::vector<int> every;
     for (const Mode& m : modes())
         for (int k : z.ks) {
             Scene s = base;
@@ -82,16 +89,21 @@ std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed) {
             s.run.collisions = m.c;
             s.run.dt = sample_dt / k;
             plans.push_back(compile_plan<double>(s));
+            every.push_back(k);
             BouncePoint p;
             p.integrator = to_string(m.k);
             p.collisions = to_string(m.c);
             p.dt = s.run.dt;
-            p.floor = floor;
-            p.error = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable).max_position_error;
+            p.floor = truth.floor;
             p.time = INFINITY;
             pts.push_back(p);
         }
-    const std::vector<double> cpu = interleaved_min_times(plans, z.repeats, z.min_seconds);
+    pts = sweep.map<BouncePoint>(pts.size(), [&](std::size_t i) {
+        BouncePoint p = pts[i];
+        p.error = sampled_error(plans[i], every[i], truth.trajectory, ref_plan.world, p.stable).max_position_error;
+        return p;
+    });
+    const std::vector<double> cpu = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep);
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = cpu[i];
     return pts;
 }
@@ -104,13 +116,17 @@ TrajectoryError sampled_error(const Plan<double>& plan, long long every, const T
     return {NAN, NAN, NAN, NAN, 0};
 }
 
-std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds) {
-    std::vector<double> out(plans.size(), INFINITY);
-    for (int rep = 0; rep < repeats; ++rep)
-        for (std::size_t i = 0; i < plans.size(); ++i) {
-            const double per = double(plans[i].initial.size()) * plans[i].run.t_end;
-            out[i] = std::min(out[i], sim_runs::timed_run(plans[i], min_seconds).seconds / per);
-        }
+std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds,
+                                          Sweep& sweep) {
+    const std::size_t n = plans.size();
+    // Item rep * n + i: plan i in round rep.
+    const std::vector<double> t = sweep.map<double>(std::size_t(std::max(repeats, 0)) * n, [&](std::size_t j) {
+        const Plan<double>& plan = plans[j % n];
+        const double per = double(plan.initial.size()) * plan.run.t_end;
+        return sim_runs::timed_run(plan, min_seconds).seconds / per;
+    });
+    std::vector<double> out(n, INFINITY);
+    for (std::size_t j = 0; j < t.size(); ++j) out[j % n] = std::min(out[j % n], t[j]);
     return out;
 }
 

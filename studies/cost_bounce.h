@@ -27,7 +27,22 @@ struct BouncePoint {
     std::string label() const { return integrator + "/" + collisions; }
 };
 
-std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed);
+template <class A>
+void fields(A& a, BouncePoint& p) { a(p.integrator, p.collisions, p.dt, p.error, p.floor, p.time, p.stable); }
+
+// The references are shared by every shard; the error runs and the timed runs are
+// items of `sweep` (studies/sweep.h).
+std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed, Sweep& sweep);
+
+// A reference run as the work-precision sweeps use it: its trajectory, and 10x its own
+// error estimate, below which an error is not resolved.
+struct PresetTruth {
+    Trajectory trajectory;
+    double floor = 0.0;   // m
+};
+
+template <class A>
+void fields(A& a, PresetTruth& t) { a(t.trajectory, t.floor); }
 
 // Errors of the plan's run, sampled every `every` steps, against the truth; stable is
 // false (and the errors NaN) when it went unstable or stopped early.
@@ -37,7 +52,10 @@ TrajectoryError sampled_error(const Plan<double>& plan, long long every, const T
 // CPU seconds of stepping per particle per simulated second of each plan: the minimum of
 // `repeats` interleaved rounds (other processes only ever add time), each measurement
 // the mean of as many runs as fill min_seconds.
-std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds);
+// The minimum over `repeats` rounds of each plan's CPU time per particle per simulated
+// second, every plan timed once per round.
+std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds,
+                                          Sweep& sweep);
 
 // CSV integrator,collisions,label,dt,time,error,bound,resolved,stable
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts);

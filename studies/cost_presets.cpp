@@ -7,6 +7,7 @@
 #include "reference/reference.h"
 #include "sim/plan.h"
 #include "sim/scene_toml.h"
+#include "studies/archive_types.h"
 #include "studies/cost_bounce.h"
 #include "studies/gnuplot.h"
 #include "studies/study_files.h"
@@ -56,46 +57,64 @@ std::string figure_name(const std::string& preset) {
     return s;
 }
 
-void sweep_preset(const std::string& name, const Size& z, std::vector<PresetPoint>& pts,
-                  std::vector<Plan<double>>& plans) {
+Scene preset_base(const std::string& name, const Size& z) {
     Scene base = with_first_particles(load_scene_file(scenes_source_dir() + "/" + name + ".toml"), z.particles);
     base.run.scalar = ScalarKind::f64;
-    const Plan<double> ref_plan = compile_plan<double>(base);
-    const std::vector<double> times = uniform_sample_times(base.run.t_end, sample_dt);
-    const ReferenceOptions o;
-    const ReferenceResult truth = integrate_reference(ref_plan, times, o);
-    const double floor = 10.0 * reference_error_estimate(ref_plan, times, o, truth).max_position_error;
-    for (const Mode& m : modes())
-        for (int k : z.ks) {
-            Scene s = base;
-            s.run.integrator = m.k;
-            s.run.collisions = m.c;
-            s.run.response = m.k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
-            s.run.dt = sample_dt / k;
-            plans.push_back(compile_plan<double>(s));
-            PresetPoint p;
-            p.preset = name;
-            p.particles = ref_plan.initial.size();
-            p.integrator = to_string(m.k);
-            p.collisions = to_string(m.c);
-            p.dt = s.run.dt;
-            p.floor = floor;
-            const TrajectoryError e = sampled_error(plans.back(), k, truth.trajectory, ref_plan.world, p.stable);
-            p.error = e.max_position_error;
-            p.rms = e.rms_position_error;
-            p.time = INFINITY;
-            pts.push_back(p);
-        }
+    return base;
 }
 
 }  // namespace
 
-std::vector<PresetPoint> preset_work_precision(bool quick) {
+std::vector<PresetPoint> preset_work_precision(bool quick, Sweep& sweep) {
     const Size z = size_for(quick);
+    const std::vector<std::string> names{"book-code", "book-text"};
+    std::vector<Scene> bases;
+    for (const std::string& name : names) bases.push_back(preset_base(name, z));
+    // Every shard needs both references: each run is compared with its preset's.
+    const std::vector<PresetTruth> truths = sweep.map<PresetTruth>(names.size(), [&](std::size_t i) {
+        const Plan<double> ref_plan = compile_plan<double>(bases[i]);
+        const std::vector<double> times = uniform_sample_times(bases[i].run.t_end, sample_dt);
+        const ReferenceOptions o;
+        ReferenceResult r = integrate_reference(ref_plan, times, o);
+        PresetTruth t;
+        t.floor = 10.0 * reference_error_estimate(ref_plan, times, o, r).max_position_error;
+        t.trajectory = std::move(r.trajectory);
+        return t;
+    }, Share::every_shard);
     std::vector<PresetPoint> pts;
     std::vector<Plan<double>> plans;
-    for (const char* name : {"book-code", "book-text"}) sweep_preset(name, z, pts, plans);
-    const std::vector<double> times = interleaved_min_times(plans, z.repeats, z.min_seconds);
+    std::vector<std::size_t> preset_of;
+    std::vector<int> every;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        for (const Mode& m : modes())
+            for (int k : z.ks) {
+                Scene s = bases[i];
+                s.run.integrator = m.k;
+                s.run.collisions = m.c;
+                s.run.response = m.k == IntegratorKind::book ? ResponseMode::force : ResponseMode::impulse;
+                s.run.dt = sample_dt / k;
+                plans.push_back(compile_plan<double>(s));
+                preset_of.push_back(i);
+                every.push_back(k);
+                PresetPoint p;
+                p.preset = names[i];
+                p.particles = plans.back().initial.size();
+                p.integrator = to_string(m.k);
+                p.collisions = to_string(m.c);
+                p.dt = s.run.dt;
+                p.floor = truths[i].floor;
+                p.time = INFINITY;
+                pts.push_back(p);
+            }
+    pts = sweep.map<PresetPoint>(pts.size(), [&](std::size_t j) {
+        PresetPoint p = pts[j];
+        const TrajectoryError e =
+            sampled_error(plans[j], every[j], truths[preset_of[j]].trajectory, plans[j].world, p.stable);
+        p.error = e.max_position_error;
+        p.rms = e.rms_position_error;
+        return p;
+    });
+    const std::vector<double> times = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep);
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = times[i];
     return pts;
 }

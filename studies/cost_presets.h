@@ -26,7 +26,14 @@ struct PresetPoint {
     std::string label() const { return integrator + "/" + collisions; }
 };
 
-std::vector<PresetPoint> preset_work_precision(bool quick);
+template <class A>
+void fields(A& a, PresetPoint& p) {
+    a(p.preset, p.integrator, p.collisions, p.particles, p.dt, p.error, p.rms, p.floor, p.time, p.stable);
+}
+
+// The references are shared by every shard; the error runs and the timed runs are
+// items of `sweep` (studies/sweep.h).
+std::vector<PresetPoint> preset_work_precision(bool quick, Sweep& sweep);
 
 // CSV preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable
 void write_preset_work(std::FILE* f, const std::vector<PresetPoint>& pts);

@@ -26,6 +26,7 @@ double Progress::elapsed() const {
 }
 
 void Progress::tick(long long n) {
+    const std::lock_guard<std::mutex> lock(m_);
     done_ += n;
     const int percent = static_cast<int>(100 * done_ / total_);
     if (live_) {

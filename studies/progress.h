@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <mutex>
 #include <string>
 
 namespace eulerlab {
@@ -16,7 +17,7 @@ public:
     ~Progress();
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
-    void tick(long long n = 1);
+    void tick(long long n = 1);   // safe from several threads at once
 
 private:
     double elapsed() const;
@@ -26,6 +27,7 @@ private:
     int last_quarter_ = 0;
     bool live_;
     std::chrono::steady_clock::time_point start_;
+    std::mutex m_;
 };
 
 }  // namespace eulerlab

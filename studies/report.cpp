@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "studies/report_captions.h"
 #include "studies/report_curation.h"
 #include "studies/study.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
 
@@ -402,21 +404,32 @@ void write_report(const ReportOptions& opt) {
 
     // The chapter's Figures 8-1 to 8-4: falling, first impacts, bouncing, settled.
     const std::vector<double> times{0.0, 5.0, 8.0, 30.0};
+    const std::vector<std::string> preset_names{"book-text", "book-code"};
     std::vector<std::string> frames;
-    for (const char* preset : {"book-text", "book-code"}) {
-        draw_frames(scenes_source_dir() + "/" + preset + ".toml", preset, times, opt.out + "/figures");
-        frames.push_back(std::string("figures/") + preset + "-frames.png");
-    }
-    std::vector<PresetComparison> presets;
-    for (const char* preset : {"book-text", "book-code"}) presets.push_back(compare_preset(preset, opt));
-
+    for (const std::string& preset : preset_names) frames.push_back("figures/" + preset + "-frames.png");
+    std::vector<PresetComparison> presets(preset_names.size());
     std::vector<std::pair<const StudyInfo*, StudySummary>> done;
+    for (const StudyInfo& info : all_studies()) done.emplace_back(&info, StudySummary{});
+
+    // Every study, comparison and frame is independent of the others: they run at once,
+    // each into its own files and slot, on the process's worker threads (studies/sweep.h),
+    // the longest first. The page is then written from the slots in report order.
+    std::vector<std::function<void()>> tasks;
+    for (std::size_t i = done.size(); i-- > 0;)
+        tasks.push_back([&, i] { done[i].second = run_study(*done[i].first, opt.quick, opt.out); });
+    for (std::size_t i = 0; i < preset_names.size(); ++i) {
+        tasks.push_back([&, i] { presets[i] = compare_preset(preset_names[i], opt); });
+        tasks.push_back([&, i] {
+            draw_frames(scenes_source_dir() + "/" + preset_names[i] + ".toml", preset_names[i], times,
+                        opt.out + "/figures");
+        });
+    }
     {
-        Progress progress("report: studies", static_cast<long long>(all_studies().size()));
-        for (const StudyInfo& info : all_studies()) {
-            done.emplace_back(&info, run_study(info, opt.quick, opt.out));
+        Progress progress("report: studies, comparisons and frames", static_cast<long long>(tasks.size()));
+        parallel_for(tasks.size(), [&](std::size_t t) {
+            tasks[t]();
             progress.tick();
-        }
+        });
     }
 
     Page p;

@@ -37,6 +37,7 @@
 #include "studies/restitution_split.h"
 #include "studies/study_files.h"
 #include "studies/study_geometry.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
 
@@ -231,15 +232,28 @@ GroundRow first_ground_impact(const Contact& c, double dt, double e, double phas
     return row;
 }
 
-std::vector<GroundRow> ground_sweep(const Sizes& z, Progress& progress) {
-    std::vector<GroundRow> rows;
+template <class A>
+void fields(A& a, GroundRow& w) {
+    a(w.response, w.dt, w.e, w.phase_set, w.phase, w.V, w.event_ratio, w.h_in, w.h_out, w.u_out_model);
+}
+
+// Every (contact, dt) with its own list of runs: the items of the sweeps below.
+std::vector<std::pair<const Contact*, double>> contact_dts(const std::vector<double>& dts) {
+    std::vector<std::pair<const Contact*, double>> out;
     for (const Contact* c : {&force_c, &impulse_c})
-        for (double dt : z.dts) {
-            for (double e : z.es)
-                for (double ph : z.phases) rows.push_back(first_ground_impact(*c, dt, e, ph));
-            progress.tick();
-        }
-    return rows;
+        for (double dt : dts) out.emplace_back(c, dt);
+    return out;
+}
+
+std::vector<GroundRow> ground_sweep(const Sizes& z, Sweep& sweep, Progress& progress) {
+    const auto items = contact_dts(z.dts);
+    return flatten(sweep.map<std::vector<GroundRow>>(items.size(), [&](std::size_t i) {
+        std::vector<GroundRow> rows;
+        for (double e : z.es)
+            for (double ph : z.phases) rows.push_back(first_ground_impact(*items[i].first, items[i].second, e, ph));
+        progress.tick();
+        return rows;
+    }));
 }
 
 // Obstacles: the event ratio against the formula. The static obstacle's finite mass
@@ -268,15 +282,24 @@ ObstacleRow first_obstacle_impact(const Contact& c, double dt, double e, double 
     return {c.name, M, dt, e, obstacle_expected_ratio(e, M), cs.event.vn_in, -cs.event.vn_out / cs.event.vn_in};
 }
 
-std::vector<ObstacleRow> obstacle_sweep(const Sizes& z, Progress& progress) {
-    std::vector<ObstacleRow> rows;
+template <class A>
+void fields(A& a, ObstacleRow& o) { a(o.response, o.mass, o.dt, o.e, o.expected, o.vn_in, o.event_ratio); }
+
+std::vector<ObstacleRow> obstacle_sweep(const Sizes& z, Sweep& sweep, Progress& progress) {
+    struct Item {
+        const Contact* c;
+        double M, dt;
+    };
+    std::vector<Item> items;
     for (const Contact* c : {&force_c, &impulse_c})
         for (double M : {100.0, inf})
-            for (double dt : z.dts) {
-                for (double e : z.es) rows.push_back(first_obstacle_impact(*c, dt, e, M));
-                progress.tick();
-            }
-    return rows;
+            for (double dt : z.dts) items.push_back({c, M, dt});
+    return flatten(sweep.map<std::vector<ObstacleRow>>(items.size(), [&](std::size_t i) {
+        std::vector<ObstacleRow> rows;
+        for (double e : z.es) rows.push_back(first_obstacle_impact(*items[i].c, items[i].dt, e, items[i].M));
+        progress.tick();
+        return rows;
+    }));
 }
 
 // ------------------------------------------------- 2. bouncing: heights, time to rest
@@ -315,17 +338,23 @@ BounceRun bounce_to_rest(const Contact& c, double dt, double e, double t_max) {
     return run;
 }
 
-std::vector<BounceRun> bounce_sweep(const Sizes& z, Progress& progress) {
-    std::vector<BounceRun> runs;
-    for (const Contact* c : {&force_c, &impulse_c})
-        for (double dt : z.zeno_dts) {
-            for (double e : z.zeno_es) {
-                const double t_max = 2.0 * geometry::zeno_time(bounce_drop, e, g_abs) + 2.0;
-                runs.push_back(bounce_to_rest(*c, dt, e, t_max));
-            }
-            progress.tick();
+template <class A>
+void fields(A& a, Bounce& b) { a(b.t, b.h); }
+
+template <class A>
+void fields(A& a, BounceRun& b) { a(b.response, b.dt, b.e, b.h0, b.bounces, b.rest_time); }
+
+std::vector<BounceRun> bounce_sweep(const Sizes& z, Sweep& sweep, Progress& progress) {
+    const auto items = contact_dts(z.zeno_dts);
+    return flatten(sweep.map<std::vector<BounceRun>>(items.size(), [&](std::size_t i) {
+        std::vector<BounceRun> runs;
+        for (double e : z.zeno_es) {
+            const double t_max = 2.0 * geometry::zeno_time(bounce_drop, e, g_abs) + 2.0;
+            runs.push_back(bounce_to_rest(*items[i].first, items[i].second, e, t_max));
         }
-    return runs;
+        progress.tick();
+        return runs;
+    }));
 }
 
 // Mean rebound height of the last `count` contacts: the bounce a run that never meets
@@ -352,6 +381,12 @@ struct RestingStats {
     double contact_fraction = 0;                                      // steps with a contact / steps
     std::vector<double> t, y, vy;                                     // the first steps, for the plot
 };
+
+template <class A>
+void fields(A& a, RestingStats& r) {
+    a(r.response, r.dt, r.steps, r.y_min, r.y_max, r.vy_min, r.vy_max, r.y_mean, r.vy_mean, r.y_early, r.y_late,
+      r.vy_early, r.vy_late, r.contact_fraction, r.t, r.y, r.vy);
+}
 
 RestingStats rest_on_ground(const Contact& c, double dt, long long steps, int keep) {
     const Plan<double> plan = compile_plan<double>(ground_scene(c, dt, resting_e, Yc));
@@ -391,6 +426,9 @@ struct WindShare {
     const char* response;
     double dt, vx_rest, vx_free;
 };
+
+template <class A>
+void fields(A& a, WindShare& w) { a(w.response, w.dt, w.vx_rest, w.vx_free); }
 
 double vx_after_wind(const Contact& c, double dt, bool with_ground) {
     Scene s = ground_scene(c, dt, resting_e, Yc);
@@ -743,21 +781,31 @@ StudySummary run_restitution_study(const StudyContext& ctx) {
     StudySummary s;
     Progress progress("restitution", 6LL * long(z.dts.size()) + 2LL * long(z.zeno_dts.size()) + 2);
 
-    const std::vector<GroundRow> ground = ground_sweep(z, progress);
-    const std::vector<ObstacleRow> obstacle = obstacle_sweep(z, progress);
-    const std::vector<BounceRun> bounces = bounce_sweep(z, progress);
+    Sweep& sweep = *ctx.sweep;
+    const std::vector<GroundRow> ground = ground_sweep(z, sweep, progress);
+    const std::vector<ObstacleRow> obstacle = obstacle_sweep(z, sweep, progress);
+    const std::vector<BounceRun> bounces = bounce_sweep(z, sweep, progress);
 
+    std::vector<std::pair<const Contact*, double>> rest_items;
+    for (double dt : z.resting_dts)
+        for (const Contact* c : {&force_c, &impulse_c, &swept_c}) rest_items.emplace_back(c, dt);
+    const std::vector<std::pair<RestingStats, WindShare>> rest_runs =
+        sweep.map<std::pair<RestingStats, WindShare>>(rest_items.size(), [&](std::size_t i) {
+            const auto [c, dt] = rest_items[i];
+            return std::pair(rest_on_ground(*c, dt, z.resting_steps, int(std::llround(6.0 / dt))),
+                             WindShare{c->name, dt, vx_after_wind(*c, dt, true), vx_after_wind(*c, dt, false)});
+        });
     std::vector<RestingStats> resting;
     std::vector<WindShare> wind;
-    for (double dt : z.resting_dts)
-        for (const Contact* c : {&force_c, &impulse_c, &swept_c}) {
-            resting.push_back(rest_on_ground(*c, dt, z.resting_steps, int(std::llround(6.0 / dt))));
-            wind.push_back({c->name, dt, vx_after_wind(*c, dt, true), vx_after_wind(*c, dt, false)});
-        }
+    for (const auto& [r, w] : rest_runs) {
+        resting.push_back(r);
+        wind.push_back(w);
+    }
     progress.tick();
 
-    const std::vector<EnergyEnsemble> energy = energy_ensembles(fine_dt, z.energy_t_end);
+    const std::vector<EnergyEnsemble> energy = energy_ensembles(fine_dt, z.energy_t_end, sweep);
     progress.tick();
+    if (sweep.partial()) return s;
 
     {
         using study_files::open_table;

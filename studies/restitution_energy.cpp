@@ -63,7 +63,7 @@ std::string EnergyEnsemble::label() const {
     return std::string(to_string(integrator)) + "/" + to_string(collisions) + "/" + to_string(response);
 }
 
-std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end) {
+std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end, Sweep& sweep) {
     std::vector<EnergyEnsemble> out;
     out.push_back({IntegratorKind::book, CollisionMode::discrete, ResponseMode::force, {}});
     for (IntegratorKind k : {IntegratorKind::euler, IntegratorKind::symplectic, IntegratorKind::heun, IntegratorKind::rk4}) {
@@ -71,7 +71,8 @@ std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end) {
         for (CollisionMode m : {CollisionMode::discrete, CollisionMode::swept, CollisionMode::split})
             out.push_back({k, m, ResponseMode::impulse, {}});
     }
-    for (EnergyEnsemble& e : out) {
+    return sweep.map<EnergyEnsemble>(out.size(), [&](std::size_t i) {
+        EnergyEnsemble e = out[i];
         e.fewest_bounces = ~std::size_t(0);
         for (int k = 0; k < phases; ++k) {
             const auto [change, bounces] = run_phase(e, dt, t_end, k);
@@ -83,8 +84,8 @@ std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end) {
         e.min = v.front();
         e.max = v.back();
         e.median = 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-    return out;
+        return e;
+    });
 }
 
 void write_energy_ensembles(std::FILE* summary, std::FILE* per_phase, const std::vector<EnergyEnsemble>& es) {

@@ -13,6 +13,7 @@
 
 #include "sim/scene.h"
 #include "studies/study.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
 
@@ -26,7 +27,13 @@ struct EnergyEnsemble {
     std::string label() const;     // e.g. "rk4/split/impulse"
 };
 
-std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end);
+// The ensembles are independent runs: items of `sweep` (studies/sweep.h).
+std::vector<EnergyEnsemble> energy_ensembles(double dt, double t_end, Sweep& sweep);
+
+template <class A>
+void fields(A& a, EnergyEnsemble& e) {
+    a(e.integrator, e.collisions, e.response, e.change, e.min, e.median, e.max, e.fewest_bounces);
+}
 
 // CSV: index,label,min,median,max,abs_max (one row per ensemble) and the per-phase table.
 void write_energy_ensembles(std::FILE* summary, std::FILE* phases, const std::vector<EnergyEnsemble>& e);

@@ -41,9 +41,11 @@ Sampled sampled_run(const Plan<T>& plan, long long every) {
     return out;
 }
 
-inline double process_cpu_seconds() {
+// The calling thread's CPU time: a parallel sweep (studies/sweep.h) runs other
+// configurations in other threads at the same time, which the process clock would count.
+inline double thread_cpu_seconds() {
     timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
@@ -63,9 +65,9 @@ Timed timed_run(const Plan<T>& plan, double min_seconds) {
     int runs = 0;
     do {
         World<T> w = make_world(plan, false);
-        const double c0 = process_cpu_seconds();
+        const double c0 = thread_cpu_seconds();
         for (long long k = 0; k < n; ++k) step(w);
-        total += process_cpu_seconds() - c0;
+        total += thread_cpu_seconds() - c0;
         ++runs;
         out.substeps = w.substeps;
         out.stable = out.stable && !find_instability(w);

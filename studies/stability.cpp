@@ -64,12 +64,14 @@
 #include "sim/stability.h"
 #include "sim/step.h"
 #include "sim/world.h"
+#include "studies/archive_types.h"
 #include "studies/drag_fall_error.h"
 #include "studies/fit.h"
 #include "studies/progress.h"
 #include "studies/sim_runs.h"
 #include "studies/stability_smoke.h"
 #include "studies/study_files.h"
+#include "studies/sweep.h"
 #include "studies/text_format.h"
 
 namespace eulerlab {
@@ -224,6 +226,9 @@ struct ReferenceRun {
     ReferenceStats stats;
 };
 
+template <class A>
+void fields(A& a, ReferenceRun& r) { a(r.traj, r.estimate, r.estimate_velocity, r.closed_form, r.y_scale, r.v_scale, r.stats); }
+
 ReferenceRun reference_for(const Case& c) {
     Scene s = c.scene;
     s.run.t_end = c.t_end;
@@ -272,6 +277,12 @@ struct Point {
     double yard_error = nan_v, yard_floor = nan_v;
     bool yard_ok = false;
 };
+
+template <class A>
+void fields(A& a, Point& p) {
+    a(p.scene, p.kind, p.scalar, p.dt, p.tolerance, p.h, p.steps, p.substeps, p.stable, p.err, p.closed_form, p.floor,
+      p.roundoff, p.resolved, p.above_roundoff, p.in_fit, p.closed_yard, p.yard_error, p.yard_floor, p.yard_ok);
+}
 
 bool has_closed_yardstick(const std::string& scene) { return scene == "drag" || scene == "free"; }
 
@@ -414,38 +425,43 @@ std::vector<Point*> series_of(std::vector<Point>& pts, const std::string& scene,
 // ------------------------------------------------------------------------ sweeps
 
 std::vector<Point> convergence_sweep(const std::vector<Case>& cases, const std::vector<ReferenceRun>& refs,
-                                     const Sizes& z, Progress& progress) {
-    std::vector<Point> pts;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        for (IntegratorKind kind : all_integrators) {
-            // Swept and split contacts take the impulse; the book's scheme is its force.
-            if (kind == IntegratorKind::book && cases[i].scene.run.collisions != CollisionMode::discrete) {
-                progress.tick();
-                continue;
-            }
-            if (kind == IntegratorKind::adaptive) {
-                const long long every = std::llround(cases[i].spacing / sample_dt);
-                for (double tol : z.tolerances)
-                    pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, every));
-            } else {
-                const bool closed = has_closed_yardstick(cases[i].name);
-                for (int k : closed ? z.closed_ks : z.ks)
-                    pts.push_back(run_point<double>(cases[i], refs[i], kind, cases[i].spacing / k, nan_v, k));
-            }
+                                     const Sizes& z, Sweep& sweep, Progress& progress) {
+    std::vector<std::pair<std::size_t, IntegratorKind>> items;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        for (IntegratorKind kind : all_integrators) items.emplace_back(i, kind);
+    return flatten(sweep.map<std::vector<Point>>(items.size(), [&](std::size_t j) {
+        const auto [i, kind] = items[j];
+        std::vector<Point> pts;
+        // Swept and split contacts take the impulse; the book's scheme is its force.
+        if (kind == IntegratorKind::book && cases[i].scene.run.collisions != CollisionMode::discrete) {
             progress.tick();
+            return pts;
         }
-    }
-    return pts;
+        if (kind == IntegratorKind::adaptive) {
+            const long long every = std::llround(cases[i].spacing / sample_dt);
+            for (double tol : z.tolerances)
+                pts.push_back(run_point<double>(cases[i], refs[i], kind, sample_dt, tol, every));
+        } else {
+            const bool closed = has_closed_yardstick(cases[i].name);
+            for (int k : closed ? z.closed_ks : z.ks)
+                pts.push_back(run_point<double>(cases[i], refs[i], kind, cases[i].spacing / k, nan_v, k));
+        }
+        progress.tick();
+        return pts;
+    }));
 }
 
-std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const Sizes& z, Progress& progress) {
-    std::vector<Point> pts;
-    for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::symplectic}) {
+std::vector<Point> float_sweep(const Case& drag, const ReferenceRun& ref, const Sizes& z, Sweep& sweep,
+                               Progress& progress) {
+    const std::vector<IntegratorKind> kinds{IntegratorKind::book, IntegratorKind::symplectic};
+    return flatten(sweep.map<std::vector<Point>>(kinds.size(), [&](std::size_t j) {
+        std::vector<Point> pts;
         for (int k : z.float_ks)
-            pts.push_back(run_point<float>(drag, ref, kind, sample_dt / k, nan_v, std::llround(drag.spacing * k / sample_dt)));
+            pts.push_back(run_point<float>(drag, ref, kinds[j], sample_dt / k, nan_v,
+                                           std::llround(drag.spacing * k / sample_dt)));
         progress.tick();
-    }
-    return pts;
+        return pts;
+    }));
 }
 
 // ------------------------------------------------------------------------ tables
@@ -892,14 +908,18 @@ StudySummary run_stability_study(const StudyContext& ctx) {
                                      drag_bounce_case(z.t_impact, CollisionMode::discrete),
                                      drag_bounce_case(z.t_impact, CollisionMode::swept),
                                      drag_bounce_case(z.t_impact, CollisionMode::split)};
-    std::vector<ReferenceRun> refs;
-    for (const Case& c : cases) {
-        refs.push_back(reference_for(c));
+    Sweep& sweep = *ctx.sweep;
+    // Every shard needs the references: each run is compared with its case's.
+    const std::vector<ReferenceRun> refs = sweep.map<ReferenceRun>(cases.size(), [&](std::size_t i) {
+        ReferenceRun r = reference_for(cases[i]);
         progress.tick();
-    }
+        return r;
+    }, Share::every_shard);
 
-    std::vector<Point> pts = convergence_sweep(cases, refs, z, progress);
-    std::vector<Point> fpts = float_sweep(cases[0], refs[0], z, progress);
+    std::vector<Point> pts = convergence_sweep(cases, refs, z, sweep, progress);
+    std::vector<Point> fpts = float_sweep(cases[0], refs[0], z, sweep, progress);
+    const std::shared_ptr<const stability_smoke::Measured> smoke = stability_smoke::measure(smoke_sizes, sweep, progress);
+    if (sweep.partial()) return s;
 
     std::vector<OrderFit> fits;
     auto by_h = [](const Point& p) { return p.h; };
@@ -962,7 +982,7 @@ StudySummary run_stability_study(const StudyContext& ctx) {
              "five methods on two lines: book = symplectic = substep (identical), euler and implicit within " +
                  fixed(100.0 * largest_difference(pts, "drag", IntegratorKind::euler, IntegratorKind::implicit), 0) +
                  " %");
-    const double smoke_limit = stability_smoke::run(ctx, s, smoke_sizes, progress);
+    const double smoke_limit = stability_smoke::write(ctx, s, smoke_sizes, *smoke);
     add_reference_finding(s, ref_max, ref_cf);
     s.explanation = explanation(fits, fb, sample_dt / z.ks.back(), smoke_limit);
     s.extra["asymptotic_range_rule"] =

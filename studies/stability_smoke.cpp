@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <string>
@@ -254,6 +255,16 @@ Scan scan(const Smoke& s, IntegratorKind kind, const Sizes& z) {
     return sc;
 }
 
+template <class A>
+void fields(A& a, ScanPoint& p) { a(p.dt, p.decays, p.bounded, p.period, p.u); }
+
+template <class A>
+void fields(A& a, Transition& t) { a(t.below, t.above, t.stable_below); }
+
+// Without the smoke it was made for: the caller points it back at its own.
+template <class A>
+void fields(A& a, Scan& s) { a(s.kind, s.predicted, s.unit, s.pts, s.equilibrium, s.rest); }
+
 const Scan* find_scan(const std::vector<Scan>& ss, const std::string& scene, IntegratorKind kind) {
     for (const Scan& s : ss)
         if (s.smoke->name == scene && s.kind == kind) return &s;
@@ -313,15 +324,29 @@ SmokeRun smoke_run(const Smoke& s, IntegratorKind kind, double dt, double t_end)
     return r;
 }
 
-std::vector<SmokeRun> stable_option_runs(const std::vector<Smoke>& smokes, const Sizes& z, Progress& progress) {
-    std::vector<SmokeRun> out;
+template <class A>
+void fields(A& a, SmokeRun& r) {
+    a(r.scene, r.integrator, r.dt, r.stable, r.max_speed_ratio, r.final_error, r.unstable_t, r.cause, r.speed);
+}
+
+std::vector<SmokeRun> stable_option_runs(const std::vector<Smoke>& smokes, const Sizes& z, Sweep& sweep,
+                                         Progress& progress) {
+    struct Item {
+        const Smoke* s;
+        IntegratorKind kind;
+        double dt;
+    };
+    std::vector<Item> items;
     for (const Smoke& s : smokes) {
         if (s.name != "smoke_wind" && s.name != "smoke_thrown") continue;
         for (IntegratorKind kind : {IntegratorKind::book, IntegratorKind::euler, IntegratorKind::heun,
                                     IntegratorKind::rk4, IntegratorKind::implicit, IntegratorKind::substep})
-            for (double dt : {book_dt, 1.0}) out.push_back(smoke_run(s, kind, dt, z.t_run));
-        progress.tick();
+            for (double dt : {book_dt, 1.0}) items.push_back({&s, kind, dt});
     }
+    std::vector<SmokeRun> out = sweep.map<SmokeRun>(items.size(), [&](std::size_t i) {
+        return smoke_run(*items[i].s, items[i].kind, items[i].dt, z.t_run);
+    });
+    progress.tick(2);
     return out;
 }
 
@@ -595,21 +620,36 @@ Sizes sizes_for(bool quick) {
 
 long long ticks() { return 2 * long(limit_integrators.size()) + 1 + 2; }
 
-double run(const StudyContext& ctx, StudySummary& s, const Sizes& z, Progress& progress) {
-    const std::vector<Smoke> smokes = {make_smoke("smoke_wind", Wind::book, {0.0, 0.0}),
-                                       make_smoke("smoke_fall", Wind::none, {0.0, 0.0}),
-                                       make_smoke("smoke_thrown", Wind::none, {20.0, 0.0}),
-                                       make_smoke("smoke_relative", Wind::relative, {0.0, 0.0})};
+struct Measured {
+    std::vector<Smoke> smokes;
     std::vector<Scan> scans;
-    scans.reserve(2 * limit_integrators.size() + 1);
+    std::vector<SmokeRun> runs;
+};
+
+std::shared_ptr<const Measured> measure(const Sizes& z, Sweep& sweep, Progress& progress) {
+    auto m = std::make_shared<Measured>();
+    m->smokes = {make_smoke("smoke_wind", Wind::book, {0.0, 0.0}), make_smoke("smoke_fall", Wind::none, {0.0, 0.0}),
+                 make_smoke("smoke_thrown", Wind::none, {20.0, 0.0}),
+                 make_smoke("smoke_relative", Wind::relative, {0.0, 0.0})};
+    const std::vector<Smoke>& smokes = m->smokes;
+    std::vector<std::pair<const Smoke*, IntegratorKind>> items;
     for (const Smoke* sm : {&smokes[0], &smokes[1]})
-        for (IntegratorKind kind : limit_integrators) {
-            scans.push_back(scan(*sm, kind, z));
-            progress.tick();
-        }
-    scans.push_back(scan(smokes[3], IntegratorKind::book, z));
-    progress.tick();
-    const std::vector<SmokeRun> runs = stable_option_runs(smokes, z, progress);
+        for (IntegratorKind kind : limit_integrators) items.emplace_back(sm, kind);
+    items.emplace_back(&smokes[3], IntegratorKind::book);
+    m->scans = sweep.map<Scan>(items.size(), [&](std::size_t i) {
+        Scan sc = scan(*items[i].first, items[i].second, z);
+        progress.tick();
+        return sc;
+    });
+    for (std::size_t i = 0; i < items.size(); ++i) m->scans[i].smoke = items[i].first;
+    m->runs = stable_option_runs(smokes, z, sweep, progress);
+    return m;
+}
+
+double write(const StudyContext& ctx, StudySummary& s, const Sizes& z, const Measured& m) {
+    const std::vector<Smoke>& smokes = m.smokes;
+    const std::vector<Scan>& scans = m.scans;
+    const std::vector<SmokeRun>& runs = m.runs;
     {
         using study_files::open_table;
         write_limits(open_table(ctx, s, "stability-limits.csv").get(), scans);

@@ -12,6 +12,8 @@
 // perturbation along the motion at the rate |λ| = 2 k v_eq / m (across it: k v_eq / m).
 #pragma once
 
+#include <memory>
+
 #include "studies/progress.h"
 #include "studies/study.h"
 
@@ -32,6 +34,10 @@ long long ticks();
 // Runs the scans and runs, writes the tables and plots into ctx.out_dir, adds the
 // figures and findings to s. Returns the book's linear limit m/(k v_eq) in the book's
 // wind (s), for the study's plain-words explanation.
-double run(const StudyContext& ctx, StudySummary& s, const Sizes& z, Progress& progress);
+// The runs (items of `sweep`), then their tables, plots and figures; write returns the
+// linear stability limit of the book's scheme for the smoke in the book's wind (s).
+struct Measured;
+std::shared_ptr<const Measured> measure(const Sizes& z, Sweep& sweep, Progress& progress);
+double write(const StudyContext& ctx, StudySummary& s, const Sizes& z, const Measured& m);
 
 }  // namespace eulerlab::stability_smoke

@@ -88,17 +88,64 @@ const StudyInfo* find_study(const std::string& name) {
     return nullptr;
 }
 
-StudySummary run_study(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed) {
+namespace {
+
+struct StudySetup {
+    bool quick = false;
+    std::uint64_t seed = 1;
+};
+
+template <class A>
+void fields(A& a, StudySetup& s) { a(s.quick, s.seed); }
+
+std::string identity_of(const StudySetup& s) {
+    return std::string(s.quick ? "quick" : "full") + " size, seed " + std::to_string(s.seed);
+}
+
+StudySummary run_with(const StudyInfo& info, const StudySetup& setup, const std::string& out_root, Sweep& sweep) {
     StudyContext ctx;
-    ctx.quick = quick;
+    ctx.quick = setup.quick;
     ctx.out_dir = out_root + "/" + info.name;
-    ctx.seed = seed;
+    ctx.seed = setup.seed;
+    ctx.sweep = &sweep;
+    std::vector<GnuplotJob> plots;
+    ctx.plots = &plots;
     std::filesystem::create_directories(ctx.out_dir);
     StudySummary s = info.run(ctx);
     s.study = info.name;
-    s.quick = quick;
+    s.quick = setup.quick;
+    if (sweep.partial()) return s;
+    run_gnuplot_jobs(plots);
     write_summary(s, ctx.out_dir + "/summary.json");
     return s;
+}
+
+}  // namespace
+
+StudySummary run_study(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed) {
+    Sweep sweep;
+    return run_with(info, {quick, seed}, out_root, sweep);
+}
+
+std::string run_study_shard(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed,
+                            ShardSpec shard) {
+    Sweep sweep = Sweep::sharded(shard);
+    const StudySetup setup{quick, seed};
+    run_with(info, setup, out_root, sweep);
+    ShardRecord& r = sweep.record();
+    r.kind = "study";
+    r.name = info.name;
+    r.identity = identity_of(setup);
+    r.setup = archive::to_bytes(setup);
+    const std::string path = out_root + "/" + info.name + "/" + shard_file_name(shard);
+    write_shard_record(r, path);
+    return path;
+}
+
+StudySummary merge_study(const StudyInfo& info, std::vector<ShardRecord> shards, const std::string& out_root) {
+    const StudySetup setup = archive::from_bytes<StudySetup>(shards.front().setup);
+    Sweep sweep = Sweep::replay(std::move(shards));
+    return run_with(info, setup, out_root, sweep);
 }
 
 }  // namespace eulerlab

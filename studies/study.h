@@ -11,12 +11,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "studies/gnuplot.h"
+#include "studies/sweep.h"
+
 namespace eulerlab {
 
 struct StudyContext {
     bool quick = false;          // quick size: seconds, run in CI against thresholds
     std::string out_dir;         // DIR/NAME, created before the study runs
     std::uint64_t seed = 1;      // for every random placement of the study
+    // Runs the study's sweeps (studies/sweep.h): in parallel, one shard's share, or
+    // replayed from shard records. A study returns right after its sweeps when
+    // sweep->partial(): a shard aggregates nothing.
+    Sweep* sweep = nullptr;
+    // Plots to draw once the study has written its tables (study_files::plot), all
+    // together (run_gnuplot_jobs); nullptr: each drawn at once.
+    std::vector<GnuplotJob>* plots = nullptr;
 };
 
 // One named figure: a number, its unit, and what it means (the key's documentation).
@@ -67,5 +77,14 @@ const StudyInfo* find_study(const std::string& name);
 
 // Runs one study into out_root/NAME and writes its summary.json.
 StudySummary run_study(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed = 1);
+
+// Runs shard K/N of a study's runs and writes their results to
+// out_root/NAME/shard-K-of-N.bin (and nothing else); returns that path.
+std::string run_study_shard(const StudyInfo& info, bool quick, const std::string& out_root, std::uint64_t seed,
+                            ShardSpec shard);
+
+// The study from the records of all its shards (checked with check_shard_set): the same
+// files in out_root/NAME as run_study writes, without running anything.
+StudySummary merge_study(const StudyInfo& info, std::vector<ShardRecord> shards, const std::string& out_root);
 
 }  // namespace eulerlab

@@ -35,8 +35,8 @@ inline std::string table_path(const StudyContext& ctx, const std::string& name) 
 inline std::string num(double v) { return format_number(v); }
 
 // Copies reports/SCRIPT into the study folder (once) and runs it for png and svg with
-// the given variables plus out (ctx.out_dir/BASE) and fmt; the PNG joins the summary's
-// plots, in the order drawn.
+// the given variables plus out (ctx.out_dir/BASE) and fmt (at the end of the study when
+// ctx.plots queues them); the PNG joins the summary's plots, in the order drawn.
 inline void plot(const StudyContext& ctx, StudySummary& s, const std::string& script, const std::string& base,
                  GnuplotVars vars) {
     const std::string src = reports_source_dir() + "/" + script;
@@ -49,7 +49,8 @@ inline void plot(const StudyContext& ctx, StudySummary& s, const std::string& sc
     for (const char* fmt : {"png", "svg"}) {
         GnuplotVars v = vars;
         v.emplace_back("fmt", gp_string(fmt));
-        run_gnuplot(src, v);
+        if (ctx.plots) ctx.plots->push_back({src, std::move(v)});
+        else run_gnuplot(src, v);
         s.files.push_back(base + "." + fmt);
     }
     s.plots.push_back(base + ".png");

@@ -6,14 +6,29 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <ctime>
 
 #include "reference/compare.h"
 #include "sim/plan.h"
 #include "sim/run.h"
+#include "studies/archive_types.h"
 #include "studies/progress.h"
 #include "studies/study_geometry.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
+
+template <class A>
+void fields(A& a, RunWork& w) { a(w.particle_steps, w.rhs_evals, w.contact_tests, w.integrator, w.collisions); }
+
+template <class A>
+void fields(A& a, TuneCandidate& c) {
+    a(c.divisor, c.dt, c.smallest, c.stable, c.instability, c.step_length, c.missed_share, c.tunnel_safe, c.abandoned,
+      c.t_reached, c.max_position_error, c.rms_position_error, c.work, c.cost, c.cpu_measured, c.timed_runs);
+}
+
+template <class A>
+void fields(A& a, TuneConfig& c) { a(c.integrator, c.collisions, c.response, c.scalar, c.candidates, c.pilot, c.stop); }
 
 namespace {
 
@@ -76,6 +91,9 @@ double max_speed_of(const Trajectory& tr) {
         if (e.kind != EventKind::wrap) v = std::max(v, std::fabs(e.vn_in));
     return v;
 }
+
+template <class A>
+void fields(A& a, ReferenceRun& r) { a(r.trajectory, r.error, r.stats, r.max_speed); }
 
 ReferenceRun run_reference(const Scene& scene, const TuneOptions& opt) {
     const Plan<double> plan = compile_plan<double>(scene);
@@ -185,10 +203,21 @@ RunOutcome simulate(const Scene& scene, long long every, Trajectory* out,
     return run_simulation<T>(plan, ro, out ? collect_into<T>(*out) : SampleSink<T>([](double, const State<T>&) {}));
 }
 
+double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// The measured CPU is this thread's, around the whole run: the process clock the run
+// reports would also count the other runs of a parallel sweep.
 RunOutcome simulate(const Scene& scene, long long every, Trajectory* out,
                     const std::function<bool(long long, long long)>& keep_going = {}) {
-    return stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, out, keep_going)
-                                               : simulate<double>(scene, every, out, keep_going);
+    const double c0 = thread_cpu_seconds();
+    RunOutcome r = stored_as_float(scene.run.scalar) ? simulate<float>(scene, every, out, keep_going)
+                                                     : simulate<double>(scene, every, out, keep_going);
+    r.cpu_seconds = thread_cpu_seconds() - c0;
+    return r;
 }
 
 std::string describe(const Instability& u) {
@@ -320,9 +349,17 @@ TuneCandidate measure_or_reuse(const Scene& base, const TuneConfig& c, int k, co
     return measure(base, c, k, ref, sw);
 }
 
-// The timestep budget: the two closed-form limits and a pilot of each configuration.
-TimestepBudget budget_of(const Scene& base, std::vector<TuneConfig>& configs, const ReferenceRun& ref,
-                         const TuneSweep& sw, const TuneOptions& opt) {
+// The pilot runs of one configuration (TuneOptions::pilot_divisors).
+std::vector<TuneCandidate> pilot_of(const Scene& base, const TuneConfig& c, const ReferenceRun& ref,
+                                    const TuneSweep& sw, const TuneOptions& opt) {
+    std::vector<TuneCandidate> out;
+    for (int k : opt.pilot_divisors) out.push_back(measure(base, c, k, ref, sw));
+    return out;
+}
+
+// The timestep budget: the two closed-form limits and the pilot of each configuration.
+TimestepBudget budget_of(const Scene& base, const std::vector<TuneConfig>& configs, const TuneSweep& sw,
+                         const TuneOptions& opt) {
     TimestepBudget b;
     b.tolerances = opt.budget_tolerances;
     b.max_speed = sw.max_speed;
@@ -330,12 +367,9 @@ TimestepBudget budget_of(const Scene& base, std::vector<TuneConfig>& configs, co
     for (int k : opt.pilot_divisors) b.pilot_dt.push_back(base.run.dt / double(k));
     const Plan<double> plan = compile_plan<double>(base);
     const double tunnel_dt = sw.max_speed > 0.0 ? sw.max_step_length / sw.max_speed : inf;
-    for (TuneConfig& c : configs) {
+    for (const TuneConfig& c : configs) {
         std::vector<std::pair<double, double>> points;
-        for (int k : opt.pilot_divisors) {
-            c.pilot.push_back(measure(base, c, k, ref, sw));
-            points.emplace_back(c.pilot.back().dt, c.pilot.back().max_position_error);
-        }
+        for (const TuneCandidate& p : c.pilot) points.emplace_back(p.dt, p.max_position_error);
         b.lines.push_back(budget_line(c.integrator, c.collisions, c.scalar, stability_dt(plan, c.integrator, sw.max_speed),
                                       c.collisions == CollisionMode::discrete ? tunnel_dt : inf, points,
                                       b.tolerances));
@@ -420,7 +454,11 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.has_contacts = base.ground.has_value() || !base.obstacle.empty();
     sw.reference_rtol = opt.reference.rtol;
 
-    const ReferenceRun ref = run_reference(base, opt);
+    Sweep here;
+    Sweep& runs = opt.sweep ? *opt.sweep : here;
+    // Every shard needs the reference: each run is compared with it.
+    const ReferenceRun ref =
+        runs.map<ReferenceRun>(1, [&](std::size_t) { return run_reference(base, opt); }, Share::every_shard)[0];
     sw.reference_error = ref.error;
     const double reference_particle_seconds = double(sw.particles) * sw.t_end;
     sw.reference_stats = ref.stats;
@@ -440,10 +478,21 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.max_cost = opt.max_cost_factor * sw.reference_cost;
 
     sw.configs = configurations(opt, sw.scalars, sw.has_contacts);
-    sw.budget = budget_of(base, sw.configs, ref, sw, opt);
-    if (opt.on_budget) opt.on_budget(sw);
+    // The configurations are independent: item i of both sweeps is configuration i, so a
+    // shard holds the pilot its ladder reuses.
+    const std::vector<std::vector<TuneCandidate>> pilots = runs.map<std::vector<TuneCandidate>>(
+        sw.configs.size(), [&](std::size_t i) { return pilot_of(base, sw.configs[i], ref, sw, opt); });
+    for (std::size_t i = 0; i < sw.configs.size(); ++i) sw.configs[i].pilot = pilots[i];
+    if (!runs.partial()) {
+        sw.budget = budget_of(base, sw.configs, sw, opt);
+        if (opt.on_budget) opt.on_budget(sw);
+    }
     Progress progress("tune " + scene.source, static_cast<long long>(sw.configs.size() * opt.divisors.size()));
-    for (TuneConfig& c : sw.configs) sweep_config(base, c, tolerances, opt, ref, sw, progress);
+    sw.configs = runs.map<TuneConfig>(sw.configs.size(), [&](std::size_t i) {
+        TuneConfig c = sw.configs[i];
+        sweep_config(base, c, tolerances, opt, ref, sw, progress);
+        return c;
+    });
     return sw;
 }
 

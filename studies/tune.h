@@ -55,6 +55,7 @@
 namespace eulerlab {
 
 struct TuneSweep;
+class Sweep;
 
 struct TuneOptions {
     // Particles simulated: the first N in scene order (explicit ones, then generated).
@@ -101,6 +102,10 @@ struct TuneOptions {
     // Called with the sweep once the reference, the criteria and the budget are known,
     // before the ladder is swept (`eulerlab tune` prints the budget there).
     std::function<void(const TuneSweep&)> on_budget;
+    // Runs the configurations (studies/sweep.h): in parallel, one shard's share, or
+    // replayed from shard records; nullptr: in parallel, here. A shard's sweep holds only
+    // its configurations' candidates, and no budget (on_budget is not called).
+    Sweep* sweep = nullptr;
 };
 
 // A tolerance the reference cannot resolve, or a bad tolerance or option.

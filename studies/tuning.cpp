@@ -27,6 +27,7 @@
 #include "sim/run.h"
 #include "sim/scene_toml.h"
 #include "studies/study_files.h"
+#include "studies/sweep.h"
 #include "studies/tune.h"
 
 namespace eulerlab {
@@ -258,6 +259,9 @@ struct Stagnation {
     double longest = 0.0;     // s: longest stuck window in float
     double dt = 0.0;          // s: the step used
 };
+
+template <class A>
+void fields(A& a, Stagnation& s) { a(s.particles, s.control, s.longest, s.dt); }
 
 // Longest run of samples (s) over which the simulated position is bit-for-bit constant,
 // the simulated velocity is not zero and the reference moves by more than 0.1 m.
@@ -524,11 +528,16 @@ std::string explanation_of(const StudySummary& s, const std::vector<PresetRun>& 
 
 StudySummary run_tuning_study(const StudyContext& ctx) {
     StudySummary s;
-    const TuneOptions opt = options_for(ctx.quick);
+    TuneOptions opt = options_for(ctx.quick);
+    opt.sweep = ctx.sweep;
+    std::vector<TuneSweep> sweeps;
+    for (const Preset& p : presets) sweeps.push_back(sweep_scene(load_preset(p), tolerances, opt));
+    const Stagnation st = ctx.sweep->map<Stagnation>(1, [](std::size_t) { return count_stagnation(); })[0];
+    if (ctx.sweep->partial()) return s;
     std::vector<PresetRun> runs;
-    for (const Preset& p : presets) {
-        const TuneSweep sweep = sweep_scene(load_preset(p), tolerances, opt);
-        PresetRun run{p, {}};
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+        const TuneSweep& sweep = sweeps[i];
+        PresetRun run{presets[i], {}};
         for (double t : tolerances) run.results.push_back(evaluate_sweep(sweep, t));
         write_candidates(ctx, s, run);
         write_picks(ctx, s, run);
@@ -538,7 +547,6 @@ StudySummary run_tuning_study(const StudyContext& ctx) {
         add_preset_figures(s, run);
         runs.push_back(std::move(run));
     }
-    const Stagnation st = count_stagnation();
     s.add("float_stuck_particles_book_code", double(st.particles), "1",
           "book-code, first 100 particles, symplectic + swept at dt = 1 ms in float: particles whose position stays "
           "bit-for-bit constant for >= 1 s while their velocity is not zero and the reference moves them > 0.1 m");

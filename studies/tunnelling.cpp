@@ -38,6 +38,7 @@
 #include "studies/progress.h"
 #include "studies/study_files.h"
 #include "studies/study_geometry.h"
+#include "studies/sweep.h"
 
 namespace eulerlab {
 
@@ -300,6 +301,34 @@ Sweeps run_sweeps(const Sizes& z, Rng& rng) {
     return out;
 }
 
+template <class A>
+void fields(A& a, TunnelCount& c) { a(c.hits, c.tunnelled, c.mismatches); }
+
+template <class A>
+void fields(A& a, Row& r) { a(r.mode, r.tol, r.beam, r.ratio, r.b, r.count, r.predicted); }
+
+template <class A>
+void fields(A& a, Sweeps& s) { a(s.ratio_rows, s.impact_rows); }
+
+template <class A>
+void fields(A& a, PresetCount& c) {
+    a(c.end_inside_obstacle, c.end_below_ground, c.rim_tunnels, c.wedged, c.in_ground, c.max_penetration);
+}
+
+// Everything the study measures, from the sweep's two items.
+struct Measured {
+    Sweeps sw;
+    Row control{}, at1{};
+    double onset0 = 0.0, onset1 = 0.0;
+    PresetCount book;
+};
+
+template <class A>
+void fields(A& a, Measured& m) { a(m.sw, m.control, m.at1, m.onset0, m.onset1, m.book); }
+
+// v dt/(2R) at which discrete collisions miss 1 % of a uniform beam (tol 0).
+double beam_1pct_ratio() { return geometry::step_length_for_beam_fraction(reach, reach, 0.01) / (2.0 * R); }
+
 void write_predictions(const StudyContext& ctx, StudySummary& s) {
     study_files::File f = study_files::open_table(ctx, s, "tunnelling-prediction-ratio.csv");
     std::fputs("ratio,head_on_tol0,beam_tol0,head_on_tol1,beam_tol1\n", f.get());
@@ -412,10 +441,26 @@ void add_findings(StudySummary& s, double onset_predicted, double ratio5_predict
 
 StudySummary run_tunnelling_study(const StudyContext& ctx) {
     const Sizes z = sizes_for(ctx.quick);
-    Rng rng = make_rng(ctx.seed, RngStream::study);
     StudySummary s;
 
-    const Sweeps sw = run_sweeps(z, rng);
+    // The runs draw from one generator in turn (their phases and impact parameters), so
+    // they are one item of the sweep; the preset count, which draws nothing, is the other.
+    const std::vector<Measured> parts = ctx.sweep->map<Measured>(2, [&](std::size_t i) {
+        Measured m;
+        if (i == 1) {
+            m.book = count_book_text_escapes();
+            return m;
+        }
+        Rng rng = make_rng(ctx.seed, RngStream::study);
+        m.sw = run_sweeps(z, rng);
+        m.control = measure(CollisionMode::discrete, 0.0, false, 5.0, 0.0, z.particles, rng);
+        m.onset0 = measured_onset(0.0, z.onset_particles, rng);
+        m.onset1 = measured_onset(book_tolerance, z.onset_particles, rng);
+        m.at1 = measure(CollisionMode::discrete, 0.0, true, beam_1pct_ratio(), 0.0, 5 * z.beam_particles, rng);
+        return m;
+    });
+    if (ctx.sweep->partial()) return s;
+    const Sweeps& sw = parts[0].sw;
     {
         study_files::File f = study_files::open_table(ctx, s, "tunnelling-ratio.csv");
         write_rows(f.get(), sw.ratio_rows);
@@ -424,12 +469,11 @@ StudySummary run_tunnelling_study(const StudyContext& ctx) {
     }
     write_predictions(ctx, s);
 
-    const Row control = measure(CollisionMode::discrete, 0.0, false, 5.0, 0.0, z.particles, rng);
-    const double onset0 = measured_onset(0.0, z.onset_particles, rng);
-    const double onset1 = measured_onset(book_tolerance, z.onset_particles, rng);
+    const Row& control = parts[0].control;
+    const double onset0 = parts[0].onset0, onset1 = parts[0].onset1;
     const double pred0 = geometry::head_on_onset_ratio(R, r, 0.0);
     const double pred1 = geometry::head_on_onset_ratio(R, r, book_tolerance);
-    const PresetCount book = count_book_text_escapes();
+    const PresetCount& book = parts[1].book;
     const SweepFigures f = sweep_figures(sw);
 
     s.add("discrete_max_abs_error", f.fixed_max_error, "1",
@@ -472,7 +516,7 @@ StudySummary run_tunnelling_study(const StudyContext& ctx) {
     // The step for a missed share of a uniform beam (tol 0), and the beam measured there.
     const double L1 = geometry::step_length_for_beam_fraction(reach, reach, 0.01);
     const double L01 = geometry::step_length_for_beam_fraction(reach, reach, 0.001);
-    const Row at1 = measure(CollisionMode::discrete, 0.0, true, L1 / (2.0 * R), 0.0, 5 * z.beam_particles, rng);
+    const Row& at1 = parts[0].at1;
     // The book's particle (m = 1 kg, r = 0.1 m, rho 1.23, Cd 0.6) at its terminal speed sqrt(m g / k).
     const double k_drag = 0.5 * 1.23 * (3.14159265358979323846 * r * r) * 0.6;
     const double v_terminal = std::sqrt(1.0 * 9.8 / k_drag);

@@ -64,6 +64,12 @@ gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.tune
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+# Parallel sweeps and shards: 1 against 3 threads, 2 and 3 shards merged against one run,
+# for a quick study and for tune; bad shards and merges are exit 2 (README, "Threads and
+# shards of a sweep").
+add_test(NAME cli.sweep_shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.sweep_shards PROPERTIES TIMEOUT 300)
 # Reproducible decisions: the quick tuning study twice, once beside a CPU hog, writes the
 # same files but for the columns named as measured time (README, "Output files").
 add_test(NAME report.repro_tuning COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_tuning.sh $<TARGET_FILE:eulerlab>)
