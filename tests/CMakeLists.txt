@@ -70,10 +70,6 @@ set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep_shards
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.sweep_shards PROPERTIES TIMEOUT 300)
-# Reproducible decisions: the quick tuning study twice, once beside a CPU hog, writes the
-# same files but for the columns named as measured time (README, "Output files").
-add_test(NAME report.repro_tuning COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_tuning.sh $<TARGET_FILE:eulerlab>)
-set_tests_properties(report.repro_tuning PROPERTIES TIMEOUT 600)
 
 # Quick studies and their regression thresholds: each study runs at its quick size into
 # one results folder; the check then compares every summary with tests/thresholds.toml.
@@ -88,6 +84,13 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/quick_studies.cmake)
 add_test(NAME study.thresholds
          COMMAND $<TARGET_FILE:eulerlab> check ${CMAKE_CURRENT_SOURCE_DIR}/thresholds.toml ${EULERLAB_QUICK_RESULTS})
 set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies)
+
+# Reproducible decisions: the quick tuning study twice (the first is study.tuning's run),
+# once beside a CPU hog, writes the same files but for the columns named as measured
+# time (README, "Output files").
+add_test(NAME report.repro_tuning
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repro_tuning.sh $<TARGET_FILE:eulerlab> ${EULERLAB_QUICK_RESULTS})
+set_tests_properties(report.repro_tuning PROPERTIES FIXTURES_REQUIRED quick_studies TIMEOUT 600)
 
 add_test(NAME cli.check_fails_out_of_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)

@@ -3,9 +3,12 @@
 # decides, run twice, the second time beside a CPU hog (a busy loop this script starts
 # and kills), writes the same files, except the columns named as measured time
 # (strip_measured.sh). Decisions on counted work cannot move with the machine's load.
-# Usage: repro_tuning.sh EULERLAB
+# The first run is the one study.tuning made (RESULTS_DIR/tuning) when given, so that
+# `make test` runs the study once less.
+# Usage: repro_tuning.sh EULERLAB [RESULTS_DIR]
 set -u
 exe=$1
+first=${2:-}
 here=$(dirname "$0")
 work=$(mktemp -d)
 hog=
@@ -13,7 +16,11 @@ cleanup() { [ -n "$hog" ] && kill "$hog" 2>/dev/null; rm -rf "$work"; }
 trap cleanup EXIT
 . "$here/cli_checks.sh"
 
-expect 0 "quick tuning study, first run" -- "$exe" study tuning --quick --out "$work/a"
+if [ -n "$first" ] && [ -f "$first/tuning/summary.json" ]; then
+    mkdir -p "$work/a" && cp -r "$first/tuning" "$work/a/" && ok
+else
+    expect 0 "quick tuning study, first run" -- "$exe" study tuning --quick --out "$work/a"
+fi
 ( while :; do :; done ) &
 hog=$!
 expect 0 "quick tuning study beside a CPU hog" -- "$exe" study tuning --quick --out "$work/b"
