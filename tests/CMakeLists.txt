@@ -64,6 +64,12 @@ gtest_discover_tests(eulerlab_tune_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.tune
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+# Parallel sweeps and shards: 1 against 3 threads, 2 and 3 shards merged against one run,
+# for a quick study and for tune; bad shards and merges are exit 2 (README, "Threads and
+# shards of a sweep").
+add_test(NAME cli.sweep_shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:eulerlab> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.sweep_shards PROPERTIES TIMEOUT 300)
 
 # Quick studies and their regression thresholds: each study runs at its quick size into
 # one results folder; the check then compares every summary with tests/thresholds.toml.
@@ -78,6 +84,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/quick_studies.cmake)
 add_test(NAME study.thresholds
          COMMAND $<TARGET_FILE:eulerlab> check ${CMAKE_CURRENT_SOURCE_DIR}/thresholds.toml ${EULERLAB_QUICK_RESULTS})
 set_tests_properties(study.thresholds PROPERTIES FIXTURES_REQUIRED quick_studies)
+
 
 add_test(NAME cli.check_fails_out_of_bounds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fails.sh $<TARGET_FILE:eulerlab>)
