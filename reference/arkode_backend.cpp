@@ -26,7 +26,7 @@ using sundials::check_setup;
 
 class ArkodeBackend final : public Backend {
 public:
-    explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(merged_root_count(c.boundary_count, c.shells), 0) {
+    explicit ArkodeBackend(const BackendConfig& c) : c_(c), roots_found_(merged_root_count(c.boundary_count, c.shells), 0), flags_(c.root_count, 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
         sundials::install_serial_ops(y_);  // before ERKStepCreate: the solver's vectors are clones of y_
@@ -92,7 +92,8 @@ public:
         if (flag == ARK_ROOT_RETURN) {
             out.root = true;
             check_run(ERKStepGetRootInfo(mem_, roots_found_.data()), "ERKStepGetRootInfo");
-            expand_merged_flags(*p_, y, roots_found_, out.flags);
+            expand_merged_flags(*p_, y, roots_found_, flags_);
+            out.flags = flags_;
         }
         return out;
     }
@@ -186,7 +187,8 @@ private:
     N_Vector y_ = nullptr, dky_ = nullptr;
     void* mem_ = nullptr;
     ParticleProblem* p_ = nullptr;
-    std::vector<int> roots_found_;
+    std::vector<int> roots_found_;  // the merged functions' (merged_roots.h)
+    std::vector<int> flags_;        // expanded, per root function
     Counters base_, pending_;
     long root_base_ = 0;
     std::size_t id_ = static_cast<std::size_t>(-1);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct Advance {
     double t = 0.0;
     std::array<double, 4> y{};   // state vector at t
     bool root = false;           // stopped at a root (else reached tout)
-    std::vector<int> flags;      // per root function: nonzero if it has a root at t
+    std::span<const int> flags;  // per root function: nonzero if it has a root at t (the
+                                 // backend's storage, valid until its next advance)
 };
 
 class Backend {

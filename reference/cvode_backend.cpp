@@ -24,7 +24,7 @@ using sundials::check_setup;
 
 class CvodeBackend final : public Backend {
 public:
-    CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(merged_root_count(c.boundary_count, c.shells), 0) {
+    CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(merged_root_count(c.boundary_count, c.shells), 0), flags_(c.root_count, 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
         sundials::install_serial_ops(y_);  // before CVodeInit: the solver's vectors are clones of y_
@@ -109,7 +109,8 @@ public:
         if (flag == CV_ROOT_RETURN) {
             out.root = true;
             check_run(CVodeGetRootInfo(mem_, roots_found_.data()), "CVodeGetRootInfo");
-            expand_merged_flags(*p_, y, roots_found_, out.flags);
+            expand_merged_flags(*p_, y, roots_found_, flags_);
+            out.flags = flags_;
         }
         return out;
     }
@@ -190,7 +191,8 @@ private:
     SUNMatrix A_ = nullptr;
     SUNLinearSolver ls_ = nullptr;
     ParticleProblem* p_ = nullptr;
-    std::vector<int> roots_found_;
+    std::vector<int> roots_found_;  // the merged functions' (merged_roots.h)
+    std::vector<int> flags_;        // expanded, per root function
     Counters base_, pending_;
     long recoveries_ = 0;
     bool last_was_root_ = false;

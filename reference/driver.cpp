@@ -102,9 +102,9 @@ public:
                 ++out.stats.recovered;
                 double y[4];
                 be_.state_at(t_miss, y);
-                std::vector<int> flags(p_.root_count(), 0);
-                flags[missed] = -1;
-                handle_event(t_miss, absolute_state(p_, y), flags, out);
+                missed_flags_.assign(static_cast<std::size_t>(p_.root_count()), 0);
+                missed_flags_[static_cast<std::size_t>(missed)] = -1;
+                handle_event(t_miss, absolute_state(p_, y), missed_flags_, out);
                 continue;
             }
             update_inside(a);
@@ -178,7 +178,7 @@ private:
 
     // Obstacles whose re-approach root (a maximum of the distance inside the shell) is
     // flagged while the particle is inside that shell.
-    std::vector<int> shell_returns(const std::vector<int>& flags, const ParticleState& s) const {
+    std::vector<int> shell_returns(std::span<const int> flags, const ParticleState& s) const {
         std::vector<int> out;
         for (int b = 0; b < nb(); ++b) {
             if (p_.shell_masked[b] || !down(flags[p_.shell_root(b)])) continue;
@@ -189,7 +189,7 @@ private:
         return out;
     }
 
-    void handle_event(double t, ParticleState s, const std::vector<int>& flags, ParticleRun& out) {
+    void handle_event(double t, ParticleState s, std::span<const int> flags, ParticleRun& out) {
         ActiveSet active = p_.active, released;
         for (int j = 0; j < p_.active.n; ++j) {
             if (down(flags[2 * nb() + j])) {
@@ -306,6 +306,7 @@ private:
     std::size_t id_;
     ParticleProblem p_;
     std::vector<char> inside_;  // on the wrong side since the segment start (spawned inside, ...)
+    std::vector<int> missed_flags_;  // flags of a missed crossing (kept: no allocation per event)
     double t_ = 0.0, t_check_ = 0.0;
     std::array<double, 4> y_{};
     double t_last_event_ = -std::numeric_limits<double>::infinity();

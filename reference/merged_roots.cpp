@@ -23,32 +23,30 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
     const int nb = p.boundary_count();
     double g_min = 1.0;
     int arg = -1;
-    for (int b = 0; b < nb; ++b) {
-        const bool shell = p.shells && !p.shell_masked[b];
-        const bool in_min = eligible(p, b);
-        if (p.shells) g[kShells + b] = 1.0;
-        if (shell) {
-            double rate = 0.0;
-            const double value = boundary_and_rate(p, b, y, rate);
-            if (value < 0.0) g[kShells + b] = rate;  // as in particle_roots
-            if (in_min && (arg < 0 || value < g_min)) {
-                g_min = value;
-                arg = b;
-            }
-            continue;
-        }
-        if (!in_min) continue;
-        if (arg >= 0 && (*p.boundaries)[b].kind == BoundaryKind::obstacle) {
-            // An obstacle whose centre is farther than rho + G (+ 1 um, far above the
-            // rounding of either form of the gap) cannot be the minimum: no square root.
-            const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
-            const double reach = p.shell[b] + g_min + 1e-6;
-            if (reach > 0.0 && px * px + py * py > reach * reach) continue;
-        }
-        const double value = boundary_value(p, b, y);
+    const auto consider = [&](int b, double value) {
         if (arg < 0 || value < g_min) {
             g_min = value;
             arg = b;
+        }
+    };
+    for (int b : p.merged_others) consider(b, boundary_value(p, b, y));
+    for (int b : p.merged_obstacles) {
+        const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+        const double d2 = px * px + py * py;
+        if (arg >= 0) {
+            // An obstacle whose centre is farther than rho + G (+ 1 um, far above the
+            // rounding of either form of the gap) cannot be the minimum: no square root.
+            const double reach = p.shell[b] + g_min + 1e-6;
+            if (reach > 0.0 && d2 > reach * reach) continue;
+        }
+        consider(b, obstacle_gap(p, b, y, std::sqrt(d2)));
+    }
+    if (p.shells) {
+        for (int b = 0; b < nb; ++b) {
+            g[kShells + b] = 1.0;
+            if (p.shell_masked[b]) continue;
+            double rate = 0.0;
+            if (boundary_and_rate(p, b, y, rate) < 0.0) g[kShells + b] = rate;  // as in particle_roots
         }
     }
     g[kG] = g_min;

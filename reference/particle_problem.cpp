@@ -38,6 +38,8 @@ ContactGeometry active_geometry(const ParticleProblem& p, int contact, const dou
     return g;
 }
 
+}  // namespace
+
 // Obstacle boundary b's value, its distance from the contact shell, given
 // dist = |p - c|. Near the segment's origin (|d| < rho): |p - c| - rho = (|p - c|² -
 // rho²) / (|p - c| + rho), the numerator expanded around the origin, exact to the
@@ -52,8 +54,6 @@ double obstacle_gap(const ParticleProblem& p, int b, const double* y, double dis
     }
     return dist - rho;
 }
-
-}  // namespace
 
 std::string describe_state(double t, const ParticleState& s) {
     char buf[200];
@@ -75,6 +75,8 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
     p.merged_out.assign(nb, 0);
+    p.merged_obstacles.reserve(nb);  // filled per segment without allocating
+    p.merged_others.reserve(nb);
     p.shell_masked.assign(nb, 1);
     p.shell.assign(nb, 0.0);
     p.shells = plan_has_shells(plan);
@@ -128,8 +130,13 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
     y0[2] = s.vx;
     y0[3] = s.vy;
     // Below zero at the start (spawned inside): out of the merged boundary function.
-    for (int b = 0; b < p.boundary_count(); ++b)
+    p.merged_obstacles.clear();
+    p.merged_others.clear();
+    for (int b = 0; b < p.boundary_count(); ++b) {
         if (!p.masked[b] && boundary_value(p, b, y0) < 0.0) p.merged_out[b] = 1;
+        if (p.masked[b] || p.merged_out[b]) continue;
+        ((*p.boundaries)[b].kind == BoundaryKind::obstacle ? p.merged_obstacles : p.merged_others).push_back(b);
+    }
 }
 
 ParticleState absolute_state(const ParticleProblem& p, const double* y) {

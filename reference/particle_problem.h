@@ -76,6 +76,7 @@ struct ParticleProblem {
     std::vector<char> turning_masked;  // its turning-point function disabled
     std::vector<char> shell_masked;    // its re-approach function disabled
     std::vector<char> merged_out;      // left out of the merged functions (merged_roots.h)
+    std::vector<int> merged_obstacles, merged_others;  // the boundaries in them, by kind
     std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
     double turning_gate = std::numeric_limits<double>::infinity();  // m, see above
     bool shells = true;                // the re-approach block [2B+2, 3B+2) exists
@@ -112,6 +113,8 @@ bool particle_roots(ParticleProblem& p, double t, const double* y, double* g);
 
 double boundary_value(const ParticleProblem& p, int b, const double* y);
 double turning_value(const ParticleProblem& p, int b, const double* y);
+// Obstacle boundary b's value given dist = |p - c| (see particle_problem.cpp).
+double obstacle_gap(const ParticleProblem& p, int b, const double* y, double dist);
 // Boundary b's value, and its rate of change (turning_value's) in `rate`.
 double boundary_and_rate(const ParticleProblem& p, int b, const double* y, double& rate);
 // The two lift-off functions (1 for an unused slot).
