@@ -3,8 +3,9 @@
 // t_end 30 s, samples every 0.1 s).
 //
 //   eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b,...]
+//                           [--rtols r1,r2,...]
 //
-// For each solver and rtol (atol 1e-12): CPU microseconds per particle (the whole
+// For each solver and rtol (default 1e-8, 1e-10, 1e-12; atol 1e-12): CPU microseconds per particle (the whole
 // 30 s run), steps, right-hand side and root-function evaluations, re-initialisations
 // and events per particle; the maximum position error against the tightest run of the
 // other solver family (GSL rk8pd at rtol 1e-13 for CVODE, CVODE Adams at 1e-13 for GSL);
@@ -40,24 +41,51 @@ struct Args {
     std::uint64_t seed = 1;
     std::vector<ReferenceSolver> solvers{ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd,
                                          ReferenceSolver::arkode_erk, ReferenceSolver::cvode_bdf};
+    std::vector<double> rtols{1e-8, 1e-10, 1e-12};
 };
 
-std::vector<ReferenceSolver> parse_solvers(const std::string& list) {
-    std::vector<ReferenceSolver> out;
+[[noreturn]] void usage() {
+    std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b] "
+                         "[--rtols r1,r2]\n");
+    std::exit(2);
+}
+
+// The items of a comma-separated list, each parsed by `item` (which exits on a bad one).
+template <class T, class F>
+std::vector<T> parse_list(const std::string& list, F item) {
+    std::vector<T> out;
     std::size_t start = 0;
     while (start <= list.size()) {
         const std::size_t comma = list.find(',', start);
-        const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        out.push_back(item(list.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::vector<ReferenceSolver> parse_solvers(const std::string& list) {
+    return parse_list<ReferenceSolver>(list, [](const std::string& name) {
         const std::optional<ReferenceSolver> s = parse_reference_solver(name);
         if (!s) {
             std::fprintf(stderr, "eulerlab_reference_cost: unknown solver '%s'\n", name.c_str());
             std::exit(2);
         }
-        out.push_back(*s);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
+        return *s;
+    });
+}
+
+// "1e-8,1e-10": positive numbers.
+std::vector<double> parse_rtols(const std::string& list) {
+    return parse_list<double>(list, [](const std::string& item) {
+        char* end = nullptr;
+        const double r = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !(r > 0.0)) {
+            std::fprintf(stderr, "eulerlab_reference_cost: bad rtol '%s'\n", item.c_str());
+            std::exit(2);
+        }
+        return r;
+    });
 }
 
 Args parse(int argc, char** argv) {
@@ -68,10 +96,8 @@ Args parse(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--threads") && has_value) a.threads = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--seed") && has_value) a.seed = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--solvers") && has_value) a.solvers = parse_solvers(argv[++i]);
-        else {
-            std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b]\n");
-            std::exit(2);
-        }
+        else if (!std::strcmp(argv[i], "--rtols") && has_value) a.rtols = parse_rtols(argv[++i]);
+        else usage();
     }
     if (a.particles < 1 || a.threads < 1) {
         std::fprintf(stderr, "eulerlab_reference_cost: --particles and --threads must be >= 1\n");
@@ -109,7 +135,7 @@ int main(int argc, char** argv) {
                     "roots", "reinits", "events", "vs_other_m", "vs_oth_rms", "estimate_m");
         for (ReferenceSolver s : args.solvers) {
             const ReferenceResult& yardstick = s == ReferenceSolver::gsl_rk8pd ? cvode_ref : gsl_ref;
-            for (double rtol : {1e-8, 1e-10, 1e-12}) {
+            for (double rtol : args.rtols) {
                 try {
                     const ReferenceOptions o = options(s, rtol, args.threads);
                     const ReferenceResult r = integrate_reference(plan, times, o);
