@@ -26,21 +26,32 @@ inline void each(double* z, sunindextype n, F f) {
     for (sunindextype i = 0; i < n; ++i) z[i] = f(i);
 }
 
-// z = a x + b y. The library's special cases (axpy in place, a or b = ±1) all give the
-// value of a x + b y exactly, since multiplying by ±1 is exact; only a = b and a = -b are
-// formed differently, as a (x + y) and a (x - y), and are kept so.
+// z = a x + b y, formed as the library forms it case by case: the cases give the same
+// value (multiplying by ±1 is exact) except a = b, a (x + y), and a = -b, a (x - y), and
+// they differ in the sign of a zero result (y - x is +0 where -(x - y) is -0), so the
+// order of the tests is the library's too.
 void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
     const double* xd = data(x);
     const double* yd = data(y);
     double* zd = data(z);
     const sunindextype n = length(z);
-    if (a == b) {
-        each(zd, n, [&](sunindextype i) { return a * (xd[i] + yd[i]); });
-    } else if (a == -b) {
-        each(zd, n, [&](sunindextype i) { return a * (xd[i] - yd[i]); });
-    } else {
-        each(zd, n, [&](sunindextype i) { return a * xd[i] + b * yd[i]; });
-    }
+    const auto axpy = [&](double c, const double* u, const double* v) {  // v + c u
+        if (c == 1.0) each(zd, n, [&](sunindextype i) { return v[i] + u[i]; });
+        else if (c == -1.0) each(zd, n, [&](sunindextype i) { return v[i] - u[i]; });
+        else each(zd, n, [&](sunindextype i) { return v[i] + c * u[i]; });
+    };
+    if (b == 1.0 && z == y) return axpy(a, xd, yd);
+    if (a == 1.0 && z == x) return axpy(b, yd, xd);
+    if (a == 1.0 && b == 1.0) return each(zd, n, [&](sunindextype i) { return xd[i] + yd[i]; });
+    if (a == 1.0 && b == -1.0) return each(zd, n, [&](sunindextype i) { return xd[i] - yd[i]; });
+    if (a == -1.0 && b == 1.0) return each(zd, n, [&](sunindextype i) { return yd[i] - xd[i]; });
+    if (a == 1.0) return each(zd, n, [&](sunindextype i) { return b * yd[i] + xd[i]; });
+    if (b == 1.0) return each(zd, n, [&](sunindextype i) { return a * xd[i] + yd[i]; });
+    if (a == -1.0) return each(zd, n, [&](sunindextype i) { return b * yd[i] - xd[i]; });
+    if (b == -1.0) return each(zd, n, [&](sunindextype i) { return a * xd[i] - yd[i]; });
+    if (a == b) return each(zd, n, [&](sunindextype i) { return a * (xd[i] + yd[i]); });
+    if (a == -b) return each(zd, n, [&](sunindextype i) { return a * (xd[i] - yd[i]); });
+    each(zd, n, [&](sunindextype i) { return a * xd[i] + b * yd[i]; });
 }
 
 void constant(realtype c, N_Vector z) {

@@ -26,10 +26,12 @@ add_executable(eulerlab_reference_tests
   test_reference_events.cpp
   test_reference_notch.cpp
   test_reference.cpp
+  test_reference_internals.cpp
   test_split_order.cpp
   test_split_shell.cpp
 )
-target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_fit eulerlab_flags GTest::gtest_main)
+target_link_libraries(eulerlab_reference_tests PRIVATE eulerlab_reference eulerlab_fit eulerlab_flags GTest::gtest_main
+  SUNDIALS::nvecserial)
 target_compile_definitions(eulerlab_reference_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(eulerlab_reference_tests DISCOVERY_TIMEOUT 60)
 
