@@ -4,7 +4,7 @@ namespace eulerlab {
 
 namespace {
 
-constexpr int kG = 0, kT = 1, kLift = 2, kShells = 4;  // merged layout
+constexpr int kG = 0, kT = 1, kH = 2, kLift = 3, kShells = 5;  // merged layout
 
 bool eligible(const ParticleProblem& p, int b) { return !p.masked[b] && !p.merged_out[b]; }
 
@@ -51,6 +51,11 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
     }
     g[kG] = g_min;
     g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? turning_value(p, arg, y) : 1.0;
+    g[kH] = 1.0;
+    for (std::size_t k = 0; k < p.merged_inside.size(); ++k) {
+        const double value = boundary_value(p, p.merged_inside[k], y);
+        if (k == 0 || value < g[kH]) g[kH] = value;
+    }
     liftoff_values(p, y, g + kLift);
     return roots_finite(p, t, y, g, merged_root_count(nb, p.shells));
 }
@@ -72,6 +77,9 @@ void expand_merged_flags(const ParticleProblem& p, const double* y, const std::v
         }
     }
     if (merged[kT] != 0 && arg >= 0) full[nb + arg] = merged[kT];
+    if (merged[kH] != 0)
+        for (int b : p.merged_inside)
+            if (boundary_value(p, b, y) <= 0.0) full[b] = -1;
     full[2 * nb] = merged[kLift];
     full[2 * nb + 1] = merged[kLift + 1];
     if (p.shells)

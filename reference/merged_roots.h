@@ -3,13 +3,13 @@
 //
 // Why: CVODE's (and ARKODE's) root finding scans every root function at every step, and
 // in Debian's unoptimised build those scans were a third of CVODE Adams' time on
-// book-text, with 42 functions. Merged, there are 4 (plus the re-approach block, kept
+// book-text, with 42 functions. Merged, there are 5 (plus the re-approach block, kept
 // one per boundary, when the plan has shells).
 //
 //   G = min over the eligible boundaries of their value (m), direction -1. It crosses
 //       zero downwards exactly when the first of them does. Eligible: not masked (an
 //       active contact), not already below zero at the segment start (a particle spawned
-//       inside: the driver's missed-crossing check watches those once they are out), and
+//       inside: H watches those), and
 //       not a y edge while the particle is on the ground (its distance is constant);
 //   T = the rate of change of the boundary that attains G (the derivative of G wherever G
 //       is smooth), gated like the obstacles' turning functions: 1 while G >= the gate,
@@ -20,10 +20,14 @@
 //       G crossed zero before it), so nothing the per-boundary functions caught is lost;
 //       the gate's argument (particle_problem.h) holds for G, whose rate is bounded by the
 //       speed like each distance's;
+//   H = the minimum over the boundaries below zero at the segment start (1 if none),
+//       direction -1: its downward zero is such a boundary's next crossing after the
+//       particle got out (exact with one such boundary, the only case short of a particle
+//       spawned inside two obstacles), which G cannot see;
 //   then the two lift-off functions, and the re-approach block unchanged.
 // After a root the solver's flags are expanded to the per-function layout the driver
 // reads: every eligible boundary at or below zero at the root for G, the minimising
-// boundary's turning point for T.
+// boundary's turning point for T, every boundary of H's at or below zero for H.
 #pragma once
 
 #include <vector>

@@ -77,6 +77,7 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.merged_out.assign(nb, 0);
     p.merged_obstacles.reserve(nb);  // filled per segment without allocating
     p.merged_others.reserve(nb);
+    p.merged_inside.reserve(nb);
     p.shell_masked.assign(nb, 1);
     p.shell.assign(nb, 0.0);
     p.shells = plan_has_shells(plan);
@@ -132,9 +133,14 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
     // Below zero at the start (spawned inside): out of the merged boundary function.
     p.merged_obstacles.clear();
     p.merged_others.clear();
+    p.merged_inside.clear();
     for (int b = 0; b < p.boundary_count(); ++b) {
-        if (!p.masked[b] && boundary_value(p, b, y0) < 0.0) p.merged_out[b] = 1;
         if (p.masked[b] || p.merged_out[b]) continue;
+        if (boundary_value(p, b, y0) < 0.0) {
+            p.merged_out[b] = 1;
+            p.merged_inside.push_back(b);
+            continue;
+        }
         ((*p.boundaries)[b].kind == BoundaryKind::obstacle ? p.merged_obstacles : p.merged_others).push_back(b);
     }
 }

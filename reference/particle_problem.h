@@ -76,7 +76,8 @@ struct ParticleProblem {
     std::vector<char> turning_masked;  // its turning-point function disabled
     std::vector<char> shell_masked;    // its re-approach function disabled
     std::vector<char> merged_out;      // left out of the merged functions (merged_roots.h)
-    std::vector<int> merged_obstacles, merged_others;  // the boundaries in them, by kind
+    std::vector<int> merged_obstacles, merged_others;  // the boundaries in G, by kind
+    std::vector<int> merged_inside;                    // those in H (below zero at the start)
     std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
     double turning_gate = std::numeric_limits<double>::infinity();  // m, see above
     bool shells = true;                // the re-approach block [2B+2, 3B+2) exists

@@ -208,6 +208,30 @@ TEST_P(Events, SpawnedInsideTheShell) {
     }
 }
 
+// Spawned inside an obstacle (no tolerance: 2 m below its top, contact shell r + R) and
+// thrown up at 10 m/s in gravity: the particle leaves the obstacle, turns at its apex and
+// falls back onto the top, where it must hit it (a boundary that starts below zero is
+// watched for its next downward crossing) rather than pass into it. One output at 3 s,
+// so that no return between the exit and the re-entry tells the driver that it left.
+TEST_P(Events, SpawnedInsideLeavesAndComesBack) {
+    const double R = 20.0, r = 0.1, v0 = 10.0, g = 9.8, depth = 2.0;
+    Scene sc = bare_scene();
+    sc.gravity = GravityDef{};
+    sc.particle.push_back(particle_at(500.0, 300.0 + R + r - depth, 0.0, v0));
+    sc.obstacle.push_back(obstacle_at(500.0, 300.0, R, kInf, 0.5));
+    const Plan<double> plan = compile_plan<double>(sc);
+    const ReferenceResult res = integrate_reference(plan, {0.0, 3.0}, options_for(GetParam()));
+    ASSERT_GE(res.trajectory.events.size(), 1u);
+    const ImpactEvent& e = res.trajectory.events[0];
+    EXPECT_EQ(e.kind, EventKind::obstacle);
+    // Back on the top, y = 300 + R + r: depth above the start, on the way down.
+    const double t_hit = (v0 + std::sqrt(v0 * v0 - 2.0 * g * depth)) / g;
+    EXPECT_NEAR(e.t, t_hit, 1e-9);
+    EXPECT_NEAR(e.vn_in, -std::sqrt(v0 * v0 - 2.0 * g * depth), 1e-8);
+    for (std::size_t k = 0; k < res.trajectory.t.size(); ++k)
+        EXPECT_GE(res.trajectory.samples[k].y[0], k == 0 ? 0.0 : 300.0 + R + r - 1e-9) << "t " << res.trajectory.t[k];
+}
+
 // The book-code preset (overlap tolerance 1 m): the book's step meets the obstacles on
 // the shell r + R + 1 m; a reference that made contact on the surface instead would be
 // late by ~1 m / |v| at every obstacle impact. First impacts of 200 particles (the book's

@@ -5,6 +5,7 @@
 
 #include <nvector/nvector_serial.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <random>
@@ -101,15 +102,15 @@ TEST(ReferenceSerialOps, SameBitsAsTheLibrary) {
 
 // On book-text's first particles at states along random straight tracks: G is the
 // minimum of the eligible per-boundary values, T the minimising boundary's rate (1 beyond
-// the gate), the lift-off functions are the same, and a flagged G expands to exactly the
-// boundaries at or below zero.
+// the gate), H the minimum over those that start inside, the lift-off functions are the
+// same, and a flagged G or H expands to exactly its boundaries at or below zero.
 TEST(ReferenceMergedRoots, AgreeWithThePerFunctionLayout) {
     const Plan<double> plan = compile_plan<double>(testing::book_text_scene(5));
     const std::vector<Boundary> boundaries = plan_boundaries(plan);
     const int nb = static_cast<int>(boundaries.size());
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> ux(300.0, 720.0), uy(100.2, 500.0), uv(-30.0, 30.0);
-    int checked_t = 0, checked_g = 0;
+    int checked_t = 0, checked_g = 0, checked_h = 0;
     for (std::size_t id = 0; id < plan.particle_count(); ++id) {
         ParticleProblem p = make_problem(plan, id, boundaries, automatic_max_step(plan, 30.0), 30.0);
         for (int seg = 0; seg < 40; ++seg) {
@@ -135,14 +136,24 @@ TEST(ReferenceMergedRoots, AgreeWithThePerFunctionLayout) {
                 const double rate = turning_value(p, arg, y);
                 EXPECT_EQ(merged[1], g_min < p.turning_gate ? rate : 1.0);
                 if (g_min < p.turning_gate) ++checked_t;
-                EXPECT_EQ(merged[2], full[2 * nb]);
-                EXPECT_EQ(merged[3], full[2 * nb + 1]);
+                double h_min = 1.0;
+                for (std::size_t k = 0; k < p.merged_inside.size(); ++k)
+                    if (k == 0 || full[p.merged_inside[k]] < h_min) h_min = full[p.merged_inside[k]];
+                EXPECT_EQ(merged[2], h_min);
+                if (!p.merged_inside.empty()) ++checked_h;
+                EXPECT_EQ(merged[3], full[2 * nb]);
+                EXPECT_EQ(merged[4], full[2 * nb + 1]);
                 std::vector<int> flags;
-                expand_merged_flags(p, y, {-1, 0, 0, 0}, flags);
+                expand_merged_flags(p, y, {-1, 0, 0, 0, 0}, flags);
                 for (int b = 0; b < nb; ++b) {
                     const bool below = !p.masked[b] && !p.merged_out[b] && full[b] <= 0.0;
                     EXPECT_EQ(flags[static_cast<std::size_t>(b)] != 0, below) << "boundary " << b;
                     if (below) ++checked_g;
+                }
+                expand_merged_flags(p, y, {0, 0, -1, 0, 0}, flags);
+                for (int b = 0; b < nb; ++b) {
+                    const bool in_h = std::find(p.merged_inside.begin(), p.merged_inside.end(), b) != p.merged_inside.end();
+                    EXPECT_EQ(flags[static_cast<std::size_t>(b)] != 0, in_h && full[b] <= 0.0) << "boundary " << b;
                 }
             }
         }
@@ -150,6 +161,7 @@ TEST(ReferenceMergedRoots, AgreeWithThePerFunctionLayout) {
     // The random tracks reach into the gate and through surfaces, so both parts are exercised.
     EXPECT_GT(checked_t, 10);
     EXPECT_GT(checked_g, 10);
+    EXPECT_GT(checked_h, 10);
 }
 
 }  // namespace
