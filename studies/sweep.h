@@ -104,7 +104,13 @@ public:
             if (mode_ == Mode::all || share == Share::every_shard ||
                 i % std::size_t(record_.shard.count) == std::size_t(record_.shard.index - 1))
                 own.push_back(i);
-        parallel_for(own.size(), [&](std::size_t j) { out[own[j]] = fn(own[j]); });
+        // Last item first: a sweep's later items are mostly its heavier ones (smaller dt,
+        // split contacts), and started first they do not leave one thread working alone
+        // at the end. The order of the results is the items' all the same.
+        parallel_for(own.size(), [&](std::size_t j) {
+            const std::size_t i = own[own.size() - 1 - j];
+            out[i] = fn(i);
+        });
         run_ += own.size();
         if (mode_ == Mode::shard) {
             ShardRecord::Call c{n, share == Share::every_shard, {}};
