@@ -383,9 +383,9 @@ struct RestingStats {
 };
 
 template <class A>
-void fields(A& a, RestingStats& r) {
-    a(r.response, r.dt, r.steps, r.y_min, r.y_max, r.vy_min, r.vy_max, r.y_mean, r.vy_mean, r.y_early, r.y_late,
-      r.vy_early, r.vy_late, r.contact_fraction, r.t, r.y, r.vy);
+void fields(A& a, RestingStats& st) {
+    a(st.response, st.dt, st.steps, st.y_min, st.y_max, st.vy_min, st.vy_max, st.y_mean, st.vy_mean, st.y_early,
+      st.y_late, st.vy_early, st.vy_late, st.contact_fraction, st.t, st.y, st.vy);
 }
 
 RestingStats rest_on_ground(const Contact& c, double dt, long long steps, int keep) {

@@ -1,5 +1,5 @@
 // The independent runs of a sweep, executed in parallel, on one machine or split over
-// shards for a batch scheduler (README, "Sharding").
+// shards for a batch scheduler (README, "Threads and shards of a sweep").
 //
 // A study (or `eulerlab tune`) hands each list of independent runs to Sweep::map: item i
 // is a pure function of i and of inputs fixed before the call; its result is stored at
@@ -11,9 +11,8 @@
 //  - shard K/N: of every map call, only the items i with i mod N = K - 1, plus every item
 //    of calls marked every_shard (runs later sweeps depend on, e.g. references). Item i
 //    of two calls over the same list lands on the same shard, so a later sweep may use
-//    item i of an earlier one. Their results are recorded
-//    (ShardRecord) and the other items are left default-constructed: a shard stops
-//    before it aggregates (partial());
+//    item i of an earlier one. Their results are recorded (ShardRecord) and the other
+//    items are left default-constructed: a shard stops before it aggregates (partial());
 //  - replay: no item runs; the results come from the records of all N shards, and the
 //    study aggregates them exactly as in one process (`eulerlab merge`).
 #pragma once
@@ -85,14 +84,10 @@ public:
     bool replaying() const { return mode_ == Mode::replay; }
     const ShardRecord& record() const { return record_; }
     ShardRecord& record() { return record_; }
-    // Items this process ran (all, or this shard's), over every call so far.
-    std::uint64_t items_run() const { return run_; }
-    std::uint64_t items_total() const { return next_item_; }
 
     template <class R, class F>
     std::vector<R> map(std::size_t n, F&& fn, Share share = Share::split) {
         const std::size_t call = calls_++;
-        next_item_ += n;
         std::vector<R> out(n);
         if (mode_ == Mode::replay) {
             const std::map<std::uint64_t, std::string> got = replayed(call, n, share);
@@ -111,7 +106,6 @@ public:
             const std::size_t i = own[own.size() - 1 - j];
             out[i] = fn(i);
         });
-        run_ += own.size();
         if (mode_ == Mode::shard) {
             ShardRecord::Call c{n, share == Share::every_shard, {}};
             for (std::size_t i : own) c.results.emplace_back(i, archive::to_bytes(out[i]));
@@ -127,7 +121,6 @@ private:
     ShardRecord record_;
     std::vector<ShardRecord> shards_;   // replay
     std::size_t calls_ = 0;
-    std::uint64_t next_item_ = 0, run_ = 0;
 };
 
 // The results of a sweep whose items return several rows each, in item order.

@@ -305,7 +305,7 @@ template <class A>
 void fields(A& a, TunnelCount& c) { a(c.hits, c.tunnelled, c.mismatches); }
 
 template <class A>
-void fields(A& a, Row& r) { a(r.mode, r.tol, r.beam, r.ratio, r.b, r.count, r.predicted); }
+void fields(A& a, Row& row) { a(row.mode, row.tol, row.beam, row.ratio, row.b, row.count, row.predicted); }
 
 template <class A>
 void fields(A& a, Sweeps& s) { a(s.ratio_rows, s.impact_rows); }
