@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <type_traits>
 
 #include "sim/forces.h"
@@ -201,19 +200,23 @@ bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
     return any != 0;
 }
 
-// The box test alone, branch-free (it vectorises): 1 where (x, y) is in the grid's box,
-// which is where grid_cell_or_none gives a cell of the grid.
+// Whether any of n positions is in the grid's box, branch-free (it vectorises).
 template <class T>
-void in_box_kernel(std::size_t n, T x0, T y0, T x1, T y1, const T* __restrict x, const T* __restrict y,
-                   unsigned char* __restrict in) {
-    for (std::size_t i = 0; i < n; ++i) in[i] = (x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1);
+bool any_in_box(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y) {
+    const T x0 = g.box_x0, y0 = g.box_y0, x1 = g.box_x1, y1 = g.box_y1;
+    unsigned any = 0;
+    for (std::size_t i = 0; i < n; ++i) any |= unsigned((x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1));
+    return any != 0;
 }
 
-// Four passes: the particles in the grid's box are marked without branches; the marked
-// ones in a non-empty cell are listed, eight marks read at a time (falling particles
-// above the obstacles skip the cell's double arithmetic); each listed one looks at its
-// whole cell at once; only those a lane may touch run the ordered test, from the same
-// position, so skipping the others changes no bit.
+// Particles looked at together by the box test: falling particles above the obstacles
+// cost one vectorised test of their box, not the cell arithmetic in double.
+constexpr std::size_t box_chunk = 64;
+
+// Four passes per chunk of particles with any in the grid's box: their cells, found without
+// branches (outside the box: the empty cell); the particles in a non-empty cell listed;
+// each listed one looks at its whole cell at once; only those a lane may touch run the
+// ordered test, from the same position, so skipping the others changes no bit.
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
@@ -221,19 +224,19 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const T* radius = w.plan->props.radius.data();
     const std::size_t n = s.size();
     std::uint32_t* near = w.near.data();
-    std::uint32_t* near_cell = w.near_cell.data();
-    unsigned char* in = w.in_box.data();
-    in_box_kernel(n, g.box_x0, g.box_y0, g.box_x1, g.box_y1, s.x.data(), s.y.data(), in);
+    std::uint32_t* near_cell = w.near_cell.data();  // a chunk's cells at its own offset, then the listed ones'
+    const unsigned char* listed = g.listed.data();
     std::size_t count = 0;
-    for (std::size_t i0 = 0; i0 < n; i0 += 8) {
-        std::uint64_t marks;  // the padding after the last particle holds zeros
-        std::memcpy(&marks, in + i0, sizeof marks);
-        if (marks == 0) continue;
-        for (std::size_t i = i0; i < std::min(n, i0 + 8); ++i) {
-            const std::uint32_t c = grid_cell_or_none(g, s.x[i], s.y[i]);
+    for (std::size_t i0 = 0; i0 < n; i0 += box_chunk) {
+        const std::size_t m = std::min(n - i0, box_chunk);
+        if (!any_in_box(g, m, s.x.data() + i0, s.y.data() + i0)) continue;
+        grid_cells_or_none(g, m, s.x.data() + i0, s.y.data() + i0, near_cell + i0);
+        // In place: the list's end (count) never passes the particle being read (i).
+        for (std::size_t i = i0; i < i0 + m; ++i) {
+            const std::uint32_t c = near_cell[i];
             near[count] = static_cast<std::uint32_t>(i);
             near_cell[count] = c;
-            count += g.start[c + 1] != g.start[c];
+            count += listed[c];
         }
     }
     for (std::size_t q = 0; q < count; ++q) {

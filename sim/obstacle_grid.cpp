@@ -120,6 +120,7 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
         }
     }
     g.start.push_back(g.start.back());  // the empty cell nx·ny: outside the grid
+    for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.listed.push_back(g.start[c + 1] != g.start[c]);
     std::uint32_t longest = 0;
     for (std::size_t c = 0; c + 1 < g.start.size(); ++c) longest = std::max(longest, g.start[c + 1] - g.start[c]);
     g.width = (longest + 3) / 4 * 4;

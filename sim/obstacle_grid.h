@@ -41,6 +41,7 @@ struct ObstacleGrid {
     // first look of every particle at its whole cell: cell c is lanes [c·width, (c+1)·width).
     std::uint32_t width = 0;
     std::vector<T> lane_cx, lane_cy, lane_radius, lane_tolerance;
+    std::vector<unsigned char> listed;  // per cell (and the empty one, 0): 1 if its list holds an obstacle
     bool empty() const { return nx == 0; }
 };
 
@@ -74,6 +75,27 @@ inline std::uint32_t grid_cell_or_none(const ObstacleGrid<T>& g, T x, T y) {
     fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
     const std::uint32_t c = static_cast<std::uint32_t>(fy) * std::uint32_t(g.nx) + static_cast<std::uint32_t>(fx);
     return in ? c : std::uint32_t(g.nx) * std::uint32_t(g.ny);
+}
+
+// grid_cell_or_none over n particles, branch-free (it vectorises: the cell coordinates
+// are clamped to [0, n - 1] before the conversion, so a 32-bit signed one gives the same
+// cell), into cell[0, n).
+template <class T>
+void grid_cells_or_none(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y,
+                        std::uint32_t* __restrict cell) {
+    const T bx0 = g.box_x0, by0 = g.box_y0, bx1 = g.box_x1, by1 = g.box_y1;
+    const double x0 = g.x0, y0 = g.y0, inv = g.inv_cell, last_x = double(g.nx - 1), last_y = double(g.ny - 1);
+    const std::int32_t nx = g.nx, none = g.nx * g.ny;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool in = (x[i] >= bx0) & (x[i] <= bx1) & (y[i] >= by0) & (y[i] <= by1);
+        double fx = (double(x[i]) - x0) * inv, fy = (double(y[i]) - y0) * inv;
+        fx = fx > 0.0 ? fx : 0.0;
+        fy = fy > 0.0 ? fy : 0.0;
+        fx = fx < last_x ? fx : last_x;
+        fy = fy < last_y ? fy : last_y;
+        const std::int32_t c = static_cast<std::int32_t>(fy) * nx + static_cast<std::int32_t>(fx);
+        cell[i] = static_cast<std::uint32_t>(in ? c : none);
+    }
 }
 
 extern template ObstacleGrid<float> build_obstacle_grid(const Plan<float>&);

@@ -32,7 +32,6 @@ World<T> make_world(const Plan<T>& plan, bool record_events, std::shared_ptr<con
     if (!w.grid->empty()) {
         w.near.resize(plan.particle_count());
         w.near_cell.resize(plan.particle_count());
-        w.in_box.assign((plan.particle_count() + 7) / 8 * 8, 0);
     }
     w.adaptive_h = static_cast<T>(plan.run.dt);
     const AeroDrag<T> air = aero_drag(plan);
