@@ -171,9 +171,15 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
         s.y[i] -= ny * sep;
         const std::uint32_t k = g.id[e];
         note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
-        // The move may have left the cell: go on after obstacle k in the new one.
-        c = grid_cell(g, s.x[i], s.y[i]);
-        if (c < 0) return;
+        // The move may have left the cell: go on after obstacle k in the new one (in the
+        // same cell, that is the next entry: a list holds each obstacle once, ascending).
+        const std::int64_t moved = grid_cell(g, s.x[i], s.y[i]);
+        if (moved < 0) return;
+        if (moved == c) {
+            ++e;
+            continue;
+        }
+        c = moved;
         e = entry_after(g, c, k);
         end = g.start[std::size_t(c) + 1];
     }
@@ -184,12 +190,12 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
 // passes, the ordered test would change nothing and is skipped.
 template <class T>
 bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
-    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
     const std::size_t at = std::size_t(c) * g.width;
     const T* __restrict cx = g.lane_cx.data() + at;
     const T* __restrict cy = g.lane_cy.data() + at;
     const T* __restrict radius = g.lane_radius.data() + at;
     const T* __restrict tol = g.lane_tolerance.data() + at;
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
     U any = 0;
     for (std::uint32_t j = 0; j < g.width; ++j) {
         const T reach = r + radius[j];
