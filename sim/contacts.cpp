@@ -98,15 +98,15 @@ void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide,
             else f = J / h;
         }
         ix[i] = T(0);
-        iy[i] = lane_select(on, T(0) + f, T(0));
+        iy[i] = compare_select(on, T(0) + f, T(0));
         hit[i] = on;
         if constexpr (Quirks) {
             const T num = contact_y - py[i];
             const T den = contact_y - py[i];
-            const T ratio = lane_select(den != T(0), num / den, T(1));
-            x[i] = lane_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
+            const T ratio = compare_select(den != T(0), num / den, T(1));
+            x[i] = compare_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
         }
-        y[i] = lane_select(on, contact_y, y[i]);
+        y[i] = compare_select(on, contact_y, y[i]);
     }
 }
 

@@ -19,4 +19,14 @@ inline T lane_select(bool c, T a, T b) {
     return std::bit_cast<T>((std::bit_cast<U>(a) & m) | (std::bit_cast<U>(b) & ~m));
 }
 
+// The same for a condition that compares values of T itself (a position with an edge, a
+// height with the ground). For doubles GCC 12 does not widen such a bool to a 64-bit lane
+// mask for the blend above, and the loop stays scalar under SSE2; a plain select of two
+// values already formed vectorises there (a compare and a blend), with the same result.
+template <class T>
+inline T compare_select(bool c, T a, T b) {
+    if constexpr (sizeof(T) == 8) return c ? a : b;
+    else return lane_select(c, a, b);
+}
+
 }  // namespace eulerlab

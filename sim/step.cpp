@@ -19,8 +19,8 @@ namespace {
 template <class T>
 void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
     for (std::size_t i = 0; i < n; ++i) {
-        T p = lane_select(pos[i] > extent, T(0), pos[i]);
-        pos[i] = lane_select(p < T(0), extent, p);
+        T p = compare_select(pos[i] > extent, T(0), pos[i]);
+        pos[i] = compare_select(p < T(0), extent, p);
     }
 }
 
