@@ -190,14 +190,15 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
 // passes, the ordered test would change nothing and is skipped.
 template <class T>
 bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
-    const std::size_t at = std::size_t(c) * g.width;
+    const std::size_t at = g.lane_start[c];
+    const std::uint32_t lanes = g.lane_start[std::size_t(c) + 1] - g.lane_start[c];
     const T* __restrict cx = g.lane_cx.data() + at;
     const T* __restrict cy = g.lane_cy.data() + at;
     const T* __restrict radius = g.lane_radius.data() + at;
     const T* __restrict tol = g.lane_tolerance.data() + at;
     using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
     U any = 0;
-    for (std::uint32_t j = 0; j < g.width; ++j) {
+    for (std::uint32_t j = 0; j < lanes; ++j) {
         const T reach = r + radius[j];
         const T dx = x - cx[j], dy = y - cy[j];
         const T sep = std::sqrt(dx * dx + dy * dy) - reach;

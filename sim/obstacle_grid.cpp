@@ -121,17 +121,17 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
     }
     g.start.push_back(g.start.back());  // the empty cell nx·ny: outside the grid
     for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.listed.push_back(g.start[c + 1] != g.start[c]);
-    std::uint32_t longest = 0;
-    for (std::size_t c = 0; c + 1 < g.start.size(); ++c) longest = std::max(longest, g.start[c + 1] - g.start[c]);
-    g.width = (longest + 3) / 4 * 4;
-    const std::size_t lanes = std::size_t(g.width) * (g.start.size() - 1);
+    const std::size_t cells = g.start.size() - 1;
+    g.lane_start.assign(cells + 1, 0);
+    for (std::size_t c = 0; c < cells; ++c) g.lane_start[c + 1] = g.lane_start[c] + (g.start[c + 1] - g.start[c] + 3) / 4 * 4;
+    const std::size_t lanes = g.lane_start.back();
     g.lane_cx.assign(lanes, std::numeric_limits<T>::infinity());
     g.lane_cy.assign(lanes, std::numeric_limits<T>::infinity());
     g.lane_radius.assign(lanes, T(0));
     g.lane_tolerance.assign(lanes, T(0));
-    for (std::size_t c = 0; c + 1 < g.start.size(); ++c) {
+    for (std::size_t c = 0; c < cells; ++c) {
         for (std::uint32_t e = g.start[c]; e < g.start[c + 1]; ++e) {
-            const std::size_t lane = c * g.width + (e - g.start[c]);
+            const std::size_t lane = g.lane_start[c] + (e - g.start[c]);
             const std::uint32_t k = g.id[e];
             g.lane_cx[lane] = ob.cx[k];
             g.lane_cy[lane] = ob.cy[k];

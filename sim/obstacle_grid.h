@@ -36,10 +36,10 @@ struct ObstacleGrid {
     std::vector<std::uint32_t> start;   // nx·ny + 2 offsets into the entries (the last cell empty)
     std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
     std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
-    // The same lists padded to `width` lanes per cell (the longest list, rounded up to a
-    // multiple of 4, one SSE register of floats) with entries no test can pass (centre at +inf), for the branch-free
-    // first look of every particle at its whole cell: cell c is lanes [c·width, (c+1)·width).
-    std::uint32_t width = 0;
+    // The same lists, each padded to a multiple of 4 lanes (one SSE register of floats)
+    // with entries no test can pass (centre at +inf), for the branch-free first look of
+    // every particle at its whole cell: cell c is lanes [lane_start[c], lane_start[c + 1]).
+    std::vector<std::uint32_t> lane_start;
     std::vector<T> lane_cx, lane_cy, lane_radius, lane_tolerance;
     std::vector<unsigned char> listed;  // per cell (and the empty one, 0): 1 if its list holds an obstacle
     bool empty() const { return nx == 0; }
