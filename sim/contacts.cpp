@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <type_traits>
 
 #include "sim/forces.h"
@@ -99,15 +98,15 @@ void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide,
             else f = J / h;
         }
         ix[i] = T(0);
-        iy[i] = lane_select(on, T(0) + f, T(0));
+        iy[i] = compare_select(on, T(0) + f, T(0));
         hit[i] = on;
         if constexpr (Quirks) {
             const T num = contact_y - py[i];
             const T den = contact_y - py[i];
-            const T ratio = lane_select(den != T(0), num / den, T(1));
-            x[i] = lane_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
+            const T ratio = compare_select(den != T(0), num / den, T(1));
+            x[i] = compare_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
         }
-        y[i] = lane_select(on, contact_y, y[i]);
+        y[i] = compare_select(on, contact_y, y[i]);
     }
 }
 
@@ -172,9 +171,15 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
         s.y[i] -= ny * sep;
         const std::uint32_t k = g.id[e];
         note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
-        // The move may have left the cell: go on after obstacle k in the new one.
-        c = grid_cell(g, s.x[i], s.y[i]);
-        if (c < 0) return;
+        // The move may have left the cell: go on after obstacle k in the new one (in the
+        // same cell, that is the next entry: a list holds each obstacle once, ascending).
+        const std::int64_t moved = grid_cell(g, s.x[i], s.y[i]);
+        if (moved < 0) return;
+        if (moved == c) {
+            ++e;
+            continue;
+        }
+        c = moved;
         e = entry_after(g, c, k);
         end = g.start[std::size_t(c) + 1];
     }
@@ -185,14 +190,15 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
 // passes, the ordered test would change nothing and is skipped.
 template <class T>
 bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
-    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    const std::size_t at = std::size_t(c) * g.width;
+    const std::size_t at = g.lane_start[c];
+    const std::uint32_t lanes = g.lane_start[std::size_t(c) + 1] - g.lane_start[c];
     const T* __restrict cx = g.lane_cx.data() + at;
     const T* __restrict cy = g.lane_cy.data() + at;
     const T* __restrict radius = g.lane_radius.data() + at;
     const T* __restrict tol = g.lane_tolerance.data() + at;
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
     U any = 0;
-    for (std::uint32_t j = 0; j < g.width; ++j) {
+    for (std::uint32_t j = 0; j < lanes; ++j) {
         const T reach = r + radius[j];
         const T dx = x - cx[j], dy = y - cy[j];
         const T sep = std::sqrt(dx * dx + dy * dy) - reach;
@@ -201,19 +207,23 @@ bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
     return any != 0;
 }
 
-// The box test alone, branch-free (it vectorises): 1 where (x, y) is in the grid's box,
-// which is where grid_cell_or_none gives a cell of the grid.
+// Whether any of n positions is in the grid's box, branch-free (it vectorises).
 template <class T>
-void in_box_kernel(std::size_t n, T x0, T y0, T x1, T y1, const T* __restrict x, const T* __restrict y,
-                   unsigned char* __restrict in) {
-    for (std::size_t i = 0; i < n; ++i) in[i] = (x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1);
+bool any_in_box(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y) {
+    const T x0 = g.box_x0, y0 = g.box_y0, x1 = g.box_x1, y1 = g.box_y1;
+    unsigned any = 0;
+    for (std::size_t i = 0; i < n; ++i) any |= unsigned((x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1));
+    return any != 0;
 }
 
-// Four passes: the particles in the grid's box are marked without branches; the marked
-// ones in a non-empty cell are listed, eight marks read at a time (falling particles
-// above the obstacles skip the cell's double arithmetic); each listed one looks at its
-// whole cell at once; only those a lane may touch run the ordered test, from the same
-// position, so skipping the others changes no bit.
+// Particles looked at together by the box test: falling particles above the obstacles
+// cost one vectorised test of their box, not the cell arithmetic in double.
+constexpr std::size_t box_chunk = 64;
+
+// Four passes per chunk of particles with any in the grid's box: their cells, found without
+// branches (outside the box: the empty cell); the particles in a non-empty cell listed;
+// each listed one looks at its whole cell at once; only those a lane may touch run the
+// ordered test, from the same position, so skipping the others changes no bit.
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
@@ -221,19 +231,19 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const T* radius = w.plan->props.radius.data();
     const std::size_t n = s.size();
     std::uint32_t* near = w.near.data();
-    std::uint32_t* near_cell = w.near_cell.data();
-    unsigned char* in = w.in_box.data();
-    in_box_kernel(n, g.box_x0, g.box_y0, g.box_x1, g.box_y1, s.x.data(), s.y.data(), in);
+    std::uint32_t* near_cell = w.near_cell.data();  // a chunk's cells at its own offset, then the listed ones'
+    const unsigned char* listed = g.listed.data();
     std::size_t count = 0;
-    for (std::size_t i0 = 0; i0 < n; i0 += 8) {
-        std::uint64_t marks;  // the padding after the last particle holds zeros
-        std::memcpy(&marks, in + i0, sizeof marks);
-        if (marks == 0) continue;
-        for (std::size_t i = i0; i < std::min(n, i0 + 8); ++i) {
-            const std::uint32_t c = grid_cell_or_none(g, s.x[i], s.y[i]);
+    for (std::size_t i0 = 0; i0 < n; i0 += box_chunk) {
+        const std::size_t m = std::min(n - i0, box_chunk);
+        if (!any_in_box(g, m, s.x.data() + i0, s.y.data() + i0)) continue;
+        grid_cells_or_none(g, m, s.x.data() + i0, s.y.data() + i0, near_cell + i0);
+        // In place: the list's end (count) never passes the particle being read (i).
+        for (std::size_t i = i0; i < i0 + m; ++i) {
+            const std::uint32_t c = near_cell[i];
             near[count] = static_cast<std::uint32_t>(i);
             near_cell[count] = c;
-            count += g.start[c + 1] != g.start[c];
+            count += listed[c];
         }
     }
     for (std::size_t q = 0; q < count; ++q) {
