@@ -1,8 +1,8 @@
 # Cost study (studies/cost_bounce.h): work-precision through impacts. Max position error
-# against the reference over the CPU time per particle per simulated second, per
-# integrator and collision mode (lines over dt = 0.1/k), log-log.
+# against the reference over the counted work per particle per simulated second (the cost
+# model, wu), per integrator and collision mode (lines over dt = 0.1/k), log-log.
 # Variables set with -e:
-#   data    CSV integrator,collisions,label,dt,time,error,bound,resolved,stable
+#   data    CSV integrator,collisions,label,dt,work_wu,error,bound,resolved,stable,time_measured_s
 #   target  the error target drawn as a line (m)
 #   out     output path without extension; fmt "png" or "svg"
 if (fmt eq "svg") { set terminal svg size 1300,700 dynamic font "sans,12"; set output out.".svg" } \
@@ -12,7 +12,7 @@ set grid lc rgb "#dddddd"
 set logscale xy
 set format y "10^{%L}"
 set format x "10^{%L}"
-set xlabel "CPU s per particle per simulated second"
+set xlabel "counted work per particle-second (wu)"
 # One panel per contact mode (at most seven key entries each), on common axes taken
 # from all the data, the key below.
 set key below box opaque font ",9" spacing 1.05 samplen 2.5

@@ -3,20 +3,22 @@
 # with an effect absent over the time with it present but doing nothing (below 1: an
 # absent effect is never computed).
 # Variables set with -e:
-#   effects  CSV config,particles,steps,ns_per_particle_step_min,ns_per_particle_step_median,repeats
-#   ratios   CSV kind,effect,numerator,denominator,ratio
+# Every number in it is measured CPU time (the file name says so: it changes from run to run).
+#   effects  CSV config,particles,steps,time_per_particle_step_min_measured_ns,
+#            time_per_particle_step_median_measured_ns,repeats
+#   ratios   CSV kind,effect,numerator,denominator,time_measured_ratio
 #   out      output path without extension; fmt "png" or "svg"
 if (fmt eq "svg") { set terminal svg size 1000,560 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 1000,560 font "sans,11"; set output out.".png" }
 set datafile separator ","
 set style fill solid 0.8 border -1
 set boxwidth 0.6
-set multiplot layout 1,2 title "Cost of each effect, book-code preset (1000 particles, float, book integrator)"
+set multiplot layout 1,2 title "Measured cost of each effect, book-code preset (1000 particles, float, book integrator)"
 set grid ytics lc rgb "#dddddd"
 set bmargin 5
 set yrange [0:*]
 set format y "%g"
-set ylabel "CPU time per particle-step (ns, minimum of the repetitions)"
+set ylabel "measured CPU time per particle-step (ns, minimum of the repetitions)"
 set xtics rotate by -30 font ",10"
 set xrange [-0.6:5.6]
 set title "effects added one at a time"
@@ -26,7 +28,7 @@ set xtics ("none" 0, "gravity" 1, "+ drag" 2, "+ wind" 3, "+ ground" 4, "+ obsta
 plot effects using (idx(strcol(1))):4 every ::1 with boxes lc rgb "#1f4e9a" notitle, \
      effects using (idx(strcol(1))):4:(sprintf("%.2f", $4)) every ::1 with labels offset 0,0.8 font ",9" notitle
 set format y "%.1f"
-set ylabel "time with the effect absent / present but idle"
+set ylabel "measured time, effect absent / present but idle"
 set yrange [0:1.3]
 set xrange [-0.6:4.6]
 set title "absent effect vs the same effect doing nothing"

@@ -1,9 +1,9 @@
 # Cost study (studies/cost_presets.h): work-precision on the book's two presets. Max
-# position error against the reference over the CPU time per particle per simulated
-# second, per integrator and collision mode (lines over dt = 0.1/k), one panel per
+# position error against the reference over the counted work per particle per simulated
+# second (the cost model, wu), per integrator and collision mode (lines over dt = 0.1/k), one panel per
 # preset, log-log.
 # Variables set with -e:
-#   data       CSV preset,integrator,collisions,label,dt,time,error,rms,bound,resolved,stable
+#   data       CSV preset,integrator,collisions,label,dt,work_wu,error,rms,bound,resolved,stable,time_measured_s
 #   particles  particles per preset (for the title)
 #   out        output path without extension; fmt "png" or "svg"
 if (fmt eq "svg") { set terminal svg size 1400,680 dynamic font "sans,12"; set output out.".svg" } \
@@ -22,7 +22,7 @@ presets = "book-code book-text"
 sel(p, i, j) = strcol(1) eq word(presets, p) && strcol(2) eq word(integrators, i) && strcol(3) eq word(modes, j) && $11 == 1
 set multiplot layout 1,2 margins 0.06,0.77,0.12,0.9 spacing 0.07,0 \
     title sprintf("Work-precision on the presets (first %d particles, 30 s, double); lower left is better", particles)
-set xlabel "CPU time per particle per simulated second (s, minimum)"
+set xlabel "counted work per particle-second (wu)"
 set ylabel "max position error against the reference (m)"
 do for [p=1:2] {
   set title word(presets, p).(p == 1 ? " (1 m overlap shell)" : "")

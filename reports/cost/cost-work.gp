@@ -1,11 +1,14 @@
 # Cost study (studies/cost.cpp): work-precision diagram. Max position error against the
 # reference (m) over the cost, per integrator (lines over dt; adaptive over its tolerance)
-# and for the reference over rtol; the Pareto front (time plot only). Log-log.
+# and for the reference over rtol; the Pareto front (counted-work plot only: it is chosen
+# on counted work). Log-log.
 # Variables set with -e:
-#   data    CSV method,dt,tolerance,rtol,steps,substeps,evals_per_particle_second,time_min,
-#           time_median,repeats,stable,max_error,rms_error,final_error,bound,resolved,pareto
-#   front   CSV method,dt,tolerance,rtol,time_min,error (the Pareto front by time)
-#   xcol    8: CPU time per particle per simulated second (minimum of the repetitions);
+#   data    CSV method,dt,tolerance,rtol,steps,substeps,evals_per_particle_second,work_wu,
+#           time_min_measured_s,repeats,stable,max_error,rms_error,final_error,bound,resolved,
+#           pareto,time_median_measured_s
+#   front   CSV method,dt,tolerance,rtol,work_wu,error (the Pareto front by counted work)
+#   xcol    8: counted work per particle per simulated second (the cost model, wu);
+#           9: measured CPU time per particle per simulated second (minimum of the repetitions);
 #           7: force / right-hand-side evaluations per particle per simulated second
 #   target  the error target drawn as a line (m)
 #   particles  number of particles (for the title)
@@ -21,11 +24,14 @@ set format x "10^{%L}"
 # book's and its stabilised variants) and the higher-order ones beside the reference. Both
 # panels share the axes (the ranges are taken from all the data), and the key sits below.
 if (xcol == 8) { \
-  set xlabel "CPU s per particle per simulated second (min. of repeats)"; \
-  heading = sprintf("Work-precision: error against CPU time (%d drag-fall particles; lower left is better)", particles) \
+  set xlabel "counted work per particle-second (wu, the cost model)"; \
+  heading = sprintf("Work-precision: error against counted work (%d drag-fall particles; lower left is better)", particles) \
+} else { if (xcol == 9) { \
+  set xlabel "measured CPU s per particle-second (min. of repeats)"; \
+  heading = sprintf("Measured: error against CPU time (%d drag-fall particles; lower left is better)", particles) \
 } else { \
-  set xlabel "force (RHS) evaluations per particle per simulated second"; \
-  heading = sprintf("Error against function evaluations (the same runs, %d particles; lower left is better)", particles) }
+  set xlabel "force (RHS) evaluations per particle-second"; \
+  heading = sprintf("Error against function evaluations (the same runs, %d particles; lower left is better)", particles) } }
 set key below box opaque font ",9" spacing 1.05 samplen 2.5 maxrows 4
 names = "book euler symplectic heun rk4 adaptive implicit substep reference"
 colors = "#000000 #c0392b #e67e22 #2e7d32 #1f4e9a #8e44ad #16a085 #7f8c8d #b7950b"
