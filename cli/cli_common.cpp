@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 #include "sim/run.h"
 #include "sim/scene_toml.h"
@@ -89,6 +90,32 @@ CommandError unstable_run(const Scene& scene, const Instability& u) {
                   "likely cause: %s; nothing was written",
                   u.id, u.t, u.x, u.y, u.vx, u.vy, bounds, u.cause.c_str());
     return CommandError(exit_unstable, scene.source + ": " + b);
+}
+
+CLI::Validator output_directory() {
+    return CLI::Validator(
+        [](std::string& dir) -> std::string {
+            namespace fs = std::filesystem;
+            std::error_code ec;
+            fs::path p(dir);
+            const fs::file_status own = fs::symlink_status(p, ec);
+            if (fs::exists(own)) {
+                const fs::file_status target = fs::status(p, ec);
+                if (fs::is_symlink(own) && !fs::exists(target))
+                    return dir + " is a symbolic link to nothing (its target is not created)";
+                if (!fs::is_directory(target)) return dir + " exists and is not a directory";
+                return {};
+            }
+            // To be made: its nearest existing ancestor must be a directory.
+            for (p = p.parent_path(); !p.empty(); p = p.parent_path()) {
+                const fs::file_status up = fs::status(p, ec);
+                if (!fs::exists(up)) continue;
+                if (!fs::is_directory(up)) return dir + " cannot be made: " + p.string() + " is not a directory";
+                break;
+            }
+            return {};
+        },
+        "DIR", "output directory");
 }
 
 long long steps_per_sample(const Scene& scene, const std::optional<double>& sample_dt) {

@@ -45,6 +45,12 @@ Scene load_scene(const SceneOptions& o);
 // The exit-3 error of a run that went unstable: particle, time, state, likely cause.
 CommandError unstable_run(const Scene& scene, const Instability& u);
 
+// Checks an --out DIR before any work (exit 2 with the reason): a path that exists must be
+// a directory, or a symbolic link to one; a path to be made must have a directory as its
+// nearest existing ancestor. A regular file, a device or a dangling link is refused rather
+// than written through or replaced.
+CLI::Validator output_directory();
+
 // Steps between samples for --sample-dt: finite, > 0, at most t_end, a whole multiple of dt.
 long long steps_per_sample(const Scene& scene, const std::optional<double>& sample_dt);
 

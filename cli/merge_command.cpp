@@ -96,7 +96,8 @@ void register_merge_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("merge", "join shard results (study or tune --shard K/N) into one run's");
     cmd->add_option("DIR", args->dirs, "the shards' --out directories (or the folders holding shard-K-of-N.bin)")
         ->required();
-    cmd->add_option("--out", args->out, "results directory (default results): DIR/NAME as an unsharded run writes it");
+    cmd->add_option("--out", args->out, "results directory (default results): DIR/NAME as an unsharded run writes it")
+        ->check(output_directory());
     cmd->callback([args, &exit_code] { exit_code = merge(*args); });
 }
 

@@ -23,7 +23,7 @@ void register_report_command(CLI::App& app, int& exit_code) {
     auto sweep = std::make_shared<SweepArgs>();
     CLI::App* cmd = app.add_subcommand("report", "every study and the index page");
     cmd->add_flag("--quick", args->quick, "quick sizes (seconds)");
-    cmd->add_option("--out", args->out, "output directory (default reports)");
+    cmd->add_option("--out", args->out, "output directory (default reports)")->check(output_directory());
     add_sweep_options(*cmd, *sweep, false);
     cmd->callback([args, sweep, &exit_code] {
         apply_sweep_options(*sweep);

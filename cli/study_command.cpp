@@ -74,7 +74,7 @@ void register_study_commands(CLI::App& app, int& exit_code) {
     CLI::App* study = app.add_subcommand("study", "one study: CSV + JSON + plots in DIR/NAME");
     study->add_option("NAME", sa->name, "study name")->required();
     study->add_flag("--quick", sa->quick, "quick size (seconds; what CI runs)");
-    study->add_option("--out", sa->out, "results directory (default results)");
+    study->add_option("--out", sa->out, "results directory (default results)")->check(output_directory());
     study->add_option("--seed", sa->seed, "seed of the study's random placements (default 1)");
     add_sweep_options(*study, sa->sweep, true);
     study->callback([sa, &exit_code] {

@@ -167,7 +167,8 @@ void register_tune_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--both-scalars", args->both_scalars, "try float and double (default: the scene's run.scalar)");
     cmd->add_flag("--whole-ladder", args->whole_ladder, "measure every candidate dt, not only down to the first pass");
     cmd->add_option("--json", args->json, "the table and the recommendation as JSON (- for stdout)");
-    cmd->add_option("--out", args->out, "with --shard: results directory, the record goes to DIR/tune/ (default results)");
+    cmd->add_option("--out", args->out, "with --shard: results directory, the record goes to DIR/tune/ (default results)")
+        ->check(output_directory());
     add_sweep_options(*cmd, args->sweep, true);
     cmd->callback([args, &exit_code] {
         check_args(*args);

@@ -94,6 +94,20 @@ expect 0 "a tune shard at another tolerance" -- "$exe" tune "$scene" --tolerance
 expect 2 "tune shards of different runs" -- "$exe" merge "$work/u2-1" "$work/v2" --out "$work/bad"
 expect_stderr "shards of different runs cannot be merged" "tune shards of different runs"
 expect_no_file "$work/bad" "tune shards of different runs"
+# An --out that is not a directory (a file, a device, a dangling link, below a file):
+# exit 2 before any work, the path named, nothing written through it.
+touch "$work/afile"
+ln -s "$work/nowhere" "$work/dangling"
+for out in "$work/afile" /dev/null "$work/dangling" "$work/afile/sub"; do
+    expect 2 "study --out $out" -- "$exe" study $study --quick --out "$out"
+    expect_stderr "--out: $out" "study --out $out"
+    expect 2 "merge --out $out" -- "$exe" merge "$work/s2-1" "$work/s2-2" --out "$out"
+    expect 2 "report --out $out" -- "$exe" report --quick --out "$out"
+    expect 2 "tune --out $out" -- "$exe" tune "$scene" --tolerance 0.5 --shard 1/2 --out "$out"
+done
+[ -e "$work/nowhere" ] && fail "a dangling --out link's target was created" || ok
+[ -s "$work/afile" ] && fail "an --out file was written" || ok
+[ -c /dev/null ] && ok || fail "/dev/null is no longer a character device"
 mkdir -p "$work/empty"
 expect 2 "a folder without shards" -- "$exe" merge "$work/empty" --out "$work/bad"
 expect_stderr "no shard records" "a folder without shards"
