@@ -615,8 +615,9 @@ std::string evaluations_finding(const std::vector<WorkPoint>& pts, const WorkPoi
            "it uses " + fmt(ref.evals, 3) + " per particle per simulated second against " + fmt(rk4.evals, 3) +
            " for RK4's cheapest 1 mm point (dt = " + fmt(rk4.dt) + " s). Yet it costs " + times_text(ref.work / rk4.work) +
            "x RK4's counted work, because each of its evaluations carries the solver's work around it (the cost "
-           "model prices a reference step and right-hand side at " + fmt(cost_model::reference_rhs, 4) +
-           " wu each against " + fmt(cost_model::rhs_eval, 2) + " wu for a force evaluation) (measured: " +
+           "model prices a reference step at " + fmt(cost_model::reference_step, 4) + " wu and a right-hand side at " +
+           fmt(cost_model::reference_rhs, 4) + " wu against " + fmt(cost_model::rhs_eval, 2) +
+           " wu for a force evaluation) (measured: " +
            times_text(ref.t_min() / rk4.t_min()) + "x RK4's CPU time, " + fmt(ref_per_eval * 1e9, 3) +
            " ns per evaluation against " + fmt(rk4_per_eval * 1e9, 3) + " ns). The cost-evals plot shows the same "
            "runs against evaluations.";
