@@ -126,6 +126,7 @@ public:
                 for (int b = 0; b < nb(); ++b)
                     if (a.flags[b] != 0 && bnd_[b].is_contact()) released.add(bnd_[b].contact);
                 restart(a.t, absolute_state(p_, a.y.data()), p_.active, released, out);
+                ++out.stats.restarts_repeat_root;
             }
         }
         be_.collect(out.stats);
@@ -190,6 +191,9 @@ private:
     }
 
     void handle_event(double t, ParticleState s, std::span<const int> flags, ParticleRun& out) {
+        const std::size_t events_before = out.events.size();
+        const ParticleState s_before = s;
+        const ActiveSet active_before = p_.active;
         ActiveSet active = p_.active, released;
         for (int j = 0; j < p_.active.n; ++j) {
             if (down(flags[2 * nb() + j])) {
@@ -218,6 +222,28 @@ private:
             active = kept;
         }
         restart(t, s, active, released, out, shell_returns(flags, s));
+        count_restart(events_before, s_before, active_before, out);
+    }
+
+    // Which cause this event's re-initialisation had (ReferenceStats::restarts_*).
+    void count_restart(std::size_t events_before, const ParticleState& s_before, const ActiveSet& active_before,
+                       ParticleRun& out) const {
+        bool obstacle = false, ground = false, wrap = false;
+        for (std::size_t k = events_before; k < out.events.size(); ++k) {
+            obstacle |= out.events[k].kind == EventKind::obstacle;
+            ground |= out.events[k].kind == EventKind::ground;
+            wrap |= out.events[k].kind == EventKind::wrap;
+        }
+        const ParticleState now = absolute_state(p_, y_.data());
+        const bool same_state = now.x == s_before.x && now.y == s_before.y && now.vx == s_before.vx && now.vy == s_before.vy;
+        bool same_contacts = p_.active.n == active_before.n;
+        for (int j = 0; j < p_.active.n; ++j) same_contacts = same_contacts && active_before.has(p_.active.contact[j]);
+        if (obstacle) ++out.stats.restarts_obstacle;
+        else if (ground) ++out.stats.restarts_ground;
+        else if (wrap) ++out.stats.restarts_wrap;
+        else if (!same_contacts) ++out.stats.restarts_contacts;
+        else if (same_state) ++out.stats.restarts_unchanged;
+        else ++out.stats.restarts_placed;
     }
 
     // A root worth a re-initialisation: a lift-off, a wrap, or a contact reached while

@@ -3,14 +3,16 @@
 // t_end 30 s, samples every 0.1 s).
 //
 //   eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b,...]
-//                           [--rtols r1,r2,...]
+//                           [--rtols r1,r2,...] [--scene NAME]
 //
 // For each solver and rtol (default 1e-8, 1e-10, 1e-12; atol 1e-12): CPU microseconds per particle (the whole
 // 30 s run), steps, right-hand side and root-function evaluations, re-initialisations
 // and events per particle; the maximum position error against the tightest run of the
 // other solver family (GSL rk8pd at rtol 1e-13 for CVODE, CVODE Adams at 1e-13 for GSL);
 // (max and rms over particles and samples) and the error estimate (the same solver at
-// rtol/100, atol/100: max).
+// rtol/100, atol/100: max); below each row, the re-initialisations per particle by cause
+// (ReferenceStats::restarts_*). --scene NAME takes scenes/NAME.toml instead of book-text
+// (in double, the same 30 s and samples).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -28,9 +30,9 @@ namespace {
 
 using namespace eulerlab;
 
-// The shipped book-text preset in double, with its first N particles.
-Scene book_text_like(int particles, std::uint64_t seed) {
-    return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/book-text.toml",
+// A shipped scene (the book-text preset by default) in double, with its first N particles.
+Scene book_text_like(const std::string& name, int particles, std::uint64_t seed) {
+    return load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + name + ".toml",
                            {"run.scalar=\"double\"", "particles.count=" + std::to_string(particles),
                             "run.seed=" + std::to_string(seed)});
 }
@@ -39,6 +41,7 @@ struct Args {
     int particles = 1000;
     int threads = 1;
     std::uint64_t seed = 1;
+    std::string scene = "book-text";
     std::vector<ReferenceSolver> solvers{ReferenceSolver::cvode_adams, ReferenceSolver::gsl_rk8pd,
                                          ReferenceSolver::arkode_erk, ReferenceSolver::cvode_bdf};
     std::vector<double> rtols{1e-8, 1e-10, 1e-12};
@@ -46,7 +49,7 @@ struct Args {
 
 [[noreturn]] void usage() {
     std::fprintf(stderr, "usage: eulerlab_reference_cost [--particles N] [--threads T] [--seed S] [--solvers a,b] "
-                         "[--rtols r1,r2]\n");
+                         "[--rtols r1,r2] [--scene NAME]\n");
     std::exit(2);
 }
 
@@ -97,6 +100,7 @@ Args parse(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--seed") && has_value) a.seed = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--solvers") && has_value) a.solvers = parse_solvers(argv[++i]);
         else if (!std::strcmp(argv[i], "--rtols") && has_value) a.rtols = parse_rtols(argv[++i]);
+        else if (!std::strcmp(argv[i], "--scene") && has_value) a.scene = argv[++i];
         else usage();
     }
     if (a.particles < 1 || a.threads < 1) {
@@ -119,10 +123,10 @@ ReferenceOptions options(ReferenceSolver s, double rtol, int threads) {
 
 int main(int argc, char** argv) {
     const Args args = parse(argc, argv);
-    const Plan<double> plan = compile_plan<double>(book_text_like(args.particles, args.seed));
+    const Plan<double> plan = compile_plan<double>(book_text_like(args.scene, args.particles, args.seed));
     const std::vector<double> times = uniform_sample_times(30.0, 0.1);
     const double n = static_cast<double>(plan.particle_count());
-    std::printf("book-text-like scene: %zu particles, %zu obstacles, t_end 30 s, %zu samples, automatic max step %.4f s\n",
+    std::printf("%s in double: %zu particles, %zu obstacles, t_end 30 s, %zu samples, automatic max step %.4f s\n", args.scene.c_str(),
                 plan.particle_count(), plan.obstacles.size(), times.size(), automatic_max_step(plan, 30.0));
     try {
         // The tightest runs, each the other family's yardstick.
@@ -147,6 +151,14 @@ int main(int argc, char** argv) {
                     std::fflush(stdout);
                     const ReferenceErrorEstimate est = reference_error_estimate(plan, times, o, r);
                     std::printf("%11.3e\n", est.max_position_error);
+                    const long by_cause = st.restarts_obstacle + st.restarts_ground + st.restarts_wrap +
+                                          st.restarts_contacts + st.restarts_placed + st.restarts_repeat_root +
+                                          st.restarts_unchanged;
+                    std::printf("  restarts/particle: obstacle %.2f, ground %.2f, wrap %.2f, contacts %.2f, placed %.2f, "
+                                "repeated root %.2f, unchanged %.2f, solver recoveries %.2f\n",
+                                st.restarts_obstacle / n, st.restarts_ground / n, st.restarts_wrap / n,
+                                st.restarts_contacts / n, st.restarts_placed / n, st.restarts_repeat_root / n,
+                                st.restarts_unchanged / n, (st.reinits - by_cause) / n);
                 } catch (const ReferenceFailure& f) {
                     // A solver that cannot meet a tolerance says so; the table goes on.
                     std::printf("failed: %s\n", f.what());

@@ -20,6 +20,13 @@ ReferenceStats& ReferenceStats::operator+=(const ReferenceStats& o) {
     rhs_calls += o.rhs_calls;
     recovered += o.recovered;
     fallbacks += o.fallbacks;
+    restarts_obstacle += o.restarts_obstacle;
+    restarts_ground += o.restarts_ground;
+    restarts_wrap += o.restarts_wrap;
+    restarts_contacts += o.restarts_contacts;
+    restarts_placed += o.restarts_placed;
+    restarts_repeat_root += o.restarts_repeat_root;
+    restarts_unchanged += o.restarts_unchanged;
     cpu_seconds += o.cpu_seconds;
     return *this;
 }

@@ -82,6 +82,14 @@ struct ReferenceStats {
     long rhs_calls = 0;     // right-hand side calls counted by our own wrapper (cross-check)
     long recovered = 0;     // crossings found by a turning-point check, not by a sign change
     long fallbacks = 0;     // contact resolutions that needed the inelastic fallback
+    // The driver's re-initialisations by cause (their sum and the solvers' own recoveries
+    // after a degenerate root make up `reinits`): an impact with an obstacle (with or
+    // without the ground at once), with the ground alone, a wrap alone, a change of the
+    // contacts held (lift-off) without an impact, a placement on a surface without either,
+    // the same root again at the same time (restarted to clear the solver's root history),
+    // and an event that changed neither the state nor the contacts.
+    long restarts_obstacle = 0, restarts_ground = 0, restarts_wrap = 0, restarts_contacts = 0;
+    long restarts_placed = 0, restarts_repeat_root = 0, restarts_unchanged = 0;
     double cpu_seconds = 0; // CPU time of the integration, summed over threads
     ReferenceStats& operator+=(const ReferenceStats& o);
 };

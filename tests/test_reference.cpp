@@ -107,6 +107,10 @@ TEST(ReferenceStats, CountersAccumulateAcrossReinits) {
                 all.stats.reinits);
     EXPECT_EQ(one.stats.reinits, 0);
     EXPECT_EQ(all.stats.reinits, 24);  // one per impact
+    EXPECT_EQ(all.stats.restarts_ground, 24);  // and counted as a ground impact
+    EXPECT_EQ(all.stats.restarts_obstacle + all.stats.restarts_wrap + all.stats.restarts_contacts +
+                  all.stats.restarts_placed + all.stats.restarts_repeat_root + all.stats.restarts_unchanged,
+              0);
     EXPECT_GT(all.stats.rhs_evals, 3 * one.stats.rhs_evals);
     EXPECT_GT(all.stats.steps, 3 * one.stats.steps);
     EXPECT_EQ(one.stats.rhs_evals, one.stats.rhs_calls);

@@ -281,6 +281,8 @@ TEST_P(Events, Wrap) {
     }
     EXPECT_EQ(wraps0, 1);
     EXPECT_EQ(wraps1, 1);
+    EXPECT_EQ(res.stats.restarts_wrap, 2);  // each wrap restarts the solver, counted as such
+    EXPECT_EQ(res.stats.restarts_ground + res.stats.restarts_obstacle + res.stats.restarts_unchanged, 0);
     double err = 0.0;
     for (std::size_t k = 0; k < res.trajectory.t.size(); ++k) {
         const double t = res.trajectory.t[k];
