@@ -1,5 +1,7 @@
 #include "reference/merged_roots.h"
 
+#include <cmath>
+
 namespace eulerlab {
 
 namespace {
@@ -22,25 +24,51 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
     ++p.root_calls;
     const int nb = p.boundary_count();
     double g_min = 1.0;
+    double rate_min = 1.0;  // the rate of the boundary attaining g_min, turning_value's
     int arg = -1;
-    const auto consider = [&](int b, double value) {
+    for (const LinearBoundary& l : p.merged_lines) {
+        const double value = l.offset + l.sign * y[l.axis];
         if (arg < 0 || value < g_min) {
             g_min = value;
-            arg = b;
+            rate_min = l.sign * y[l.axis + 2];
+            arg = l.b;
         }
-    };
-    for (int b : p.merged_others) consider(b, boundary_value(p, b, y));
-    for (int b : p.merged_obstacles) {
-        const double px = p.ax[b] + y[0], py = p.ay[b] + y[1];
+    }
+    // Obstacles, from the segment's copies of their offsets and shells, nearest first
+    // (begin_segment): |p - c| >= |origin - c| - |d|, so once that bound minus rho exceeds
+    // G (+ 1 um, far above the rounding of either side) no later obstacle can attain it.
+    const double y0 = y[0], y1 = y[1];
+    const double* ox = p.merged_ox.data();
+    const double* oy = p.merged_oy.data();
+    const double* rho = p.merged_rho.data();
+    const double* near = p.merged_near.data();
+    const std::size_t no = p.merged_obstacles.size();
+    const double moved = no > 0 ? std::sqrt(y0 * y0 + y1 * y1) : 0.0;
+    double arg_px = 0.0, arg_py = 0.0, arg_dist = -1.0;  // the minimising obstacle's, if one
+    for (std::size_t k = 0; k < no; ++k) {
+        if (arg >= 0 && near[k] - moved > g_min + 1e-6) break;
+        const double px = ox[k] + y0, py = oy[k] + y1;
         const double d2 = px * px + py * py;
         if (arg >= 0) {
-            // An obstacle whose centre is farther than rho + G (+ 1 um, far above the
-            // rounding of either form of the gap) cannot be the minimum: no square root.
-            const double reach = p.shell[b] + g_min + 1e-6;
+            // An obstacle whose centre is farther than rho + G (+ 1 um) cannot be the
+            // minimum: no square root.
+            const double reach = rho[k] + g_min + 1e-6;
             if (reach > 0.0 && d2 > reach * reach) continue;
         }
-        consider(b, obstacle_gap(p, b, y, std::sqrt(d2)));
+        const int b = p.merged_obstacles[k];
+        const double dist = std::sqrt(d2);
+        const double value = obstacle_gap(p, b, y, dist);
+        // A tie goes to the lower index, as in a scan by index after the lines.
+        if (arg < 0 || value < g_min || (value == g_min && arg_dist >= 0.0 && b < arg)) {
+            g_min = value;
+            arg = b;
+            arg_px = px;
+            arg_py = py;
+            arg_dist = dist;
+        }
     }
+    // The rate as turning_value computes it.
+    if (arg_dist >= 0.0) rate_min = arg_dist > 0.0 ? (arg_px * y[2] + arg_py * y[3]) / arg_dist : 0.0;
     if (p.shells) {
         for (int b = 0; b < nb; ++b) {
             g[kShells + b] = 1.0;
@@ -50,7 +78,7 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
         }
     }
     g[kG] = g_min;
-    g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? turning_value(p, arg, y) : 1.0;
+    g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? rate_min : 1.0;
     g[kH] = 1.0;
     for (std::size_t k = 0; k < p.merged_inside.size(); ++k) {
         const double value = boundary_value(p, p.merged_inside[k], y);

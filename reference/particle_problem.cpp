@@ -1,5 +1,6 @@
 #include "reference/particle_problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -38,6 +39,20 @@ ContactGeometry active_geometry(const ParticleProblem& p, int contact, const dou
     return g;
 }
 
+LinearBoundary linear_boundary(const ParticleProblem& p, int b) {
+    LinearBoundary l;
+    l.b = b;
+    switch ((*p.boundaries)[b].kind) {
+        case BoundaryKind::ground: l.axis = 1; l.offset = p.ay[b]; break;
+        case BoundaryKind::x_high: l.axis = 0; l.offset = p.ax[b]; l.sign = -1.0; break;
+        case BoundaryKind::x_low: l.axis = 0; l.offset = p.ax[b]; break;
+        case BoundaryKind::y_high: l.axis = 1; l.offset = p.ay[b]; l.sign = -1.0; break;
+        case BoundaryKind::y_low: l.axis = 1; l.offset = p.ay[b]; break;
+        case BoundaryKind::obstacle: break;  // not a line
+    }
+    return l;
+}
+
 }  // namespace
 
 // Obstacle boundary b's value, its distance from the contact shell, given
@@ -72,11 +87,16 @@ ParticleProblem make_problem(const Plan<double>& plan, std::size_t id, const std
     p.ax.assign(nb, 0.0);
     p.ay.assign(nb, 0.0);
     p.c0.assign(nb, 0.0);
+    p.origin_gap.assign(nb, 0.0);
     p.masked.assign(nb, 0);
     p.turning_masked.assign(nb, 0);
     p.merged_out.assign(nb, 0);
     p.merged_obstacles.reserve(nb);  // filled per segment without allocating
-    p.merged_others.reserve(nb);
+    p.merged_lines.reserve(nb);
+    p.merged_ox.reserve(nb);
+    p.merged_oy.reserve(nb);
+    p.merged_rho.reserve(nb);
+    p.merged_near.reserve(nb);
     p.merged_inside.reserve(nb);
     p.shell_masked.assign(nb, 1);
     p.shell.assign(nb, 0.0);
@@ -108,6 +128,7 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
                 p.ay[b] = ay;
                 const double d = std::sqrt(ax * ax + ay * ay);
                 p.c0[b] = std::fabs(d - rho) <= kOnSurface ? 0.0 : (d - rho) * (d + rho);
+                p.origin_gap[b] = d - rho;
                 const bool in_shell = plan.obstacles.tolerance[k] > 0.0 && d - rho < 0.0;
                 p.shell_masked[b] = !in_shell || stuck || active.has(bd.contact);
                 break;
@@ -132,7 +153,11 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
     y0[3] = s.vy;
     // Below zero at the start (spawned inside): out of the merged boundary function.
     p.merged_obstacles.clear();
-    p.merged_others.clear();
+    p.merged_lines.clear();
+    p.merged_ox.clear();
+    p.merged_oy.clear();
+    p.merged_rho.clear();
+    p.merged_near.clear();
     p.merged_inside.clear();
     for (int b = 0; b < p.boundary_count(); ++b) {
         if (p.masked[b] || p.merged_out[b]) continue;
@@ -141,7 +166,21 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
             p.merged_inside.push_back(b);
             continue;
         }
-        ((*p.boundaries)[b].kind == BoundaryKind::obstacle ? p.merged_obstacles : p.merged_others).push_back(b);
+        if ((*p.boundaries)[b].kind == BoundaryKind::obstacle) {
+            p.merged_obstacles.push_back(b);
+            continue;
+        }
+        p.merged_lines.push_back(linear_boundary(p, b));
+    }
+    // The obstacles nearest first, with contiguous copies for the merged root function.
+    const std::vector<double>& near = p.origin_gap;
+    std::sort(p.merged_obstacles.begin(), p.merged_obstacles.end(),
+              [&](int a, int b) { return near[a] < near[b] || (near[a] == near[b] && a < b); });
+    for (int b : p.merged_obstacles) {
+        p.merged_ox.push_back(p.ax[b]);
+        p.merged_oy.push_back(p.ay[b]);
+        p.merged_rho.push_back(p.shell[b]);
+        p.merged_near.push_back(near[b]);
     }
 }
 

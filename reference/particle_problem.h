@@ -58,6 +58,15 @@ struct ParticleState {
     double vx = 0.0, vy = 0.0;  // m/s
 };
 
+// A boundary that is a straight line at a fixed position (the ground, a wrap edge): its
+// value offset + sign * y[axis] and its rate sign * y[axis + 2], exactly boundary_value's
+// and turning_value's (a - d is a + (-1) d in floating point).
+struct LinearBoundary {
+    int b = 0;
+    int axis = 0;  // 0: x, 1: y
+    double offset = 0.0, sign = 1.0;
+};
+
 struct ParticleProblem {
     const Plan<double>* plan = nullptr;
     std::size_t id = 0;
@@ -76,7 +85,13 @@ struct ParticleProblem {
     std::vector<char> turning_masked;  // its turning-point function disabled
     std::vector<char> shell_masked;    // its re-approach function disabled
     std::vector<char> merged_out;      // left out of the merged functions (merged_roots.h)
-    std::vector<int> merged_obstacles, merged_others;  // the boundaries in G, by kind
+    std::vector<int> merged_obstacles;                 // the boundaries in G: obstacles,
+    std::vector<LinearBoundary> merged_lines;          // the others
+    // merged_obstacles' ax, ay, shell and origin_gap, sorted by the last (nearest first).
+    std::vector<double> merged_ox, merged_oy, merged_rho, merged_near;
+    // Obstacle boundaries: |origin - c| - shell. The gap at displacement d is at least
+    // origin_gap - |d| (the triangle inequality), which rules most obstacles out cheaply.
+    std::vector<double> origin_gap;
     std::vector<int> merged_inside;                    // those in H (below zero at the start)
     std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
     double turning_gate = std::numeric_limits<double>::infinity();  // m, see above
