@@ -24,7 +24,9 @@ using sundials::check_setup;
 
 class CvodeBackend final : public Backend {
 public:
-    CvodeBackend(const BackendConfig& c, bool bdf) : bdf_(bdf), roots_found_(merged_root_count(c.boundary_count, c.shells), 0), flags_(c.root_count, 0) {
+    CvodeBackend(const BackendConfig& c, bool bdf)
+        : bdf_(bdf), roots_found_(merged_root_count(c.boundary_count, c.shells), 0),
+          free_found_(kFreeFlightRoots, 0), flags_(c.root_count, 0) {
         y_ = N_VNew_Serial(4, ctx_.ctx);
         check_pointer(y_, "N_VNew_Serial");
         sundials::install_serial_ops(y_);  // before CVodeInit: the solver's vectors are clones of y_
@@ -32,37 +34,24 @@ public:
         check_pointer(dky_, "N_VNew_Serial");
         sundials::install_serial_ops(dky_);
         N_VConst(0.0, y_);
-        mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.ctx);
-        check_pointer(mem_, "CVodeCreate");
-        check_setup(CVodeSetErrHandlerFn(mem_, sundials::error_handler, &sink_), "CVodeSetErrHandlerFn");
-        check_setup(CVodeInit(mem_, sundials::rhs, 0.0, y_), "CVodeInit");
-        check_setup(CVodeSStolerances(mem_, c.rtol, c.atol), "CVodeSStolerances");
-        check_setup(CVodeSetMaxNumSteps(mem_, c.max_steps), "CVodeSetMaxNumSteps");
-        if (std::isfinite(c.max_step)) check_setup(CVodeSetMaxStep(mem_, c.max_step), "CVodeSetMaxStep");
-        check_setup(CVodeRootInit(mem_, static_cast<int>(roots_found_.size()), sundials::roots), "CVodeRootInit");
+        // Two solvers, the same but for their root functions: every merged function, and
+        // G and T alone for segments in free flight (merged_roots.h). A segment starts on
+        // the one it needs; both live as long as the backend, so no restart allocates.
+        make_solver(full_, c, static_cast<int>(roots_found_.size()), sundials::roots,
+                    merged_root_directions(c.boundary_count, c.shells));
         std::vector<int> dir = merged_root_directions(c.boundary_count, c.shells);
-        check_setup(CVodeSetRootDirection(mem_, dir.data()), "CVodeSetRootDirection");
-        // Masked root functions are the constant 1; an active contact's turning function on
-        // the ground may be exactly 0 at a segment start. Neither deserves a warning.
-        check_setup(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn");
-        if (bdf) {
-            A_ = SUNDenseMatrix(4, 4, ctx_.ctx);
-            check_pointer(A_, "SUNDenseMatrix");
-            ls_ = SUNLinSol_Dense(y_, A_, ctx_.ctx);
-            check_pointer(ls_, "SUNLinSol_Dense");
-            check_setup(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-        } else {
-            nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_.ctx);
-            check_pointer(nls_, "SUNNonlinSol_FixedPoint");
-            check_setup(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
-        }
+        dir.resize(kFreeFlightRoots);
+        make_solver(free_, c, static_cast<int>(kFreeFlightRoots), sundials::roots_free_flight, dir);
+        cur_ = &full_;
     }
 
     ~CvodeBackend() override {
-        CVodeFree(&mem_);
-        if (nls_) SUNNonlinSolFree(nls_);
-        if (ls_) SUNLinSolFree(ls_);
-        if (A_) SUNMatDestroy(A_);
+        for (Solver* s : {&full_, &free_}) {
+            if (s->mem) CVodeFree(&s->mem);
+            if (s->nls) SUNNonlinSolFree(s->nls);
+            if (s->ls) SUNLinSolFree(s->ls);
+            if (s->A) SUNMatDestroy(s->A);
+        }
         N_VDestroy(y_);
         N_VDestroy(dky_);
     }
@@ -71,7 +60,11 @@ public:
         p_ = &p;
         double* y = N_VGetArrayPointer(y_);
         for (int i = 0; i < 4; ++i) y[i] = y0[i];
-        check_setup(CVodeSetUserData(mem_, &p), "CVodeSetUserData");
+        harvest();  // the counters of the solver the last segment ran on
+        cur_ = merged_free_flight(p) ? &free_ : &full_;
+        base_ = Counters{};
+        read_counters(base_);
+        check_setup(CVodeSetUserData(cur_->mem, &p), "CVodeSetUserData");
         reinit(t0);
         last_was_root_ = false;
     }
@@ -79,7 +72,7 @@ public:
     Advance advance(double tout) override {
         Advance out;
         double t = t_;
-        int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+        int flag = CVode(cur_->mem, tout, y_, &t, CV_NORMAL);
         if (flag == CV_ILL_INPUT && last_was_root_) {
             // "Root found at and very near t": after a root return CVODE checks whether a
             // function that is exactly zero at the root is still zero a tiny time later, and
@@ -92,7 +85,7 @@ public:
             double* y = N_VGetArrayPointer(y_);
             for (int i = 0; i < 4; ++i) y[i] = y_root_[i];
             reinit(t_);
-            flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+            flag = CVode(cur_->mem, tout, y_, &t, CV_NORMAL);
         }
         if (flag < 0) {
             fail_segment(*p_, t, "CVode failed (" + sundials::cvode_flag_name(flag) + "): " + sink_.last);
@@ -108,23 +101,24 @@ public:
         for (int i = 0; i < 4; ++i) out.y[i] = y[i];
         if (flag == CV_ROOT_RETURN) {
             out.root = true;
-            check_run(CVodeGetRootInfo(mem_, roots_found_.data()), "CVodeGetRootInfo");
-            expand_merged_flags(*p_, y, roots_found_, flags_);
+            std::vector<int>& found = cur_ == &free_ ? free_found_ : roots_found_;
+            check_run(CVodeGetRootInfo(cur_->mem, found.data()), "CVodeGetRootInfo");
+            expand_merged_flags(*p_, y, found, flags_);
             out.flags = flags_;
         }
         return out;
     }
 
     void state_at(double t, double* y) override {
-        check_run(CVodeGetDky(mem_, t, 0, dky_), "CVodeGetDky");
+        check_run(CVodeGetDky(cur_->mem, t, 0, dky_), "CVodeGetDky");
         const double* d = N_VGetArrayPointer(dky_);
         for (int i = 0; i < 4; ++i) y[i] = d[i];
     }
 
     double step_start() override {
         double tn = 0.0, hu = 0.0;
-        check_run(CVodeGetCurrentTime(mem_, &tn), "CVodeGetCurrentTime");
-        check_run(CVodeGetLastStep(mem_, &hu), "CVodeGetLastStep");
+        check_run(CVodeGetCurrentTime(cur_->mem, &tn), "CVodeGetCurrentTime");
+        check_run(CVodeGetLastStep(cur_->mem, &hu), "CVodeGetLastStep");
         return tn - hu;
     }
 
@@ -142,6 +136,39 @@ private:
     struct Counters {
         long steps = 0, rhs = 0, roots = 0;
     };
+    struct Solver {
+        void* mem = nullptr;
+        SUNNonlinearSolver nls = nullptr;
+        SUNMatrix A = nullptr;
+        SUNLinearSolver ls = nullptr;
+    };
+
+    void make_solver(Solver& s, const BackendConfig& c, int root_count, CVRootFn g, std::vector<int> dir) {
+        s.mem = CVodeCreate(bdf_ ? CV_BDF : CV_ADAMS, ctx_.ctx);
+        check_pointer(s.mem, "CVodeCreate");
+        void* mem = s.mem;
+        check_setup(CVodeSetErrHandlerFn(mem, sundials::error_handler, &sink_), "CVodeSetErrHandlerFn");
+        check_setup(CVodeInit(mem, sundials::rhs, 0.0, y_), "CVodeInit");
+        check_setup(CVodeSStolerances(mem, c.rtol, c.atol), "CVodeSStolerances");
+        check_setup(CVodeSetMaxNumSteps(mem, c.max_steps), "CVodeSetMaxNumSteps");
+        if (std::isfinite(c.max_step)) check_setup(CVodeSetMaxStep(mem, c.max_step), "CVodeSetMaxStep");
+        check_setup(CVodeRootInit(mem, root_count, g), "CVodeRootInit");
+        check_setup(CVodeSetRootDirection(mem, dir.data()), "CVodeSetRootDirection");
+        // Masked root functions are the constant 1; an active contact's turning function on
+        // the ground may be exactly 0 at a segment start. Neither deserves a warning.
+        check_setup(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+        if (bdf_) {
+            s.A = SUNDenseMatrix(4, 4, ctx_.ctx);
+            check_pointer(s.A, "SUNDenseMatrix");
+            s.ls = SUNLinSol_Dense(y_, s.A, ctx_.ctx);
+            check_pointer(s.ls, "SUNLinSol_Dense");
+            check_setup(CVodeSetLinearSolver(mem, s.ls, s.A), "CVodeSetLinearSolver");
+        } else {
+            s.nls = SUNNonlinSol_FixedPoint(y_, 0, ctx_.ctx);
+            check_pointer(s.nls, "SUNNonlinSol_FixedPoint");
+            check_setup(CVodeSetNonlinearSolver(mem, s.nls), "CVodeSetNonlinearSolver");
+        }
+    }
 
     // CVodeReInit resets CVODE's counters (steps, f and g evaluations at once; the linear
     // solver's when the first step after it initialises the solver, before any new
@@ -157,20 +184,20 @@ private:
 
     void reinit(double t0) {
         harvest();
-        const int flag = CVodeReInit(mem_, t0, y_);
+        const int flag = CVodeReInit(cur_->mem, t0, y_);
         if (flag < 0) fail_segment(*p_, t0, "CVodeReInit failed: " + sundials::cvode_flag_name(flag));
         base_ = Counters{};
         t_ = t0;
     }
 
     void read_counters(Counters& c) {
-        check_run(CVodeGetNumSteps(mem_, &c.steps), "CVodeGetNumSteps");
-        check_run(CVodeGetNumRhsEvals(mem_, &c.rhs), "CVodeGetNumRhsEvals");
-        check_run(CVodeGetNumGEvals(mem_, &c.roots), "CVodeGetNumGEvals");
+        check_run(CVodeGetNumSteps(cur_->mem, &c.steps), "CVodeGetNumSteps");
+        check_run(CVodeGetNumRhsEvals(cur_->mem, &c.rhs), "CVodeGetNumRhsEvals");
+        check_run(CVodeGetNumGEvals(cur_->mem, &c.roots), "CVodeGetNumGEvals");
         if (bdf_) {
             // The difference-quotient Jacobian calls the right-hand side too.
             long nfe_ls = 0;
-            check_run(CVodeGetNumLinRhsEvals(mem_, &nfe_ls), "CVodeGetNumLinRhsEvals");
+            check_run(CVodeGetNumLinRhsEvals(cur_->mem, &nfe_ls), "CVodeGetNumLinRhsEvals");
             c.rhs += nfe_ls;
         }
     }
@@ -186,12 +213,11 @@ private:
     sundials::ErrorSink sink_;
     bool bdf_;
     N_Vector y_ = nullptr, dky_ = nullptr;
-    void* mem_ = nullptr;
-    SUNNonlinearSolver nls_ = nullptr;
-    SUNMatrix A_ = nullptr;
-    SUNLinearSolver ls_ = nullptr;
+    Solver full_, free_;
+    Solver* cur_ = nullptr; // the one the current segment runs on
     ParticleProblem* p_ = nullptr;
     std::vector<int> roots_found_;  // the merged functions' (merged_roots.h)
+    std::vector<int> free_found_;   // free_'s two
     std::vector<int> flags_;        // expanded, per root function
     Counters base_, pending_;
     long recoveries_ = 0;

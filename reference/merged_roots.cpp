@@ -10,19 +10,8 @@ constexpr int kG = 0, kT = 1, kH = 2, kLift = 3, kShells = 5;  // merged layout
 
 bool eligible(const ParticleProblem& p, int b) { return !p.masked[b] && !p.merged_out[b]; }
 
-}  // namespace
-
-int merged_root_count(int boundary_count, bool shells) { return kShells + (shells ? boundary_count : 0); }
-
-std::vector<int> merged_root_directions(int boundary_count, bool shells) {
-    std::vector<int> dir(merged_root_count(boundary_count, shells), -1);
-    dir[kT] = +1;
-    return dir;
-}
-
-bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double* g) {
-    ++p.root_calls;
-    const int nb = p.boundary_count();
+// G and T into g[kG], g[kT].
+void merged_g_and_t(const ParticleProblem& p, const double* y, double* g) {
     double g_min = 1.0;
     double rate_min = 1.0;  // the rate of the boundary attaining g_min, turning_value's
     int arg = -1;
@@ -69,6 +58,32 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
     }
     // The rate as turning_value computes it.
     if (arg_dist >= 0.0) rate_min = arg_dist > 0.0 ? (arg_px * y[2] + arg_py * y[3]) / arg_dist : 0.0;
+    g[kG] = g_min;
+    g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? rate_min : 1.0;
+}
+
+}  // namespace
+
+int merged_root_count(int boundary_count, bool shells) { return kShells + (shells ? boundary_count : 0); }
+
+std::vector<int> merged_root_directions(int boundary_count, bool shells) {
+    std::vector<int> dir(merged_root_count(boundary_count, shells), -1);
+    dir[kT] = +1;
+    return dir;
+}
+
+bool merged_free_flight(const ParticleProblem& p) {
+    if (p.active.n != 0 || !p.merged_inside.empty()) return false;
+    if (p.shells)
+        for (int b = 0; b < p.boundary_count(); ++b)
+            if (!p.shell_masked[b]) return false;
+    return true;
+}
+
+bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double* g) {
+    ++p.root_calls;
+    const int nb = p.boundary_count();
+    merged_g_and_t(p, y, g);
     if (p.shells) {
         for (int b = 0; b < nb; ++b) {
             g[kShells + b] = 1.0;
@@ -77,8 +92,6 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
             if (boundary_and_rate(p, b, y, rate) < 0.0) g[kShells + b] = rate;  // as in particle_roots
         }
     }
-    g[kG] = g_min;
-    g[kT] = arg >= 0 && g_min < p.turning_gate && !p.turning_masked[arg] ? rate_min : 1.0;
     g[kH] = 1.0;
     for (std::size_t k = 0; k < p.merged_inside.size(); ++k) {
         const double value = boundary_value(p, p.merged_inside[k], y);
@@ -86,6 +99,12 @@ bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double
     }
     liftoff_values(p, y, g + kLift);
     return roots_finite(p, t, y, g, merged_root_count(nb, p.shells));
+}
+
+bool particle_roots_free_flight(ParticleProblem& p, double t, const double* y, double* g) {
+    ++p.root_calls;
+    merged_g_and_t(p, y, g);
+    return roots_finite(p, t, y, g, kFreeFlightRoots);
 }
 
 void expand_merged_flags(const ParticleProblem& p, const double* y, const std::vector<int>& merged,
@@ -105,6 +124,7 @@ void expand_merged_flags(const ParticleProblem& p, const double* y, const std::v
         }
     }
     if (merged[kT] != 0 && arg >= 0) full[nb + arg] = merged[kT];
+    if (merged.size() == kFreeFlightRoots) return;  // nothing else can have a root
     if (merged[kH] != 0)
         for (int b : p.merged_inside)
             if (boundary_value(p, b, y) <= 0.0) full[b] = -1;

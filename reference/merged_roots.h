@@ -28,8 +28,15 @@
 // After a root the solver's flags are expanded to the per-function layout the driver
 // reads: every eligible boundary at or below zero at the root for G, the minimising
 // boundary's turning point for T, every boundary of H's at or below zero for H.
+//
+// A segment in free flight (no contact held, no boundary below zero at its start, inside
+// no obstacle's shell) needs G and T only: H, the lift-off functions and the re-approach
+// block are the constant 1 there, which never has a root, yet CVODE scans them at every
+// step like the others.
+// Such segments are handed the first two functions alone (merged_free_flight).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "reference/particle_problem.h"
@@ -37,13 +44,19 @@
 namespace eulerlab {
 
 int merged_root_count(int boundary_count, bool shells);
+inline constexpr std::size_t kFreeFlightRoots = 2;  // G and T
+
+// Whether the segment p starts needs only G and T.
+bool merged_free_flight(const ParticleProblem& p);
 std::vector<int> merged_root_directions(int boundary_count, bool shells);
 
 // The merged functions at (t, y); false (and the failure recorded) if one is not finite.
 bool particle_roots_merged(ParticleProblem& p, double t, const double* y, double* g);
+// G and T alone, for a segment in free flight.
+bool particle_roots_free_flight(ParticleProblem& p, double t, const double* y, double* g);
 
 // Per-function flags (particle_problem.h's layout, size p.root_count()) from the merged
-// flags of a root return at state y.
+// flags of a root return at state y (all of them, or the free-flight pair).
 void expand_merged_flags(const ParticleProblem& p, const double* y, const std::vector<int>& merged,
                          std::vector<int>& full);
 

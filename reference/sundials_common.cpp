@@ -20,6 +20,11 @@ int roots(double t, N_Vector y, double* gout, void* user_data) {
     return particle_roots_merged(*p, t, N_VGetArrayPointer(y), gout) ? 0 : -1;
 }
 
+int roots_free_flight(double t, N_Vector y, double* gout, void* user_data) {
+    auto* p = static_cast<ParticleProblem*>(user_data);
+    return particle_roots_free_flight(*p, t, N_VGetArrayPointer(y), gout) ? 0 : -1;
+}
+
 void error_handler(int error_code, const char* module, const char* function, char* msg, void* sink) {
     auto* s = static_cast<ErrorSink*>(sink);
     s->last = std::string(module ? module : "?") + "::" + (function ? function : "?") + " (" +

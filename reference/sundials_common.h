@@ -17,6 +17,8 @@ namespace eulerlab::sundials {
 int rhs(double t, N_Vector y, N_Vector ydot, void* user_data);
 // CVRootFn / ARKRootFn: the merged root functions of merged_roots.h.
 int roots(double t, N_Vector y, double* gout, void* user_data);
+// The same for a segment in free flight: G and T only (merged_free_flight).
+int roots_free_flight(double t, N_Vector y, double* gout, void* user_data);
 
 // Receives SUNDIALS' error and warning messages (CVErrHandlerFn / ARKErrHandlerFn).
 struct ErrorSink {
