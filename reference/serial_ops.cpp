@@ -35,6 +35,9 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
     const double* yd = data(y);
     double* zd = data(z);
     const sunindextype n = length(z);
+    // a = b = 1, CVODE's prediction (most of the calls): every case below gives x + y then
+    // (y + x is the same number, signed zeros included), so it can be tested first.
+    if (a == 1.0 && b == 1.0) return each(zd, n, [&](sunindextype i) { return xd[i] + yd[i]; });
     const auto axpy = [&](double c, const double* u, const double* v) {  // v + c u
         if (c == 1.0) each(zd, n, [&](sunindextype i) { return v[i] + u[i]; });
         else if (c == -1.0) each(zd, n, [&](sunindextype i) { return v[i] - u[i]; });

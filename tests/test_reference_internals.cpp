@@ -46,6 +46,17 @@ struct VectorPair {
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 4; ++i) NV_Ith_S(lib[k], i) = NV_Ith_S(own[k], i) = u(rng);
     }
+    // As fill, then sums that are exactly zero in the first three elements: x = -y, both
+    // -0, and +0 with -0 (the sign of a zero result depends on how a sum is formed).
+    void fill_with_zeros(std::mt19937_64& rng) {
+        fill(rng);
+        for (N_Vector* w : {lib, own}) {
+            NV_Ith_S(w[1], 0) = -NV_Ith_S(w[0], 0);
+            NV_Ith_S(w[0], 1) = NV_Ith_S(w[1], 1) = -0.0;
+            NV_Ith_S(w[0], 2) = 0.0;
+            NV_Ith_S(w[1], 2) = -0.0;
+        }
+    }
     void expect_same(const char* what) const {
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 4; ++i)
@@ -65,9 +76,11 @@ TEST(ReferenceSerialOps, SameBitsAsTheLibrary) {
         const double cases[][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}, {1, r2}, {r1, 1}, {-1, r2}, {r1, -1},
                                    {r1, r1}, {r1, -r1}, {r1, r2}, {0, r2}};
         for (const auto& c : cases) {
-            for (int alias = 0; alias < 3; ++alias) {  // z separate, z = x, z = y
-                v.fill(rng);
-                auto sum = [&](N_Vector* w) { N_VLinearSum(c[0], w[0], c[1], w[1], alias == 0 ? w[2] : w[alias - 1]); };
+            for (int alias = 0; alias < 6; ++alias) {  // z separate, z = x, z = y; then with zeros
+                if (alias < 3) v.fill(rng);
+                else v.fill_with_zeros(rng);
+                const int z = alias % 3;
+                auto sum = [&](N_Vector* w) { N_VLinearSum(c[0], w[0], c[1], w[1], z == 0 ? w[2] : w[z - 1]); };
                 sum(v.lib);
                 sum(v.own);
                 v.expect_same("N_VLinearSum");
