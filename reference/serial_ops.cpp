@@ -144,15 +144,39 @@ realtype minimum(N_Vector x) {
 
 // The fused and array operations below are the library's generic fallbacks (used while
 // these entries are empty, as they are by default), step for step: the same sequence of
-// whole-vector operations, so that aliasing between z and an input behaves the same.
+// whole-vector operations, so that aliasing between z and an input behaves the same. The
+// two that CVODE calls at every step take linear_sum's case directly.
+
+// z = c0 X0, then z = z + c_i X_i: linear_sum(c_i, X_i, 1, z, z), its a = b = 1 case
+// (x + y) or its axpy case (y = z).
 int linear_combination(int nvec, realtype* c, N_Vector* X, N_Vector z) {
     scale(c[0], X[0], z);
-    for (int i = 1; i < nvec; ++i) linear_sum(c[i], X[i], 1.0, z, z);
+    double* zd = data(z);
+    const sunindextype n = length(z);
+    for (int i = 1; i < nvec; ++i) {
+        const double* xd = data(X[i]);
+        const double a = c[i];
+        if (a == 1.0) each(zd, n, [&](sunindextype e) { return xd[e] + zd[e]; });
+        else if (a == -1.0) each(zd, n, [&](sunindextype e) { return zd[e] - xd[e]; });
+        else each(zd, n, [&](sunindextype e) { return zd[e] + a * xd[e]; });
+    }
     return 0;
 }
 
+// Z_i = a_i x + Y_i: linear_sum(a_i, x, 1, Y_i, Z_i), whose cases give x + y for a = 1,
+// y - x for a = -1, else y + a x when Z_i is Y_i (axpy) and a x + y when it is not.
 int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
-    for (int i = 0; i < nvec; ++i) linear_sum(a[i], x, 1.0, Y[i], Z[i]);
+    const double* xd = data(x);
+    for (int i = 0; i < nvec; ++i) {
+        const double* yd = data(Y[i]);
+        double* zd = data(Z[i]);
+        const sunindextype n = length(Z[i]);
+        const double c = a[i];
+        if (c == 1.0) each(zd, n, [&](sunindextype e) { return xd[e] + yd[e]; });
+        else if (c == -1.0) each(zd, n, [&](sunindextype e) { return yd[e] - xd[e]; });
+        else if (Z[i] == Y[i]) each(zd, n, [&](sunindextype e) { return yd[e] + c * xd[e]; });
+        else each(zd, n, [&](sunindextype e) { return c * xd[e] + yd[e]; });
+    }
     return 0;
 }
 

@@ -95,6 +95,14 @@ TEST(ReferenceSerialOps, SameBitsAsTheLibrary) {
         N_VScaleAddMulti(2, coef, v.lib[0], ylib, ylib);
         N_VScaleAddMulti(2, coef, v.own[0], yown, yown);
         v.expect_same("N_VScaleAddMulti");
+        v.fill_with_zeros(rng);  // outputs apart from the sums' inputs (crossed), and zeros
+        N_Vector zlib[2] = {v.lib[2], v.lib[1]}, zown[2] = {v.own[2], v.own[1]};
+        N_VScaleAddMulti(2, coef, v.lib[0], ylib, zlib);
+        N_VScaleAddMulti(2, coef, v.own[0], yown, zown);
+        v.expect_same("N_VScaleAddMulti, crossed");
+        N_VLinearCombination(3, coef, v.lib, v.lib[2]);
+        N_VLinearCombination(3, coef, v.own, v.own[2]);
+        v.expect_same("N_VLinearCombination, zeros");
         N_VScaleVectorArray(2, coef, ylib, ylib);
         N_VScaleVectorArray(2, coef, yown, yown);
         v.expect_same("N_VScaleVectorArray");
