@@ -273,8 +273,8 @@ private:
         for (int b = 0; b < nb(); ++b) {
             if (p_.masked[b] || inside_[b]) continue;
             if (a.root && a.flags[b] != 0) continue;  // its crossing, found by the solver
-            // An obstacle at least 1 um outside (particle_problem.h, origin_gap) is not crossed.
-            if (bnd_[b].kind == BoundaryKind::obstacle && p_.origin_gap[b] - moved > 1e-6) continue;
+            // A boundary at least 1 um away (particle_problem.h, origin_gap) is not crossed.
+            if (p_.origin_gap[b] - moved > 1e-6) continue;
             const double v = boundary_value(p_, b, a.y.data());
             const bool at_minimum = a.root && a.flags[nb() + b] != 0;
             if (!(v < (at_minimum ? 0.0 : -kMissDistance))) continue;

@@ -133,11 +133,11 @@ void begin_segment(ParticleProblem& p, const ParticleState& s, const ActiveSet& 
                 p.shell_masked[b] = !in_shell || stuck || active.has(bd.contact);
                 break;
             }
-            case BoundaryKind::ground: p.ay[b] = s.y - (plan.ground->y + r); break;
-            case BoundaryKind::x_high: p.ax[b] = plan.world.width - s.x; break;
-            case BoundaryKind::x_low: p.ax[b] = s.x; break;
-            case BoundaryKind::y_high: p.ay[b] = plan.world.height - s.y; break;
-            case BoundaryKind::y_low: p.ay[b] = s.y; break;
+            case BoundaryKind::ground: p.origin_gap[b] = p.ay[b] = s.y - (plan.ground->y + r); break;
+            case BoundaryKind::x_high: p.origin_gap[b] = p.ax[b] = plan.world.width - s.x; break;
+            case BoundaryKind::x_low: p.origin_gap[b] = p.ax[b] = s.x; break;
+            case BoundaryKind::y_high: p.origin_gap[b] = p.ay[b] = plan.world.height - s.y; break;
+            case BoundaryKind::y_low: p.origin_gap[b] = p.ay[b] = s.y; break;
         }
         const bool own = bd.is_contact() && active.has(bd.contact);
         const bool y_edge = bd.kind == BoundaryKind::y_high || bd.kind == BoundaryKind::y_low;

@@ -89,8 +89,9 @@ struct ParticleProblem {
     std::vector<LinearBoundary> merged_lines;          // the others
     // merged_obstacles' ax, ay, shell and origin_gap, sorted by the last (nearest first).
     std::vector<double> merged_ox, merged_oy, merged_rho, merged_near;
-    // Obstacle boundaries: |origin - c| - shell. The gap at displacement d is at least
-    // origin_gap - |d| (the triangle inequality), which rules most obstacles out cheaply.
+    // Each boundary's value at the segment's origin (obstacles: |origin - c| - shell). At
+    // displacement d the value is at least origin_gap - |d| (for an obstacle by the
+    // triangle inequality), which rules most boundaries out cheaply.
     std::vector<double> origin_gap;
     std::vector<int> merged_inside;                    // those in H (below zero at the start)
     std::vector<double> shell;         // m, obstacle boundaries: contact_shell (r + R + tol)
