@@ -17,6 +17,7 @@
 //    study aggregates them exactly as in one process (`eulerlab merge`).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -85,8 +86,12 @@ public:
     const ShardRecord& record() const { return record_; }
     ShardRecord& record() { return record_; }
 
+    // `start_order` only schedules: the items in the order they are started (a permutation
+    // of 0..n-1, e.g. the heaviest first, so that no long item is left running alone at
+    // the end); empty, the last item first. The results do not depend on it.
     template <class R, class F>
-    std::vector<R> map(std::size_t n, F&& fn, Share share = Share::split) {
+    std::vector<R> map(std::size_t n, F&& fn, Share share = Share::split,
+                       const std::vector<std::size_t>& start_order = {}) {
         const std::size_t call = calls_++;
         std::vector<R> out(n);
         if (mode_ == Mode::replay) {
@@ -99,11 +104,20 @@ public:
             if (mode_ == Mode::all || share == Share::every_shard ||
                 i % std::size_t(record_.shard.count) == std::size_t(record_.shard.index - 1))
                 own.push_back(i);
-        // Last item first: a sweep's later items are mostly its heavier ones (smaller dt,
-        // split contacts), and started first they do not leave one thread working alone
-        // at the end. The order of the results is the items' all the same.
+        // By default the last item first: a sweep's later items are mostly its heavier ones
+        // (smaller dt, split contacts), and started first they do not leave one thread
+        // working alone at the end. The order of the results is the items' all the same.
+        if (start_order.empty()) {
+            std::reverse(own.begin(), own.end());
+        } else {
+            if (start_order.size() != n) throw std::logic_error("Sweep::map: start_order is not a permutation of the items");
+            std::vector<std::size_t> rank(n, n);
+            for (std::size_t r = 0; r < n; ++r)
+                if (start_order[r] < n) rank[start_order[r]] = r;
+            std::stable_sort(own.begin(), own.end(), [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+        }
         parallel_for(own.size(), [&](std::size_t j) {
-            const std::size_t i = own[own.size() - 1 - j];
+            const std::size_t i = own[j];
             out[i] = fn(i);
         });
         if (mode_ == Mode::shard) {

@@ -436,13 +436,15 @@ std::string TuneConfig::label() const {
     return l + "/" + to_string(scalar);
 }
 
-TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances, const TuneOptions& opt) {
-    check_options(tolerances, opt);
+namespace {
+
+// What a sweep knows of its scene before any run; `base` is the scene as tuned.
+TuneSweep sweep_setup(const Scene& scene, const TuneOptions& opt, Scene& base) {
     TuneSweep sw;
     sw.scene = scene.source;
     sw.particles_in_scene = particles_in(scene);
     sw.particles = particles_to_tune(scene, opt);
-    Scene base = with_first_particles(scene, sw.particles);
+    base = with_first_particles(scene, sw.particles);
     if (opt.t_end > 0.0) base.run.t_end = opt.t_end;
     if (!step_count(base.run.t_end, base.run.dt))
         throw TuneRefused("tune: t_end " + g3(base.run.t_end) + " s is not a whole number of steps of " +
@@ -453,12 +455,12 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.obstacles = base.obstacle.size();
     sw.has_contacts = base.ground.has_value() || !base.obstacle.empty();
     sw.reference_rtol = opt.reference.rtol;
+    return sw;
+}
 
-    Sweep here;
-    Sweep& runs = opt.sweep ? *opt.sweep : here;
-    // Every shard needs the reference: each run is compared with it.
-    const ReferenceRun ref =
-        runs.map<ReferenceRun>(1, [&](std::size_t) { return run_reference(base, opt); }, Share::every_shard)[0];
+// The criteria and the configurations, once the reference is known.
+void sweep_criteria(TuneSweep& sw, const Scene& base, const ReferenceRun& ref, double tightest,
+                    const TuneOptions& opt) {
     sw.reference_error = ref.error;
     const double reference_particle_seconds = double(sw.particles) * sw.t_end;
     sw.reference_stats = ref.stats;
@@ -466,7 +468,7 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.reference_cpu_measured = ref.stats.cpu_seconds / reference_particle_seconds;
     sw.max_speed = ref.max_speed;
     sw.min_tolerance = opt.refuse_factor * ref.error;
-    refuse_below_resolution(sw, *std::min_element(tolerances.begin(), tolerances.end()));
+    refuse_below_resolution(sw, tightest);
     sw.detection_length = detection_length_of(base);
     sw.miss = opt.miss;
     sw.reaches = reaches_of(base);
@@ -476,24 +478,80 @@ TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances,
     sw.plateau_ratio = opt.plateau_ratio;
     sw.plateau_span = opt.plateau_span;
     sw.max_cost = opt.max_cost_factor * sw.reference_cost;
-
     sw.configs = configurations(opt, sw.scalars, sw.has_contacts);
-    // The configurations are independent: item i of both sweeps is configuration i, so a
-    // shard holds the pilot its ladder reuses.
-    const std::vector<std::vector<TuneCandidate>> pilots = runs.map<std::vector<TuneCandidate>>(
-        sw.configs.size(), [&](std::size_t i) { return pilot_of(base, sw.configs[i], ref, sw, opt); });
-    for (std::size_t i = 0; i < sw.configs.size(); ++i) sw.configs[i].pilot = pilots[i];
-    if (!runs.partial()) {
-        sw.budget = budget_of(base, sw.configs, sw, opt);
-        if (opt.on_budget) opt.on_budget(sw);
+}
+
+// Configuration c of scene s, one item of the sweeps over every scene's configurations.
+struct TuneItem {
+    std::size_t scene = 0, config = 0;
+};
+
+// The order to start the ladders in, the heaviest first, so that no long ladder is left
+// running alone at the end: by the counted work of the configuration's pilot runs (a
+// ladder's work grows with its pilot's). Only a schedule: the results do not depend on it.
+std::vector<std::size_t> heaviest_first(const std::vector<std::vector<TuneCandidate>>& pilots) {
+    std::vector<double> work(pilots.size(), 0.0);
+    for (std::size_t i = 0; i < pilots.size(); ++i)
+        for (const TuneCandidate& p : pilots[i])
+            if (p.timed_runs > 0) work[i] += work_units(p.work);  // run (not abandoned before it ran)
+    std::vector<std::size_t> order(pilots.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+    return order;
+}
+
+}  // namespace
+
+std::vector<TuneSweep> sweep_scenes(const std::vector<Scene>& scenes, const std::vector<double>& tolerances,
+                                    const TuneOptions& opt) {
+    check_options(tolerances, opt);
+    const double tightest = *std::min_element(tolerances.begin(), tolerances.end());
+    std::vector<TuneSweep> sws;
+    std::vector<Scene> bases(scenes.size());
+    for (std::size_t s = 0; s < scenes.size(); ++s) sws.push_back(sweep_setup(scenes[s], opt, bases[s]));
+
+    Sweep here;
+    Sweep& runs = opt.sweep ? *opt.sweep : here;
+    // Every shard needs the references: each run is compared with its scene's.
+    const std::vector<ReferenceRun> refs = runs.map<ReferenceRun>(
+        scenes.size(), [&](std::size_t s) { return run_reference(bases[s], opt); }, Share::every_shard);
+    std::vector<TuneItem> items;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        sweep_criteria(sws[s], bases[s], refs[s], tightest, opt);
+        for (std::size_t c = 0; c < sws[s].configs.size(); ++c) items.push_back({s, c});
     }
-    Progress progress("tune " + scene.source, static_cast<long long>(sw.configs.size() * opt.divisors.size()));
-    sw.configs = runs.map<TuneConfig>(sw.configs.size(), [&](std::size_t i) {
-        TuneConfig c = sw.configs[i];
-        sweep_config(base, c, tolerances, opt, ref, sw, progress);
-        return c;
-    });
-    return sw;
+    // The configurations of every scene are independent of each other: item i of both
+    // sweeps below is the same configuration, so a shard holds the pilot its ladder reuses.
+    const std::vector<std::vector<TuneCandidate>> pilots =
+        runs.map<std::vector<TuneCandidate>>(items.size(), [&](std::size_t i) {
+            const TuneItem& it = items[i];
+            return pilot_of(bases[it.scene], sws[it.scene].configs[it.config], refs[it.scene], sws[it.scene], opt);
+        });
+    for (std::size_t i = 0; i < items.size(); ++i) sws[items[i].scene].configs[items[i].config].pilot = pilots[i];
+    if (!runs.partial()) {
+        for (std::size_t s = 0; s < scenes.size(); ++s) {
+            sws[s].budget = budget_of(bases[s], sws[s].configs, sws[s], opt);
+            if (opt.on_budget) opt.on_budget(sws[s]);
+        }
+    }
+    std::string label = "tune";
+    for (const Scene& sc : scenes) label += " " + sc.source;
+    Progress progress(label, static_cast<long long>(items.size() * opt.divisors.size()));
+    const std::vector<TuneConfig> swept = runs.map<TuneConfig>(
+        items.size(),
+        [&](std::size_t i) {
+            const TuneItem& it = items[i];
+            TuneConfig c = sws[it.scene].configs[it.config];
+            sweep_config(bases[it.scene], c, tolerances, opt, refs[it.scene], sws[it.scene], progress);
+            return c;
+        },
+        Share::split, heaviest_first(pilots));
+    for (std::size_t i = 0; i < items.size(); ++i) sws[items[i].scene].configs[items[i].config] = swept[i];
+    return sws;
+}
+
+TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances, const TuneOptions& opt) {
+    return std::move(sweep_scenes({scene}, tolerances, opt).front());
 }
 
 // ------------------------------------------------------------------------------------

@@ -205,6 +205,13 @@ struct TuneResult {
 // ReferenceFailure when the reference cannot integrate the scene.
 TuneSweep sweep_scene(const Scene& scene, const std::vector<double>& tolerances, const TuneOptions& opt);
 
+// The same for several scenes at once, each swept as sweep_scene sweeps it alone (the same
+// results): their runs share the parallel sweeps (one of the references, one of every
+// scene's pilots, one of every scene's ladders, the heaviest started first), so that
+// one scene's last long ladder does not run alone while the next scene waits.
+std::vector<TuneSweep> sweep_scenes(const std::vector<Scene>& scenes, const std::vector<double>& tolerances,
+                                    const TuneOptions& opt);
+
 // The answer at one tolerance from a sweep that covered it (tolerance >= the smallest
 // tolerance the sweep was run for; a larger one needs no new runs).
 TuneResult evaluate_sweep(const TuneSweep& sweep, double tolerance);

@@ -530,8 +530,9 @@ StudySummary run_tuning_study(const StudyContext& ctx) {
     StudySummary s;
     TuneOptions opt = options_for(ctx.quick);
     opt.sweep = ctx.sweep;
-    std::vector<TuneSweep> sweeps;
-    for (const Preset& p : presets) sweeps.push_back(sweep_scene(load_preset(p), tolerances, opt));
+    std::vector<Scene> scenes;
+    for (const Preset& p : presets) scenes.push_back(load_preset(p));
+    const std::vector<TuneSweep> sweeps = sweep_scenes(scenes, tolerances, opt);
     const Stagnation st = ctx.sweep->map<Stagnation>(1, [](std::size_t) { return count_stagnation(); })[0];
     if (ctx.sweep->partial()) return s;
     std::vector<PresetRun> runs;
