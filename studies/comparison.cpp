@@ -9,6 +9,7 @@
 #include "sim/csv.h"
 #include "sim/plan.h"
 #include "studies/gnuplot.h"
+#include "studies/sim_runs.h"
 
 namespace eulerlab {
 
@@ -22,10 +23,22 @@ std::vector<double> run_sample_times(const Scene& scene, long long every) {
 
 namespace {
 
+// The run's CPU time is its own thread's when it ran on one thread, without the sinks as
+// run_simulation counts it: the process clock that run_simulation reads would also count
+// whatever else the process runs at the time (the report runs its comparisons beside
+// its studies). A run on several threads keeps the process clock.
 template <class T>
 RunOutcome simulate(const Scene& scene, long long every, Trajectory& tr) {
     const Plan<T> plan = compile_plan<T>(scene);
-    RunOutcome r = run_simulation<T>(plan, RunOptions{every, true}, collect_into<T>(tr));
+    const SampleSink<T> keep = collect_into<T>(tr);
+    double sinks = 0.0;
+    const double c0 = sim_runs::thread_cpu_seconds();
+    RunOutcome r = run_simulation<T>(plan, RunOptions{every, true}, [&](double t, const State<T>& s) {
+        const double s0 = sim_runs::thread_cpu_seconds();
+        keep(t, s);
+        sinks += sim_runs::thread_cpu_seconds() - s0;
+    });
+    if (r.threads == 1) r.cpu_seconds = sim_runs::thread_cpu_seconds() - c0 - sinks;
     tr.events = r.events;
     return r;
 }

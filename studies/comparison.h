@@ -29,7 +29,9 @@ struct Comparison {
 };
 
 // Runs the simulator in the scene's arithmetic, sampled every `every` steps, into `out`
-// (in double, with its events).
+// (in double, with its events). Its cpu_seconds is the calling thread's CPU time when the
+// run took one thread (so other work of the process, running beside it, is not counted),
+// else the process's (sim/run.h).
 RunOutcome simulate_scene(const Scene& scene, long long every, Trajectory& out);
 
 // Runs the simulator (the scene's scalar) sampled every `every` steps, then the

@@ -411,15 +411,15 @@ void write_report(const ReportOptions& opt) {
     std::vector<std::pair<const StudyInfo*, StudySummary>> done;
     for (const StudyInfo& info : all_studies()) done.emplace_back(&info, StudySummary{});
 
-    // The comparisons first, alone in the process: the simulator's CPU time in their
-    // table is read from the process clock (sim/run.h), which would count other tasks.
-    for (std::size_t i = 0; i < preset_names.size(); ++i) presets[i] = compare_preset(preset_names[i], opt);
-    // Every study and frame is independent of the others: they run at once, each into its
-    // own files and slot, on the process's worker threads (studies/sweep.h), the longest
-    // first. The page is then written from the slots in report order.
+    // Every study, comparison and frame is independent of the others: they run at once,
+    // each into its own files and slot, on the process's worker threads (studies/sweep.h),
+    // the longest first. The page is then written from the slots in report order. (The
+    // comparisons' CPU times are their own threads', studies/comparison.h.)
     std::vector<std::function<void()>> tasks;
     for (std::size_t i = done.size(); i-- > 0;)
         tasks.push_back([&, i] { done[i].second = run_study(*done[i].first, opt.quick, opt.out); });
+    for (std::size_t i = 0; i < preset_names.size(); ++i)
+        tasks.push_back([&, i] { presets[i] = compare_preset(preset_names[i], opt); });
     for (std::size_t i = 0; i < preset_names.size(); ++i) {
         tasks.push_back([&, i] {
             draw_frames(scenes_source_dir() + "/" + preset_names[i] + ".toml", preset_names[i], times,
@@ -427,7 +427,7 @@ void write_report(const ReportOptions& opt) {
         });
     }
     {
-        Progress progress("report: studies and frames", static_cast<long long>(tasks.size()));
+        Progress progress("report: studies, comparisons and frames", static_cast<long long>(tasks.size()));
         parallel_for(tasks.size(), [&](std::size_t t) {
             tasks[t]();
             progress.tick();
