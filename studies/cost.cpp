@@ -21,7 +21,9 @@
 //          own timer reads the clock twice per step, about 3 us, more than a small step
 //          costs), each measurement the mean of as many runs as fill a minimum time,
 //          repeated R times (3 quick, 5 full) with every configuration measured once per
-//          round, so that a slow spell of the shared machine hits them alike. The table
+//          round, so that a slow spell of the shared machine hits them alike. The first
+//          round of a run that fills the minimum time by itself is the error run's own
+//          timing (the clock read around its steps between samples), not one run more. The table
 //          gives the minimum and the median of the R; the CPU plot uses the minimum:
 //          noise from other processes only ever adds time.
 //   reference  the same scene by the reference solver (CVODE Adams) at rtol = atol from
@@ -222,11 +224,15 @@ std::vector<SimConfig> sim_configs(const Scene& base, const Sizes& z) {
     return out;
 }
 
-void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Sweep& sweep, Progress& progress) {
+// Each run's own timing is kept as its first repetition (p.times) when it can be one: the
+// run went to t_end and stepped for at least min_seconds, as a timed measurement does.
+void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, const Sizes& z, Sweep& sweep,
+                        Progress& progress) {
     const std::vector<WorkPoint> measured = sweep.map<WorkPoint>(cs.size(), [&](std::size_t i) {
         const SimConfig& c = cs[i];
         const long long every = std::llround(sample_dt / c.plan.run.dt);
-        const sim_runs::Sampled r = sim_runs::sampled_run(c.plan, every);
+        double stepping = 0.0;
+        const sim_runs::Sampled r = sim_runs::sampled_run(c.plan, every, &stepping);
         WorkPoint p = c.point;
         p.steps = r.steps;
         p.substeps = r.substeps;
@@ -238,6 +244,8 @@ void measure_sim_errors(std::vector<SimConfig>& cs, const Truth& truth, Sweep& s
         if (p.stable) {
             p.err = compare_trajectories(r.traj, truth.traj, c.plan.world);
             p.resolved = p.err.max_position_error >= p.floor;
+            if (stepping >= z.min_seconds)
+                p.times.push_back(stepping / (double(c.plan.particle_count()) * c.plan.run.t_end));
         }
         progress.tick();
         return p;
@@ -275,16 +283,20 @@ std::vector<WorkPoint> reference_points(const Plan<double>& plan, const std::vec
     return pts;
 }
 
-// Interleaved repetitions: every configuration once per round (item rep * n + i).
+// Interleaved repetitions: every configuration once per round (item rep * n + i). Round 0
+// of a configuration whose error run timed itself (measure_sim_errors) is that timing:
+// item i of round 0 lands on the shard that ran item i of the error sweep.
 void time_sim_configs(std::vector<SimConfig>& cs, const Sizes& z, Sweep& sweep, Progress& progress) {
     const std::size_t n = cs.size();
     const std::vector<std::pair<double, bool>> t = sweep.map<std::pair<double, bool>>(
         std::size_t(z.repeats) * n, [&](std::size_t j) {
+            progress.tick();
+            if (j < n && !cs[j].point.times.empty()) return std::pair(cs[j].point.times.front(), true);
             const Plan<double>& plan = cs[j % n].plan;
             const sim_runs::Timed r = sim_runs::timed_run(plan, z.min_seconds);
-            progress.tick();
             return std::pair(r.seconds / (double(plan.particle_count()) * plan.run.t_end), r.stable);
         });
+    for (SimConfig& c : cs) c.point.times.clear();
     for (std::size_t j = 0; j < t.size(); ++j) {
         WorkPoint& p = cs[j % n].point;
         p.times.push_back(t[j].first);
@@ -748,7 +760,7 @@ StudySummary run_cost_study(const StudyContext& ctx) {
     const Truth truth = sweep.map<Truth>(1, [&](std::size_t) { return truth_for(ref_plan, times); },
                                          Share::every_shard)[0];
     progress.tick();
-    measure_sim_errors(configs, truth, sweep, progress);
+    measure_sim_errors(configs, truth, z, sweep, progress);
     time_sim_configs(configs, z, sweep, progress);
     std::vector<WorkPoint> pts;
     for (SimConfig& c : configs) pts.push_back(std::move(c.point));

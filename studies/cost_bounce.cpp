@@ -100,29 +100,40 @@ std::vector<BouncePoint> bounce_work_precision(bool quick, std::uint64_t seed, S
             p.time = INFINITY;
             pts.push_back(p);
         }
+    // p.time holds the error run's own timing until the timed rounds (sampled_error).
     pts = sweep.map<BouncePoint>(pts.size(), [&](std::size_t i) {
         BouncePoint p = pts[i];
-        p.error = sampled_error(plans[i], every[i], truth.trajectory, ref_plan.world, p.stable).max_position_error;
+        p.error = sampled_error(plans[i], every[i], truth.trajectory, ref_plan.world, p.stable, z.min_seconds, &p.time)
+                      .max_position_error;
         return p;
     });
-    const std::vector<double> cpu = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep);
+    std::vector<double> first;
+    for (const BouncePoint& p : pts) first.push_back(p.time);
+    const std::vector<double> cpu = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep, first);
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = cpu[i];
     return pts;
 }
 
 TrajectoryError sampled_error(const Plan<double>& plan, long long every, const Trajectory& truth, const WorldDef& world,
-                              bool& stable) {
-    const sim_runs::Sampled r = sim_runs::sampled_run(plan, every);
+                              bool& stable, double min_seconds, double* first_time) {
+    double stepping = 0.0;
+    const sim_runs::Sampled r = sim_runs::sampled_run(plan, every, first_time ? &stepping : nullptr);
     stable = !r.bad && r.traj.t.size() == truth.t.size();
+    if (first_time)
+        *first_time = stable && stepping >= min_seconds
+                          ? stepping / (double(plan.initial.size()) * plan.run.t_end)
+                          : NAN;
     if (stable) return compare_trajectories(r.traj, truth, world);
     return {NAN, NAN, NAN, NAN, 0};
 }
 
 std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds,
-                                          Sweep& sweep) {
+                                          Sweep& sweep, const std::vector<double>& first_time) {
     const std::size_t n = plans.size();
-    // Item rep * n + i: plan i in round rep.
+    // Item rep * n + i: plan i in round rep (item i of round 0 lands on the shard that ran
+    // item i of the error sweep, which took first_time[i]).
     const std::vector<double> t = sweep.map<double>(std::size_t(std::max(repeats, 0)) * n, [&](std::size_t j) {
+        if (j < first_time.size() && std::isfinite(first_time[j])) return first_time[j];
         const Plan<double>& plan = plans[j % n];
         const double per = double(plan.initial.size()) * plan.run.t_end;
         return sim_runs::timed_run(plan, min_seconds).seconds / per;

@@ -49,17 +49,20 @@ template <class A>
 void fields(A& a, PresetTruth& t) { a(t.trajectory, t.floor); }
 
 // Errors of the plan's run, sampled every `every` steps, against the truth; stable is
-// false (and the errors NaN) when it went unstable or stopped early.
+// false (and the errors NaN) when it went unstable or stopped early. With `first_time`:
+// the run's CPU time of stepping per particle per simulated second, as a first timed
+// round of interleaved_min_times, or NaN when it cannot be one (unstable, or stepping
+// for less than min_seconds, which a timed measurement fills).
 TrajectoryError sampled_error(const Plan<double>& plan, long long every, const Trajectory& truth, const WorldDef& world,
-                              bool& stable);
+                              bool& stable, double min_seconds = 0.0, double* first_time = nullptr);
 
 // CPU seconds of stepping per particle per simulated second of each plan: the minimum of
-// `repeats` interleaved rounds (other processes only ever add time), each measurement
-// the mean of as many runs as fill min_seconds.
-// The minimum over `repeats` rounds of each plan's CPU time per particle per simulated
-// second, every plan timed once per round.
+// `repeats` interleaved rounds (other processes only ever add time), every plan timed
+// once per round, each measurement the mean of as many runs as fill min_seconds. Where
+// first_time (one per plan, or empty) is a number, it is the plan's first round (the
+// sampled run's own timing, sampled_error), and that plan is not run again for it.
 std::vector<double> interleaved_min_times(const std::vector<Plan<double>>& plans, int repeats, double min_seconds,
-                                          Sweep& sweep);
+                                          Sweep& sweep, const std::vector<double>& first_time = {});
 
 // CSV integrator,collisions,label,dt,work_wu,error,bound,resolved,stable,time_measured_s
 void write_bounce_work(std::FILE* f, const std::vector<BouncePoint>& pts);

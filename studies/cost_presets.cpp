@@ -108,15 +108,18 @@ std::vector<PresetPoint> preset_work_precision(bool quick, Sweep& sweep) {
                 p.time = INFINITY;
                 pts.push_back(p);
             }
+    // p.time holds the error run's own timing until the timed rounds (sampled_error).
     pts = sweep.map<PresetPoint>(pts.size(), [&](std::size_t j) {
         PresetPoint p = pts[j];
-        const TrajectoryError e =
-            sampled_error(plans[j], every[j], truths[preset_of[j]].trajectory, plans[j].world, p.stable);
+        const TrajectoryError e = sampled_error(plans[j], every[j], truths[preset_of[j]].trajectory, plans[j].world,
+                                                p.stable, z.min_seconds, &p.time);
         p.error = e.max_position_error;
         p.rms = e.rms_position_error;
         return p;
     });
-    const std::vector<double> times = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep);
+    std::vector<double> first;
+    for (const PresetPoint& p : pts) first.push_back(p.time);
+    const std::vector<double> times = interleaved_min_times(plans, z.repeats, z.min_seconds, sweep, first);
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i].time = times[i];
     return pts;
 }
