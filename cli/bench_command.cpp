@@ -34,6 +34,7 @@ nlohmann::json to_json(const BenchResult& r) {
     j["steps"] = r.steps;
     j["scalar"] = r.scalar;
     j["repetitions"] = r.repetitions;
+    j["isa"] = r.isa;
     return j;
 }
 
@@ -58,6 +59,7 @@ bool run_bench_command(const BenchArgs& a) {
     std::printf("  literal port (1 thread)  %10.2f M particle-steps/s\n", r.port_mps);
     std::printf("  fast path (%d thread%s)%*s%10.2f M particle-steps/s\n", r.threads, r.threads == 1 ? "" : "s",
                 r.threads == 1 ? 5 : 4, "", r.fast_mps);
+    std::printf("  fast path's ISA path     %10s\n", r.isa.c_str());
     std::printf("  ratio                    %10.2f x\n", r.ratio);
     std::printf("  final states             %s\n", r.identical ? "bit-identical" : "DIFFER");
     if (json) std::fputs((to_json(r).dump(2) + "\n").c_str(), json);

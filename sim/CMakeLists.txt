@@ -19,6 +19,7 @@ add_library(eulerlab_sim STATIC
   stability.cpp
   run.cpp
   worker_pool.cpp
+  isa.cpp
   blocked_world.cpp
   csv.cpp
   book_port.cpp

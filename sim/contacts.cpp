@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/isa.h"
 #include "sim/lane_select.h"
 
 namespace eulerlab {
@@ -82,8 +83,9 @@ void ground_contacts(World<T>& w, T h, double h_wide, bool book_quirks) {
 // The ground stage when no events are recorded, branch-free so that it vectorises: it
 // also starts the step's impact sums (ix = 0, iy = the ground's force or 0, hit). Every
 // lane computes ground_contacts' expressions and keeps them where the test holds.
+// Compiled for each instruction set path (sim/isa.h).
 template <class T, ResponseMode R, bool Quirks, bool Listing>
-void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide, const T* __restrict radius,
+EULERLAB_HOT_INLINE inline void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide, const T* __restrict radius,
                    const T* __restrict mass, const T* __restrict px, const T* __restrict py, T* __restrict x,
                    T* __restrict y, const T* __restrict vx, const T* __restrict vy, T* __restrict ix,
                    T* __restrict iy, unsigned char* __restrict hit) {
@@ -117,9 +119,11 @@ void ground_pass(World<T>& w, T h, double h_wide, bool book_quirks) {
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
     const auto run = [&](auto quirks, auto listing) {
-        ground_kernel<T, R, decltype(quirks)::value, decltype(listing)::value>(
-            s.size(), g.y, g.restitution, h, h_wide, pr.radius.data(), pr.mass.data(), w.px.data(), w.py.data(),
-            s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), sc.ix.data(), sc.iy.data(), sc.hit.data());
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            ground_kernel<T, R, decltype(quirks)::value, decltype(listing)::value>(
+                s.size(), g.y, g.restitution, h, h_wide, pr.radius.data(), pr.mass.data(), w.px.data(), w.py.data(),
+                s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), sc.ix.data(), sc.iy.data(), sc.hit.data());
+        });
     };
     const bool listing = std::is_same_v<T, float> && w.plan->listing.has_value();
     if (book_quirks && listing) run(std::true_type{}, std::true_type{});
@@ -189,7 +193,7 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
 // expressions over the cell's padded lanes, branch-free (it vectorises). Where none
 // passes, the ordered test would change nothing and is skipped.
 template <class T>
-bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
+EULERLAB_HOT_INLINE inline bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
     const std::size_t at = g.lane_start[c];
     const std::uint32_t lanes = g.lane_start[std::size_t(c) + 1] - g.lane_start[c];
     const T* __restrict cx = g.lane_cx.data() + at;
@@ -209,7 +213,7 @@ bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
 
 // Whether any of n positions is in the grid's box, branch-free (it vectorises).
 template <class T>
-bool any_in_box(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y) {
+EULERLAB_HOT_INLINE inline bool any_in_box(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y) {
     const T x0 = g.box_x0, y0 = g.box_y0, x1 = g.box_x1, y1 = g.box_y1;
     unsigned any = 0;
     for (std::size_t i = 0; i < n; ++i) any |= unsigned((x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1));
@@ -223,7 +227,8 @@ constexpr std::size_t box_chunk = 64;
 // Four passes per chunk of particles with any in the grid's box: their cells, found without
 // branches (outside the box: the empty cell); the particles in a non-empty cell listed;
 // each listed one looks at its whole cell at once; only those a lane may touch run the
-// ordered test, from the same position, so skipping the others changes no bit.
+// ordered test, from the same position, so skipping the others changes no bit. The first
+// three passes are compiled for each instruction set path (sim/isa.h).
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
@@ -234,23 +239,30 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
     std::uint32_t* near_cell = w.near_cell.data();  // a chunk's cells at its own offset, then the listed ones'
     const unsigned char* listed = g.listed.data();
     std::size_t count = 0;
-    for (std::size_t i0 = 0; i0 < n; i0 += box_chunk) {
-        const std::size_t m = std::min(n - i0, box_chunk);
-        if (!any_in_box(g, m, s.x.data() + i0, s.y.data() + i0)) continue;
-        grid_cells_or_none(g, m, s.x.data() + i0, s.y.data() + i0, near_cell + i0);
-        // In place: the list's end (count) never passes the particle being read (i).
-        for (std::size_t i = i0; i < i0 + m; ++i) {
-            const std::uint32_t c = near_cell[i];
-            near[count] = static_cast<std::uint32_t>(i);
-            near_cell[count] = c;
-            count += listed[c];
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        for (std::size_t i0 = 0; i0 < n; i0 += box_chunk) {
+            const std::size_t m = std::min(n - i0, box_chunk);
+            if (!any_in_box(g, m, s.x.data() + i0, s.y.data() + i0)) continue;
+            grid_cells_or_none(g, m, s.x.data() + i0, s.y.data() + i0, near_cell + i0);
+            // In place: the list's end (count) never passes the particle being read (i).
+            for (std::size_t i = i0; i < i0 + m; ++i) {
+                const std::uint32_t c = near_cell[i];
+                near[count] = static_cast<std::uint32_t>(i);
+                near_cell[count] = c;
+                count += listed[c];
+            }
         }
-    }
-    for (std::size_t q = 0; q < count; ++q) {
-        const std::size_t i = near[q];
-        if (cell_may_touch(g, near_cell[q], s.x[i], s.y[i], radius[i]))
-            obstacle_contacts_of<T, R>(w, i, std::int64_t(near_cell[q]), h, h_wide);
-    }
+    });
+    std::size_t touching = 0;  // the listed ones a lane may touch, in place at the list's front
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        for (std::size_t q = 0; q < count; ++q) {
+            const std::size_t i = near[q];
+            near[touching] = near[q];
+            near_cell[touching] = near_cell[q];
+            touching += cell_may_touch(g, near_cell[q], s.x[i], s.y[i], radius[i]);
+        }
+    });
+    for (std::size_t q = 0; q < touching; ++q) obstacle_contacts_of<T, R>(w, near[q], std::int64_t(near_cell[q]), h, h_wide);
 }
 
 template <class T>

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/isa.h"
 #include "sim/lane_select.h"
 
 namespace eulerlab {
@@ -25,8 +26,9 @@ struct KickConstants {
 // The arrays are passed one by one as __restrict parameters (GCC honours restrict on
 // parameters, not on struct members), so that the loop vectorises.
 // Pow2: every mass a power of two (Properties::masses_powers_of_two), F·(1/m) for F/m.
+// Compiled for each instruction set path (sim/isa.h).
 template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2>
-void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
+EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
                const T* __restrict area,
                const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
                const T* __restrict iy, const unsigned char* __restrict hit, T* __restrict x, T* __restrict y,
@@ -131,11 +133,13 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
     const T* wind_force = p.wind ? p.wind->force.data() : nullptr;
     const auto run = [&](auto gravity, auto wind, auto prev, auto drag_c, auto imp_c) {
         const auto go = [&](auto pow2) {
-            kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
-                      decltype(imp_c)::value, decltype(prev)::value, decltype(pow2)::value>(
-                s.size(), c, p.props.mass.data(), p.props.inv_mass.data(), p.props.area.data(), area_wide, wind_force,
-                sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
-                w.px.data(), w.py.data());
+            with_active_isa([&]() EULERLAB_HOT_INLINE {
+                kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
+                          decltype(imp_c)::value, decltype(prev)::value, decltype(pow2)::value>(
+                    s.size(), c, p.props.mass.data(), p.props.inv_mass.data(), p.props.area.data(), area_wide,
+                    wind_force, sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(), s.vx.data(),
+                    s.vy.data(), w.px.data(), w.py.data());
+            });
         };
         with_bool<T>(p.props.masses_powers_of_two, go);
     };

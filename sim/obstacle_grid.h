@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/isa.h"
 #include "sim/plan.h"
 
 namespace eulerlab {
@@ -81,7 +82,7 @@ inline std::uint32_t grid_cell_or_none(const ObstacleGrid<T>& g, T x, T y) {
 // are clamped to [0, n - 1] before the conversion, so a 32-bit signed one gives the same
 // cell), into cell[0, n).
 template <class T>
-void grid_cells_or_none(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y,
+EULERLAB_HOT_INLINE inline void grid_cells_or_none(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y,
                         std::uint32_t* __restrict cell) {
     const T bx0 = g.box_x0, by0 = g.box_y0, bx1 = g.box_x1, by1 = g.box_y1;
     const double x0 = g.x0, y0 = g.y0, inv = g.inv_cell, last_x = double(g.nx - 1), last_y = double(g.ny - 1);

@@ -6,6 +6,7 @@
 #include "sim/adaptive_step.h"
 #include "sim/contacts.h"
 #include "sim/integrators.h"
+#include "sim/isa.h"
 #include "sim/lane_select.h"
 #include "sim/run.h"
 #include "sim/split_contacts.h"
@@ -15,9 +16,10 @@ namespace eulerlab {
 namespace {
 
 // The wrap of one axis without events, branch-free (it vectorises): the same two tests
-// in the same order as wrap_positions' loop, each keeping one of two values.
+// in the same order as wrap_positions' loop, each keeping one of two values. Compiled for
+// each instruction set path (sim/isa.h).
 template <class T>
-void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
+EULERLAB_HOT_INLINE inline void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
     for (std::size_t i = 0; i < n; ++i) {
         T p = compare_select(pos[i] > extent, T(0), pos[i]);
         pos[i] = compare_select(p < T(0), extent, p);
@@ -32,8 +34,10 @@ void wrap_positions(World<T>& w, double t) {
     State<T>& s = w.state;
     const std::size_t n = s.size();
     if (!w.record_events) {
-        if (wd.wrap_x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
-        if (wd.wrap_y) wrap_kernel(n, static_cast<T>(wd.height), s.y.data());
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            if (wd.wrap_x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
+            if (wd.wrap_y) wrap_kernel(n, static_cast<T>(wd.height), s.y.data());
+        });
         return;
     }
     // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.

@@ -7,6 +7,7 @@
 
 #include "sim/blocked_world.h"
 #include "sim/book_port.h"
+#include "sim/isa.h"
 #include "sim/plan.h"
 
 namespace eulerlab {
@@ -42,6 +43,7 @@ BenchResult bench_plan(const Plan<T>& plan, const BenchOptions& opt) {
     r.steps = opt.steps;
     r.scalar = to_string(plan.run.scalar);
     r.repetitions = opt.repetitions;
+    r.isa = to_string(active_isa());
     r.identical = true;
     EventLog no_events;
     State<T> fast_final;

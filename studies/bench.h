@@ -27,6 +27,7 @@ struct BenchResult {
     long long steps = 0;
     std::string scalar;
     int repetitions = 0;
+    std::string isa;          // the fast path's instruction set path (sim/isa.h): baseline or avx2
     std::vector<double> port_seconds, fast_seconds;  // wall time of each repetition
 };
 

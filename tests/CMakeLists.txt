@@ -10,6 +10,7 @@ add_executable(eulerlab_tests
   test_cache_blocks.cpp
   test_run.cpp
   test_threads.cpp
+  test_isa.cpp
   test_forces.cpp
   test_hard_cases.cpp
   test_scene_toml.cpp

@@ -3,64 +3,15 @@
 // particle. A hash of everything a run hands out stands for "the same output".
 #include <gtest/gtest.h>
 
-#include <cstdint>
-#include <cstring>
-
-#include "sim/run.h"
-#include "sim/scene_toml.h"
+#include "tests/run_digest.h"
 #include "tests/sim_fixtures.h"
 
 namespace eulerlab {
 namespace {
 
-struct Fnv1a {
-    std::uint64_t h = 14695981039346656037ull;
-    void bytes(const void* p, std::size_t n) {
-        const auto* c = static_cast<const unsigned char*>(p);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
-    }
-    template <class V>
-    void value(const V& v) { bytes(&v, sizeof v); }
-    template <class T>
-    void array(const std::vector<T>& v) { bytes(v.data(), v.size() * sizeof(T)); }
-};
-
-struct RunDigest {
-    std::uint64_t samples = 0, events = 0;
-    std::size_t sample_count = 0, event_count = 0, threads = 0;
-    long long steps = 0;
-};
-
-template <class T>
-RunDigest digest_run(Scene s, int threads) {
-    s.run.threads = threads;
-    const Plan<T> plan = compile_plan<T>(s);
-    Fnv1a hs;
-    RunDigest d;
-    const RunOutcome r = run_simulation<T>(plan, RunOptions{1, true}, [&](double t, const State<T>& st) {
-        hs.value(t);
-        hs.array(st.x); hs.array(st.y); hs.array(st.vx); hs.array(st.vy);
-        ++d.sample_count;
-    });
-    EXPECT_FALSE(r.instability.has_value());
-    Fnv1a he;
-    for (const ImpactEvent& e : r.events) {
-        he.value(e.t); he.value(e.id); he.value(e.kind); he.value(e.target); he.value(e.vn_in); he.value(e.vn_out);
-    }
-    d.samples = hs.h;
-    d.events = he.h;
-    d.event_count = r.events.size();
-    d.threads = r.threads;
-    d.steps = r.steps;
-    return d;
-}
-
-Scene preset(const char* name, int particles, double t_end) {
-    Scene s = load_scene_file(std::string(EULERLAB_SCENES_DIR) + "/" + name);
-    s.particles->count = particles;
-    s.run.t_end = t_end;
-    return s;
-}
+using test::digest_run;
+using test::preset;
+using test::RunDigest;
 
 template <class T>
 void expect_same_for_1_2_3_threads(const Scene& s, bool expect_events) {
