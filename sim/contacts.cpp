@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/ground_lane.h"
 #include "sim/isa.h"
 #include "sim/lane_select.h"
 
@@ -80,35 +81,25 @@ void ground_contacts(World<T>& w, T h, double h_wide, bool book_quirks) {
     }
 }
 
-// The ground stage when no events are recorded, branch-free so that it vectorises: it
-// also starts the step's impact sums (ix = 0, iy = the ground's force or 0, hit). Every
-// lane computes ground_contacts' expressions and keeps them where the test holds.
-// Compiled for each instruction set path (sim/isa.h).
+// The ground stage when no events are recorded, branch-free so that it vectorises
+// (sim/ground_lane.h): it also starts the step's impact sums (ix = 0, iy = the ground's
+// force or 0, hit). Compiled for each instruction set path (sim/isa.h).
 template <class T, ResponseMode R, bool Quirks, bool Listing>
-EULERLAB_HOT_INLINE inline void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide, const T* __restrict radius,
-                   const T* __restrict mass, const T* __restrict px, const T* __restrict py, T* __restrict x,
-                   T* __restrict y, const T* __restrict vx, const T* __restrict vy, T* __restrict ix,
-                   T* __restrict iy, unsigned char* __restrict hit) {
+EULERLAB_HOT_INLINE inline void ground_kernel(std::size_t n, T ground_y, T restitution, T h, double h_wide,
+                                              const T* __restrict radius, const T* __restrict mass,
+                                              const T* __restrict px, const T* __restrict py, T* __restrict x,
+                                              T* __restrict y, const T* __restrict vx, const T* __restrict vy,
+                                              T* __restrict ix, T* __restrict iy, unsigned char* __restrict hit) {
     for (std::size_t i = 0; i < n; ++i) {
-        const T contact_y = ground_y + radius[i];
-        const T vn = vx[i] * T(0) + vy[i];
-        const bool on = (y[i] <= contact_y) & (vn < T(0));
-        const T J = -vn * (restitution + T(1)) * mass[i];
-        T f = J;
-        if constexpr (R == ResponseMode::force) {
-            if constexpr (Listing) f = static_cast<T>(double(J) / h_wide);
-            else f = J / h;
-        }
+        T xi = x[i], yi = y[i], impact_y;
+        bool on;
+        ground_lane<T, R, Quirks, Listing>(ground_y, restitution, h, h_wide, radius[i], mass[i], px[i], py[i], vx[i],
+                                           vy[i], xi, yi, impact_y, on);
         ix[i] = T(0);
-        iy[i] = compare_select(on, T(0) + f, T(0));
+        iy[i] = impact_y;
         hit[i] = on;
-        if constexpr (Quirks) {
-            const T num = contact_y - py[i];
-            const T den = contact_y - py[i];
-            const T ratio = compare_select(den != T(0), num / den, T(1));
-            x[i] = compare_select(on, ratio * (x[i] - px[i]) + px[i], x[i]);
-        }
-        y[i] = compare_select(on, contact_y, y[i]);
+        if constexpr (Quirks) x[i] = xi;
+        y[i] = yi;
     }
 }
 

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/ground_lane.h"
 #include "sim/isa.h"
 #include "sim/lane_select.h"
 
@@ -12,7 +13,9 @@ namespace eulerlab {
 namespace {
 
 enum class DragForm { none, clean, listing };
-enum class Impacts { none, replace, add };
+// replace, add: the impacts found by the contact stages (scratch ix, iy, hit); ground_*:
+// the ground test folded into the loop (the plan's only contact), replacing or adding.
+enum class Impacts { none, replace, add, ground_replace, ground_add };
 
 template <class T>
 struct KickConstants {
@@ -21,6 +24,8 @@ struct KickConstants {
     const listing::Constants* listing = nullptr;  // the listing's drag, in double
     T wind_x = T(0), wind_y = T(0);
     T h = T(0);
+    T ground_y = T(0), restitution = T(0);  // folded ground
+    double h_wide = 0.0;                    // the step in double (the listing's J / _TIMESTEP)
 };
 
 // The arrays are passed one by one as __restrict parameters (GCC honours restrict on
@@ -31,10 +36,20 @@ template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Pre
 EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
                const T* __restrict area,
                const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
-               const T* __restrict iy, const unsigned char* __restrict hit, T* __restrict x, T* __restrict y,
-               T* __restrict vx, T* __restrict vy, T* __restrict px, T* __restrict py) {
+               const T* __restrict iy, const unsigned char* __restrict hit, const T* __restrict radius,
+               T* __restrict x, T* __restrict y, T* __restrict vx, T* __restrict vy, T* __restrict px,
+               T* __restrict py) {
+    constexpr bool folded_ground = Imp == Impacts::ground_replace || Imp == Impacts::ground_add;
     for (std::size_t i = 0; i < n; ++i) {
         const T u = vx[i], v = vy[i];
+        // The ground stage's lane first, as the stage would have run before the loads; it
+        // reads the previous positions of the last step (the book integrator's quirk: Prev).
+        T xi = x[i], yi = y[i], ground_fy = T(0);
+        bool on = false;
+        if constexpr (folded_ground) {
+            ground_lane<T, ResponseMode::force, Prev, Drag == DragForm::listing>(
+                c.ground_y, c.restitution, c.h, c.h_wide, radius[i], m[i], px[i], py[i], u, v, xi, yi, ground_fy, on);
+        }
         T fx, fy;
         if constexpr (Gravity) {
             fx = m[i] * c.gx;
@@ -64,10 +79,16 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         } else if constexpr (Imp == Impacts::add) {
             fx += ix[i];
             fy += iy[i];
+        } else if constexpr (Imp == Impacts::ground_replace) {  // the ground stage's ix = 0, iy, hit
+            fx = compare_select(on, T(0), fx);  // on comes from comparisons of T (lane_select.h)
+            fy = compare_select(on, ground_fy, fy);
+        } else if constexpr (Imp == Impacts::ground_add) {
+            fx += T(0);
+            fy += ground_fy;
         }
         if constexpr (Prev) {
-            px[i] = x[i];
-            py[i] = y[i];
+            px[i] = xi;
+            py[i] = yi;
         }
         T ax, ay;
         if constexpr (Pow2) {
@@ -81,8 +102,8 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         const T nvy = v + ay * c.h;
         vx[i] = nvx;
         vy[i] = nvy;
-        x[i] = x[i] + nvx * c.h;
-        y[i] = y[i] + nvy * c.h;
+        x[i] = xi + nvx * c.h;
+        y[i] = yi + nvy * c.h;
     }
 }
 
@@ -93,10 +114,9 @@ void with_bool(bool b, F&& f) {
     else f(std::false_type{});
 }
 
-}  // namespace
-
+// imp: what the loop does with impacts; the folded ground needs imp ground_*.
 template <class T>
-bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
+bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wide) {
     const Plan<T>& p = *w.plan;
     if (p.wind && p.wind->model == WindModel::relative) return false;
     // The listing's drag exists only in float plans (sim/plan.cpp); should a double plan
@@ -125,9 +145,13 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
         c.wind_x = p.wind->dir_x;
         c.wind_y = p.wind->dir_y;
     }
-    const Impacts imp = !impacts_as_forces ? Impacts::none
-                        : p.run.contact_loads == ContactLoads::keep ? Impacts::add
-                                                                    : Impacts::replace;
+    if (imp == Impacts::ground_replace || imp == Impacts::ground_add) {
+        // The folded ground takes the listing's force where the drag is the listing's.
+        if (bool(p.listing) != (drag == DragForm::listing)) return false;
+        c.ground_y = p.ground->y;
+        c.restitution = p.ground->restitution;
+        c.h_wide = h_wide;
+    }
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
     const T* wind_force = p.wind ? p.wind->force.data() : nullptr;
@@ -137,8 +161,8 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
                 kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
                           decltype(imp_c)::value, decltype(prev)::value, decltype(pow2)::value>(
                     s.size(), c, p.props.mass.data(), p.props.inv_mass.data(), p.props.area.data(), area_wide,
-                    wind_force, sc.ix.data(), sc.iy.data(), sc.hit.data(), s.x.data(), s.y.data(), s.vx.data(),
-                    s.vy.data(), w.px.data(), w.py.data());
+                    wind_force, sc.ix.data(), sc.iy.data(), sc.hit.data(), p.props.radius.data(), s.x.data(),
+                    s.y.data(), s.vx.data(), s.vy.data(), w.px.data(), w.py.data());
             });
         };
         with_bool<T>(p.props.masses_powers_of_two, go);
@@ -149,6 +173,12 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
                 case Impacts::none: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::none>{}); break;
                 case Impacts::replace: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::replace>{}); break;
                 case Impacts::add: run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::add>{}); break;
+                case Impacts::ground_replace:
+                    run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::ground_replace>{});
+                    break;
+                case Impacts::ground_add:
+                    run(gravity, wind, prev, drag_c, std::integral_constant<Impacts, Impacts::ground_add>{});
+                    break;
             }
         };
         switch (drag) {
@@ -167,7 +197,27 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
     return true;
 }
 
+}  // namespace
+
+template <class T>
+bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
+    const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
+    const Impacts imp = !impacts_as_forces ? Impacts::none : keep ? Impacts::add : Impacts::replace;
+    return fused_update(w, h, imp, keep_previous, double(h));
+}
+
+template <class T>
+bool fused_ground_kick_then_drift(World<T>& w, T h, double h_wide, bool book) {
+    // Measured (README, "Speed"): in double the folded loop is faster on the AVX2 path but
+    // slower than the two passes in SSE2, which has no blend instruction for the selects.
+    if (std::is_same_v<T, double> && active_isa() == Isa::baseline) return false;
+    const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
+    return fused_update(w, h, keep ? Impacts::ground_add : Impacts::ground_replace, book, h_wide);
+}
+
 template bool fused_kick_then_drift(World<float>&, float, bool, bool);
 template bool fused_kick_then_drift(World<double>&, double, bool, bool);
+template bool fused_ground_kick_then_drift(World<float>&, float, double, bool);
+template bool fused_ground_kick_then_drift(World<double>&, double, double, bool);
 
 }  // namespace eulerlab

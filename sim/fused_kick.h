@@ -19,7 +19,18 @@ namespace eulerlab {
 template <class T>
 bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous);
 
+// The same update with the discrete ground test and its one-step impact force folded
+// into the loop, for a plan whose only contact is the ground, with the force response and
+// no events recorded: one pass instead of the ground stage's and the kick's (the ground's
+// lane is sim/ground_lane.h, so the bits are those of the two stages). book: the book
+// integrator (the listing's x quirk and prev = p), else semi-implicit Euler. h_wide as
+// for discrete_contacts. True if it did the update and the ground test.
+template <class T>
+bool fused_ground_kick_then_drift(World<T>& w, T h, double h_wide, bool book);
+
 extern template bool fused_kick_then_drift(World<float>&, float, bool, bool);
 extern template bool fused_kick_then_drift(World<double>&, double, bool, bool);
+extern template bool fused_ground_kick_then_drift(World<float>&, float, double, bool);
+extern template bool fused_ground_kick_then_drift(World<double>&, double, double, bool);
 
 }  // namespace eulerlab

@@ -5,6 +5,7 @@
 
 #include "sim/adaptive_step.h"
 #include "sim/contacts.h"
+#include "sim/fused_kick.h"
 #include "sim/integrators.h"
 #include "sim/isa.h"
 #include "sim/lane_select.h"
@@ -73,6 +74,13 @@ void full_step(World<T>& w, IntegratorKind kind, double t, T h, double h_wide) {
     const bool swept = p.run.collisions == CollisionMode::swept;
     const bool discrete = contacts && !swept;
     const bool impacts_as_forces = discrete && p.response == ResponseMode::force;
+    // The ground alone, no events: its test folded into the kick, one pass over the block.
+    const bool symplectic = kind == IntegratorKind::book || kind == IntegratorKind::symplectic;
+    if (impacts_as_forces && symplectic && !w.record_events && p.obstacles.size() == 0 &&
+        fused_ground_kick_then_drift(w, h, h_wide, kind == IntegratorKind::book)) {
+        if (p.world.wrap_x || p.world.wrap_y) wrap_positions(w, t + static_cast<double>(h));
+        return;
+    }
     if (discrete) discrete_contacts(w, t, h, h_wide, kind == IntegratorKind::book);
     if (swept && contacts) {
         std::copy(w.state.x.begin(), w.state.x.end(), w.scratch.x0.begin());

@@ -67,17 +67,35 @@ TEST(BookPort, FastPathMatchesPortBookCodeDouble) { expect_identical_runs<double
 // upwards from the top make them wrap in x and in y (the text wraps both; back at y = 0
 // they meet the ground from below), and the fast path's
 // branch-free wrap must keep the port's bits there too.
-void expect_wrapping_runs(const std::string& scalar) {
-    const std::vector<std::string> wrap = {"wind.speed=50.0", "particles.velocity=[0.0, 150.0]",
-                                           "particles.spawn_min=[412.0, 700.0]", "particles.spawn_max=[612.0, 760.0]"};
+void expect_wrapping_runs(const std::string& scalar, std::vector<std::string> wrap = {}) {
+    for (const char* o : {"wind.speed=50.0", "particles.velocity=[0.0, 150.0]", "particles.spawn_min=[412.0, 700.0]",
+                          "particles.spawn_max=[612.0, 760.0]"})
+        wrap.push_back(o);
     const long long wraps = scalar == "double" ? expect_identical_runs<double>("book-text.toml", 300, scalar, wrap)
                                                : expect_identical_runs<float>("book-text.toml", 300, scalar, wrap);
     EXPECT_GT(wraps, 1000) << scalar;
 }
 
+// Without obstacles the ground test is folded into the kick (sim/fused_kick.h).
+TEST(BookPort, FastPathMatchesPortWithoutObstaclesListing) {
+    expect_identical_runs<float>("book-code.toml", 300, "listing", {"obstacles.count=0"});
+}
+TEST(BookPort, FastPathMatchesPortWithoutObstaclesFloat) {
+    expect_identical_runs<float>("book-code.toml", 300, "float", {"obstacles.count=0"});
+}
+TEST(BookPort, FastPathMatchesPortWithoutObstaclesDouble) {
+    expect_identical_runs<double>("book-code.toml", 300, "double", {"obstacles.count=0"});
+}
+
 TEST(BookPort, FastPathMatchesPortWhenUnitsWrapListing) { expect_wrapping_runs("listing"); }
 TEST(BookPort, FastPathMatchesPortWhenUnitsWrapFloat) { expect_wrapping_runs("float"); }
 TEST(BookPort, FastPathMatchesPortWhenUnitsWrapDouble) { expect_wrapping_runs("double"); }
+TEST(BookPort, FastPathMatchesPortWhenUnitsWrapWithoutObstaclesListing) {
+    expect_wrapping_runs("listing", {"obstacles.count=0"});
+}
+TEST(BookPort, FastPathMatchesPortWhenUnitsWrapWithoutObstaclesDouble) {
+    expect_wrapping_runs("double", {"obstacles.count=0"});
+}
 
 // FNV-1a (64 bit) over the little-endian bytes of the float bits of x, y, vx, vy of
 // every unit, units in order.

@@ -1,7 +1,9 @@
 // The instruction set paths (sim/isa.h): the hot loops compiled for AVX2 and for the
 // build's baseline give the same bits in every sample and every event, in each arithmetic,
 // with and without obstacles and contacts, with events recorded (the ordered stages) and
-// without (the branch-free kernels), with the force and the impulse response.
+// without (the branch-free kernels, and without obstacles the ground folded into the
+// kick), with the force and the impulse response. On each path the event-free kernels
+// must give the samples of the ordered stages.
 #include <gtest/gtest.h>
 
 #include "sim/isa.h"
@@ -40,6 +42,7 @@ template <class T>
 void expect_same_on_both_paths(const Scene& s, bool expect_events) {
     if (!isa_supported(Isa::avx2)) GTEST_SKIP() << "no AVX2 path in this build or on this CPU";
     IsaGuard guard;
+    std::uint64_t samples[2] = {};
     for (bool events : {false, true}) {
         ASSERT_TRUE(set_isa(Isa::baseline));
         const RunDigest base = digest_run<T>(s, 1, events);
@@ -52,7 +55,9 @@ void expect_same_on_both_paths(const Scene& s, bool expect_events) {
         if (events && expect_events) {
             EXPECT_GT(base.event_count, 0u);
         }
+        samples[events] = base.samples;
     }
+    EXPECT_EQ(samples[false], samples[true]) << "the kernels without events against the ordered stages";
 }
 
 class IsaPaths : public ::testing::TestWithParam<ScalarKind> {
@@ -70,6 +75,21 @@ TEST_P(IsaPaths, ContactsAmongObstaclesAreBitIdentical) { both(among_obstacles(G
 TEST_P(IsaPaths, GroundAndWrapWithoutObstaclesAreBitIdentical) {
     Scene s = among_obstacles(GetParam());
     s.obstacles.reset();
+    both(s, true);
+}
+
+TEST_P(IsaPaths, KeptLoadsWithoutObstaclesAreBitIdentical) {
+    Scene s = among_obstacles(GetParam());
+    s.obstacles.reset();
+    s.run.contact_loads = ContactLoads::keep;
+    both(s, true);
+}
+
+TEST_P(IsaPaths, SymplecticEulerWithoutObstaclesIsBitIdentical) {
+    Scene s = among_obstacles(GetParam());
+    s.obstacles.reset();
+    s.run.integrator = IntegratorKind::symplectic;
+    s.run.response = ResponseMode::force;
     both(s, true);
 }
 

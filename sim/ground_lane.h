@@ -1,0 +1,43 @@
+// The discrete ground test and response of one particle without events, branch-free (a
+// loop over particles vectorises): every lane forms the expressions of ground_contacts
+// (sim/contacts.cpp) and keeps them where the test holds. Used by the ground stage
+// (contacts.cpp) and by the kick that folds the ground in (sim/fused_kick.cpp).
+#pragma once
+
+#include "sim/isa.h"
+#include "sim/lane_select.h"
+#include "sim/plan.h"
+
+namespace eulerlab {
+
+// x, y: the position, snapped to the contact line where the test holds; impact_y: the
+// y impact force (force response) or impulse (impulse response) there, else 0; on:
+// whether it held. (Out-parameters, not a struct: GCC 12 keeps a returned struct with a
+// bool in memory, and the loop does not vectorise.)
+// Quirks: the listing's x "interpolation" after the snap (ground_contacts explains it).
+// Listing: the listing's J / _TIMESTEP in double (h_wide) for the force.
+template <class T, ResponseMode R, bool Quirks, bool Listing>
+EULERLAB_HOT_INLINE inline void ground_lane(T ground_y, T restitution, T h, double h_wide, T radius, T mass, T px,
+                                            T py, T vx, T vy, T& x, T& y, T& impact_y, bool& on) {
+    const T contact_y = ground_y + radius;
+    const T vn = vx * T(0) + vy;
+    on = (y <= contact_y) & (vn < T(0));
+    const T J = -vn * (restitution + T(1)) * mass;
+    T f = J;
+    if constexpr (R == ResponseMode::force) {
+        if constexpr (Listing) f = static_cast<T>(double(J) / h_wide);
+        else f = J / h;
+    }
+    impact_y = compare_select(on, T(0) + f, T(0));
+    if constexpr (Quirks) {
+        // ground_contacts' ratio num/den has num and den the same expression, so the same
+        // number d: d/d is 1 for a finite non-zero d, the default NaN for an infinite one
+        // and d's own NaN for a NaN, and so is (d - d) + 1, without the division.
+        const T d = contact_y - py;
+        const T ratio = compare_select(d != T(0), (d - d) + T(1), T(1));
+        x = compare_select(on, ratio * (x - px) + px, x);
+    }
+    y = compare_select(on, contact_y, y);
+}
+
+}  // namespace eulerlab
