@@ -1,5 +1,6 @@
 #include "sim/fused_kick.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -107,6 +108,15 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
     }
 }
 
+// Particles a folded ground looks at together (sim/ground_lane.h, any_ground_contact).
+constexpr std::size_t ground_chunk = 256;
+
+// p + i, or null for an array the plan does not have.
+template <class P>
+P* offset(P* p, std::size_t i) {
+    return p ? p + i : nullptr;
+}
+
 // Turns the run-time choices into the template arguments, one at a time.
 template <class T, class F>
 void with_bool(bool b, F&& f) {
@@ -158,11 +168,31 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
     const auto run = [&](auto gravity, auto wind, auto prev, auto drag_c, auto imp_c) {
         const auto go = [&](auto pow2) {
             with_active_isa([&]() EULERLAB_HOT_INLINE {
-                kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
-                          decltype(imp_c)::value, decltype(prev)::value, decltype(pow2)::value>(
-                    s.size(), c, p.props.mass.data(), p.props.inv_mass.data(), p.props.area.data(), area_wide,
-                    wind_force, sc.ix.data(), sc.iy.data(), sc.hit.data(), p.props.radius.data(), s.x.data(),
-                    s.y.data(), s.vx.data(), s.vy.data(), w.px.data(), w.py.data());
+                // Particles [i0, i0 + m) with impacts imp_here.
+                const auto loop = [&](auto imp_here, std::size_t i0, std::size_t m) EULERLAB_HOT_INLINE {
+                    kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
+                              decltype(imp_here)::value, decltype(prev)::value, decltype(pow2)::value>(
+                        m, c, p.props.mass.data() + i0, p.props.inv_mass.data() + i0, p.props.area.data() + i0,
+                        offset(area_wide, i0), offset(wind_force, i0), sc.ix.data() + i0, sc.iy.data() + i0,
+                        sc.hit.data() + i0, p.props.radius.data() + i0, s.x.data() + i0, s.y.data() + i0,
+                        s.vx.data() + i0, s.vy.data() + i0, w.px.data() + i0, w.py.data() + i0);
+                };
+                const std::size_t n = s.size();
+                if constexpr (decltype(imp_c)::value == Impacts::ground_replace) {
+                    // A chunk where no particle meets the ground is the loop without impacts:
+                    // the selects keep the loads and the position, the same bits without the
+                    // division of the impact force in every lane.
+                    for (std::size_t i0 = 0; i0 < n; i0 += ground_chunk) {
+                        const std::size_t m = std::min(ground_chunk, n - i0);
+                        if (any_ground_contact(m, c.ground_y, p.props.radius.data() + i0, s.y.data() + i0,
+                                               s.vx.data() + i0, s.vy.data() + i0))
+                            loop(imp_c, i0, m);
+                        else
+                            loop(std::integral_constant<Impacts, Impacts::none>{}, i0, m);
+                    }
+                } else {
+                    loop(imp_c, 0, n);
+                }
             });
         };
         with_bool<T>(p.props.masses_powers_of_two, go);

@@ -4,6 +4,8 @@
 // (contacts.cpp) and by the kick that folds the ground in (sim/fused_kick.cpp).
 #pragma once
 
+#include <cstddef>
+
 #include "sim/isa.h"
 #include "sim/lane_select.h"
 #include "sim/plan.h"
@@ -16,12 +18,30 @@ namespace eulerlab {
 // bool in memory, and the loop does not vectorise.)
 // Quirks: the listing's x "interpolation" after the snap (ground_contacts explains it).
 // Listing: the listing's J / _TIMESTEP in double (h_wide) for the force.
+// The test: at or below the contact line and moving down (v·n with n = (0, 1), as the
+// listing forms it).
+template <class T>
+EULERLAB_HOT_INLINE inline bool ground_test(T contact_y, T y, T vx, T vy) {
+    const T vn = vx * T(0) + vy;
+    return (y <= contact_y) & (vn < T(0));
+}
+
+// Whether any of n particles meets the ground test (branch-free, it vectorises).
+template <class T>
+EULERLAB_HOT_INLINE inline bool any_ground_contact(std::size_t n, T ground_y, const T* __restrict radius,
+                                                   const T* __restrict y, const T* __restrict vx,
+                                                   const T* __restrict vy) {
+    unsigned any = 0;
+    for (std::size_t i = 0; i < n; ++i) any |= unsigned(ground_test(ground_y + radius[i], y[i], vx[i], vy[i]));
+    return any != 0;
+}
+
 template <class T, ResponseMode R, bool Quirks, bool Listing>
 EULERLAB_HOT_INLINE inline void ground_lane(T ground_y, T restitution, T h, double h_wide, T radius, T mass, T px,
                                             T py, T vx, T vy, T& x, T& y, T& impact_y, bool& on) {
     const T contact_y = ground_y + radius;
     const T vn = vx * T(0) + vy;
-    on = (y <= contact_y) & (vn < T(0));
+    on = ground_test(contact_y, y, vx, vy);
     const T J = -vn * (restitution + T(1)) * mass;
     T f = J;
     if constexpr (R == ResponseMode::force) {
