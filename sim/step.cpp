@@ -5,7 +5,9 @@
 
 #include "sim/adaptive_step.h"
 #include "sim/contacts.h"
+#include "sim/fused_kick.h"
 #include "sim/integrators.h"
+#include "sim/isa.h"
 #include "sim/lane_select.h"
 #include "sim/run.h"
 #include "sim/split_contacts.h"
@@ -15,9 +17,10 @@ namespace eulerlab {
 namespace {
 
 // The wrap of one axis without events, branch-free (it vectorises): the same two tests
-// in the same order as wrap_positions' loop, each keeping one of two values.
+// in the same order as wrap_positions' loop, each keeping one of two values. Compiled for
+// each instruction set path (sim/isa.h).
 template <class T>
-void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
+EULERLAB_HOT_INLINE inline void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
     for (std::size_t i = 0; i < n; ++i) {
         T p = compare_select(pos[i] > extent, T(0), pos[i]);
         pos[i] = compare_select(p < T(0), extent, p);
@@ -32,8 +35,10 @@ void wrap_positions(World<T>& w, double t) {
     State<T>& s = w.state;
     const std::size_t n = s.size();
     if (!w.record_events) {
-        if (wd.wrap_x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
-        if (wd.wrap_y) wrap_kernel(n, static_cast<T>(wd.height), s.y.data());
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            if (wd.wrap_x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
+            if (wd.wrap_y) wrap_kernel(n, static_cast<T>(wd.height), s.y.data());
+        });
         return;
     }
     // The book resets to the opposite edge (x > W -> 0, x < 0 -> W), not x - W.
@@ -69,6 +74,13 @@ void full_step(World<T>& w, IntegratorKind kind, double t, T h, double h_wide) {
     const bool swept = p.run.collisions == CollisionMode::swept;
     const bool discrete = contacts && !swept;
     const bool impacts_as_forces = discrete && p.response == ResponseMode::force;
+    // The ground alone, no events: its test folded into the kick, one pass over the block.
+    const bool symplectic = kind == IntegratorKind::book || kind == IntegratorKind::symplectic;
+    if (impacts_as_forces && symplectic && !w.record_events && p.obstacles.size() == 0 &&
+        fused_ground_kick_then_drift(w, h, h_wide, kind == IntegratorKind::book)) {
+        if (p.world.wrap_x || p.world.wrap_y) wrap_positions(w, t + static_cast<double>(h));
+        return;
+    }
     if (discrete) discrete_contacts(w, t, h, h_wide, kind == IntegratorKind::book);
     if (swept && contacts) {
         std::copy(w.state.x.begin(), w.state.x.end(), w.scratch.x0.begin());
