@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/particle_step.h"
 #include "sim/step.h"
 
 namespace eulerlab {
@@ -32,9 +33,24 @@ double scaled(T a, T b, double rtol, double atol) {
 
 // max over x, y, vx, vy of |one step - two half steps| / (atol + rtol |value|).
 template <class T>
-double error_ratio(const State<T>& a, const State<T>& b, double rtol, double atol) {
-    return std::max({scaled(a.x[0], b.x[0], rtol, atol), scaled(a.y[0], b.y[0], rtol, atol),
-                     scaled(a.vx[0], b.vx[0], rtol, atol), scaled(a.vy[0], b.vy[0], rtol, atol)});
+double error_ratio(const Kinematics<T>& a, const Kinematics<T>& b, double rtol, double atol) {
+    return std::max({scaled(a.x, b.x, rtol, atol), scaled(a.y, b.y, rtol, atol), scaled(a.vx, b.vx, rtol, atol),
+                     scaled(a.vy, b.vy, rtol, atol)});
+}
+
+// The one particle of a one-particle world, as four numbers: the trial steps save and
+// restore it without copying (and allocating) the world's arrays.
+template <class T>
+Kinematics<T> get_one(const State<T>& s) {
+    return {s.x[0], s.y[0], s.vx[0], s.vy[0]};
+}
+
+template <class T>
+void set_one(State<T>& s, const Kinematics<T>& k) {
+    s.x[0] = k.x;
+    s.y[0] = k.y;
+    s.vx[0] = k.vx;
+    s.vy[0] = k.vy;
 }
 
 // The step doubling loop of one particle's world over [w.t, w.t + dt]. Returns false when
@@ -48,25 +64,25 @@ bool adaptive_particle(World<T>& w, T dt) {
     const double h_min = static_cast<double>(dt) * 1e-6;
     double done = 0.0;
     double h = std::min<double>(w.adaptive_h, dt);
-    State<T> start = w.state, single;
+    Kinematics<T> start, single;
     while (done < static_cast<double>(dt)) {
         const double remaining = static_cast<double>(dt) - done;
         if (h >= remaining * (1.0 - 1e-9)) h = remaining;
         const double t0 = w.t + done;
         const std::size_t ev0 = w.events.size();
-        start = w.state;
+        start = get_one(w.state);
         step_stages(w, IntegratorKind::symplectic, t0, static_cast<T>(h));
-        single = w.state;
+        single = get_one(w.state);
         const bool jumped_single = w.events.size() != ev0;
         w.events.resize(ev0);
-        w.state = start;
+        set_one(w.state, start);
         const T hh = static_cast<T>(h / 2);
         step_stages(w, IntegratorKind::symplectic, t0, hh);
         step_stages(w, IntegratorKind::symplectic, t0 + h / 2, hh);
         w.substeps += 3;
         if (w.substeps > 3 * adaptive_trials_per_step) return false;
         const bool jumped = jumped_single || w.events.size() != ev0;
-        const double err = error_ratio(single, w.state, rtol, atol);
+        const double err = error_ratio(single, get_one(w.state), rtol, atol);
         const double factor = err > 0.0 ? 0.9 / std::sqrt(err) : 2.0;
         const bool uncontrolled = jumped && jumps_uncontrolled;
         if (err <= 1.0 || h <= h_min || uncontrolled) {
@@ -77,7 +93,7 @@ bool adaptive_particle(World<T>& w, T dt) {
             h = static_cast<double>(w.adaptive_h);
         } else {
             w.events.resize(ev0);
-            w.state = start;
+            set_one(w.state, start);
             h = std::max(h_min, h * std::clamp(factor, 0.2, 0.9));
         }
     }
@@ -93,18 +109,16 @@ void adaptive_step(World<T>& w, T dt) {
     const std::size_t ev0 = w.events.size();
     for (std::size_t i = 0; i < s.size(); ++i) {
         World<T>& one = a.worlds[i];
-        one.state.x[0] = s.x[i];
-        one.state.y[0] = s.y[i];
-        one.state.vx[0] = s.vx[i];
-        one.state.vy[0] = s.vy[i];
+        set_one(one.state, Kinematics<T>{s.x[i], s.y[i], s.vx[i], s.vy[i]});
         one.t = w.t;
         one.events.clear();
         one.substeps = 0;
         const bool finished = adaptive_particle(one, dt);
-        s.x[i] = one.state.x[0];
-        s.y[i] = one.state.y[0];
-        s.vx[i] = one.state.vx[0];
-        s.vy[i] = one.state.vy[0];
+        const Kinematics<T> out = get_one(one.state);
+        s.x[i] = out.x;
+        s.y[i] = out.y;
+        s.vx[i] = out.vx;
+        s.vy[i] = out.vy;
         w.substeps += one.substeps;
         if (!finished) {
             w.stalled = i;
@@ -117,8 +131,11 @@ void adaptive_step(World<T>& w, T dt) {
         }
     }
     // Events of the step in time order, then by particle (as the other integrators give them).
-    std::stable_sort(w.events.begin() + std::ptrdiff_t(ev0), w.events.end(),
-                     [](const ImpactEvent& x, const ImpactEvent& y) { return x.t < y.t; });
+    // Already in order (most steps: none or one), the stable sort would leave them as they
+    // are; it is skipped because it allocates its buffer on every call.
+    const auto by_time = [](const ImpactEvent& x, const ImpactEvent& y) { return x.t < y.t; };
+    if (std::is_sorted(w.events.begin() + std::ptrdiff_t(ev0), w.events.end(), by_time)) return;
+    std::stable_sort(w.events.begin() + std::ptrdiff_t(ev0), w.events.end(), by_time);
 }
 
 template void adaptive_step(World<float>&, float);
