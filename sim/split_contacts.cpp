@@ -72,6 +72,15 @@ bool gap_above(const Particle<T>& q, int target, const Kinematics<T>& s, double 
     return far > 0.0 && dx * dx + dy * dy > 1.0000001 * far * far;
 }
 
+// gap_of(q, target, s, shell) > 0, cheaply for the many far surfaces. gap_above with
+// limit 0 is true only when |p - c|² > 1.0000001·rho² (rho = R + r + shell > 0), so the
+// rounded root is at least rho·(1 + 4.9e-8)·(1 - 2^-53) > rho and the rounded difference
+// gap_of computes from the same rho is > 0: the root is taken only where that can fail.
+template <class T>
+bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, double shell) {
+    return gap_above(q, target, s, 0.0, shell) || gap_of(q, target, s, shell) > 0.0;
+}
+
 // d|p - c|/dt times |p - c|: the sign of the particle's normal velocity towards obstacle
 // `target` (> 0 moving away).
 template <class T>
@@ -332,7 +341,7 @@ bool corner_contact(World<T>& w, const Particle<T>& q, int target, Kinematics<T>
     const T wx = s.vx + tx * tdv, wy = s.vy + ty * tdv;
     int other = kNone;
     for (int j = first; j < int(q.p.obstacles.size()) && other == kNone; ++j) {
-        if (j == target || gap_of(q, j, s, shell_of(q, j)) > 0.0) continue;
+        if (j == target || outside_shell(q, j, s, shell_of(q, j))) continue;
         T nx, ny;
         normal_of(q, j, s, nx, ny);
         if (s.vx * nx + s.vy * ny < T(0) || wx * nx + wy * ny < T(0)) other = j;
@@ -472,7 +481,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         // Contacts already at the start of the sub-step (spawned inside the surface or its
         // shell, wrapped in): put on the surface and given the impulse.
         for (int j = first; j < last && contacts < kMaxSplitContacts; ++j) {
-            if (j == on || j == slid_on || gap_of(q, j, s, shell_of(q, j)) > 0.0) continue;
+            if (j == on || j == slid_on || outside_shell(q, j, s, shell_of(q, j))) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
             if (!(s.vx * nx + s.vy * ny < T(0))) continue;
@@ -495,6 +504,11 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         for (int j = first; j < last; ++j) {
             if (j == slid_on) continue;  // held on it: it cannot be entered
             const double shell = shell_of(q, j);
+            // Beyond reach: entry_time would return NaN at once (its first test), and the
+            // particle is outside the shell (gap_above with reach >= 0 implies it with 0,
+            // far >= rho), so neither return_time nor the surface's entry is asked for.
+            // Skipped here, a far surface costs this test and no call.
+            if (!(j == on && shell == 0.0) && gap_above(q, j, s, reach, shell)) continue;
             double u = entry_time(q, j, s, sl, pp, j == on && shell == 0.0, ls, reach, end, shell);
             if (shell > 0.0 && !gap_above(q, j, s, 0.0, shell) && gap_of(q, j, s, shell) < 0.0) {
                 // Inside the shell: the turn towards the obstacle, and (should the sampled
