@@ -39,6 +39,7 @@ struct Particle {
     std::size_t i;
     IntegratorKind kind;
     double scale;  // m: coordinates' magnitude, for the float touching distance
+    const ObstacleGrid<T>* grid;  // its box bounds every obstacle's shell (null: none)
 };
 
 template <class T>
@@ -79,6 +80,26 @@ bool gap_above(const Particle<T>& q, int target, const Kinematics<T>& s, double 
 template <class T>
 bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, double shell) {
     return gap_above(q, target, s, 0.0, shell) || gap_of(q, target, s, shell) > 0.0;
+}
+
+// Is every obstacle's gap_above(q, j, s, limit, shell_j) surely true (limit >= 0)? Then a
+// loop over the obstacles can stop before the first one: a particle outside the grid's
+// box (sim/obstacle_grid.h) by d in x or y is farther than d from every shell the box
+// bounds, (R_j + r_max + max(tol_j, 0))·(1 + 1e-4) >= (R_j + r + tol_j)·(1 + 1e-4), so
+//   |p - c_j| >= d + (R_j + r + tol_j)·(1 + 1e-4) - 4e-16·(|p| + |c_j|)  (the box's rounding)
+// and d > 1.000001·limit + 1e-12·(|x| + |y|) makes that more than
+//   (R_j + r + tol_j + limit)·(1 + 1e-6) = far_j·(1 + 1e-6),
+// beyond gap_above's far_j·sqrt(1.0000001) and its own rounding; far_j > 0 because
+// r > 0, R_j > 0 and tol_j >= 0 (scene validation), checked for the particle and trusted
+// for the obstacles as the box itself does. A non-finite position is never beyond.
+template <class T>
+bool beyond_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit) {
+    const ObstacleGrid<T>* g = q.grid;
+    const double x = double(s.x), y = double(s.y);
+    if (!g || g->empty() || !(q.p.props.radius[q.i] > T(0)) || !std::isfinite(x) || !std::isfinite(y)) return false;
+    const double need = 1.000001 * limit + 1e-12 * (std::fabs(x) + std::fabs(y));
+    return double(g->box_x0) - x > need || x - double(g->box_x1) > need || double(g->box_y0) - y > need ||
+           y - double(g->box_y1) > need;
 }
 
 // d|p - c|/dt times |p - c|: the sign of the particle's normal velocity towards obstacle
@@ -414,6 +435,7 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
     int leaning = 0;
     const int first = p.ground ? kGround : 0;
     for (int j = first; j < int(p.obstacles.size()); ++j) {
+        if (j == 0 && beyond_obstacles(q, s, touch)) break;  // none is touched (s as it is now)
         if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
         T nx, ny;
         normal_of(q, j, s, nx, ny);
@@ -481,6 +503,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         // Contacts already at the start of the sub-step (spawned inside the surface or its
         // shell, wrapped in): put on the surface and given the impulse.
         for (int j = first; j < last && contacts < kMaxSplitContacts; ++j) {
+            if (j == 0 && beyond_obstacles(q, s, 0.0)) break;  // outside every shell (s as it is now)
             if (j == on || j == slid_on || outside_shell(q, j, s, shell_of(q, j))) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
@@ -501,7 +524,14 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         const double reach = (pp.exact ? 1.000001 : 2.0) *
                                  (std::sqrt(vx * vx + vy * vy) * ls + std::sqrt(pp.c2x * pp.c2x + pp.c2y * pp.c2y) * ls * ls) +
                              1e-12;
+        // Beyond reach of every obstacle: only the ground and the surface just left (whose
+        // entry is searched without the reach test) are looked at.
+        const bool far = beyond_obstacles(q, s, reach);
         for (int j = first; j < last; ++j) {
+            if (j >= 0 && far) {
+                if (on < 0 || j > on) break;
+                j = on;
+            }
             if (j == slid_on) continue;  // held on it: it cannot be entered
             const double shell = shell_of(q, j);
             // Beyond reach: entry_time would return NaN at once (its first test), and the
@@ -560,7 +590,7 @@ void split_step(World<T>& w, IntegratorKind kind, double t, T h) {
     State<T>& st = w.state;
     const double scale = std::max(p.world.width, p.world.height);
     for (std::size_t i = 0; i < st.size(); ++i) {
-        const Particle<T> q{p, i, kind, scale};
+        const Particle<T> q{p, i, kind, scale, w.grid.get()};
         const Kinematics<T> out = split_particle(w, q, Kinematics<T>{st.x[i], st.y[i], st.vx[i], st.vy[i]}, t, h);
         st.x[i] = out.x;
         st.y[i] = out.y;
