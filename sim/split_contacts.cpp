@@ -39,7 +39,7 @@ struct Particle {
     std::size_t i;
     IntegratorKind kind;
     double scale;  // m: coordinates' magnitude, for the float touching distance
-    const ObstacleGrid<T>* grid;  // its box bounds every obstacle's shell (null: none)
+    const ObstacleGrid<T>* grid;  // its box bounds every obstacle's shell (null: not used)
 };
 
 template <class T>
@@ -90,16 +90,67 @@ bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, dou
 // and d > 1.000001·limit + 1e-12·(|x| + |y|) makes that more than
 //   (R_j + r + tol_j + limit)·(1 + 1e-6) = far_j·(1 + 1e-6),
 // beyond gap_above's far_j·sqrt(1.0000001) and its own rounding; far_j > 0 because
-// r > 0, R_j > 0 and tol_j >= 0 (scene validation), checked for the particle and trusted
-// for the obstacles as the box itself does. A non-finite position is never beyond.
+// r > 0, R_j > 0 and tol_j >= 0 (scene validation), checked for the particle (split_step
+// gives no grid otherwise) and trusted for the obstacles as the box itself does. A non-finite position is never beyond.
 template <class T>
 bool beyond_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit) {
     const ObstacleGrid<T>* g = q.grid;
     const double x = double(s.x), y = double(s.y);
-    if (!g || g->empty() || !(q.p.props.radius[q.i] > T(0)) || !std::isfinite(x) || !std::isfinite(y)) return false;
+    if (!g || !std::isfinite(x) || !std::isfinite(y)) return false;
     const double need = 1.000001 * limit + 1e-12 * (std::fabs(x) + std::fabs(y));
     return double(g->box_x0) - x > need || x - double(g->box_x1) > need || double(g->box_y0) - y > need ||
            y - double(g->box_y1) > need;
+}
+
+// The next obstacle after `after` (ascending ids; after = -1 for the first) that a loop
+// testing gap_above(q, j, s, limit, shell_j) (limit >= 0) must look at from s: every one
+// skipped would pass that test. Beyond the grid's box, none (above). Inside it, when the
+// disc of radius 1.000001·limit + m around p lies in p's cell (m: the rounding of the
+// cell's corners and of p, 1e-6 of a cell plus 1e-12 of the coordinates), only the cell's
+// list: an obstacle not listed there is farther from the cell than its shell plus the
+// grid's slack, so, by the segment from p to c_j leaving the cell,
+//   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
+// the bound above. Otherwise the next obstacle.
+// Which obstacles a loop looks at, chosen for one position (a loop's s changes only at a
+// contact, and the choice is then made again).
+template <class T>
+struct ObstacleChoice {
+    bool made = false;
+    T x = T(0), y = T(0);
+    bool every = true;                    // else the ids in [list, list_end)
+    const std::uint32_t* list = nullptr;
+    const std::uint32_t* list_end = nullptr;
+};
+
+template <class T>
+void choose_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
+    const ObstacleGrid<T>& g = *q.grid;
+    ch = {true, s.x, s.y, true, nullptr, nullptr};
+    if (beyond_obstacles(q, s, limit)) {
+        ch.every = false;  // none
+        return;
+    }
+    const std::int64_t c = grid_cell(g, s.x, s.y);
+    if (c < 0) return;
+    const double x = double(s.x), y = double(s.y), cell = 1.0 / g.inv_cell;
+    const double rx0 = g.x0 + double(c % g.nx) * cell, ry0 = g.y0 + double(c / g.nx) * cell;
+    const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
+    const double need =
+        1.000001 * limit + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g.x0) + std::fabs(g.y0));
+    if (!(in > need)) return;
+    ch.every = false;
+    ch.list = g.id.data() + g.start[std::size_t(c)];
+    ch.list_end = g.id.data() + g.start[std::size_t(c) + 1];
+}
+
+template <class T>
+int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
+    if (!q.grid) return after + 1;
+    if (!ch.made || !(s.x == ch.x && s.y == ch.y)) choose_obstacles(q, s, limit, ch);
+    if (ch.every) return after + 1;
+    for (const std::uint32_t* e = ch.list; e != ch.list_end; ++e)
+        if (int(*e) > after) return int(*e);
+    return int(q.p.obstacles.size());
 }
 
 // d|p - c|/dt times |p - c|: the sign of the particle's normal velocity towards obstacle
@@ -434,8 +485,10 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
     T lean_x[kLeaning], lean_y[kLeaning];  // touched, slow, not pushed into
     int leaning = 0;
     const int first = p.ground ? kGround : 0;
-    for (int j = first; j < int(p.obstacles.size()); ++j) {
-        if (j == 0 && beyond_obstacles(q, s, touch)) break;  // none is touched (s as it is now)
+    // The obstacles that can be touched, from s as it is when each is looked at.
+    ObstacleChoice<T> near;
+    for (int j = first == kGround ? kGround : next_obstacle(q, s, touch, -1, near); j < int(p.obstacles.size());
+         j = next_obstacle(q, s, touch, j, near)) {
         if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
         T nx, ny;
         normal_of(q, j, s, nx, ny);
@@ -502,8 +555,10 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         if (slid_on != kNone) on = slid_on;
         // Contacts already at the start of the sub-step (spawned inside the surface or its
         // shell, wrapped in): put on the surface and given the impulse.
-        for (int j = first; j < last && contacts < kMaxSplitContacts; ++j) {
-            if (j == 0 && beyond_obstacles(q, s, 0.0)) break;  // outside every shell (s as it is now)
+        // The surfaces whose shell it can be in, from s as it is when each is looked at.
+        ObstacleChoice<T> inside;
+        for (int j = first == kGround ? kGround : next_obstacle(q, s, 0.0, -1, inside);
+             j < last && contacts < kMaxSplitContacts; j = next_obstacle(q, s, 0.0, j, inside)) {
             if (j == on || j == slid_on || outside_shell(q, j, s, shell_of(q, j))) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
@@ -524,14 +579,14 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         const double reach = (pp.exact ? 1.000001 : 2.0) *
                                  (std::sqrt(vx * vx + vy * vy) * ls + std::sqrt(pp.c2x * pp.c2x + pp.c2y * pp.c2y) * ls * ls) +
                              1e-12;
-        // Beyond reach of every obstacle: only the ground and the surface just left (whose
-        // entry is searched without the reach test) are looked at.
-        const bool far = beyond_obstacles(q, s, reach);
-        for (int j = first; j < last; ++j) {
-            if (j >= 0 && far) {
-                if (on < 0 || j > on) break;
-                j = on;
-            }
+        // The obstacles within reach, and the surface just left (whose entry is searched
+        // without the reach test).
+        ObstacleChoice<T> within;
+        const auto next = [&](int j) {
+            const int n = next_obstacle(q, s, reach, j, within);
+            return on > j && on < n ? on : n;
+        };
+        for (int j = first == kGround ? kGround : next(-1); j < last; j = next(j)) {
             if (j == slid_on) continue;  // held on it: it cannot be entered
             const double shell = shell_of(q, j);
             // Beyond reach: entry_time would return NaN at once (its first test), and the
@@ -590,7 +645,8 @@ void split_step(World<T>& w, IntegratorKind kind, double t, T h) {
     State<T>& st = w.state;
     const double scale = std::max(p.world.width, p.world.height);
     for (std::size_t i = 0; i < st.size(); ++i) {
-        const Particle<T> q{p, i, kind, scale, w.grid.get()};
+        const bool boxed = w.grid && !w.grid->empty() && p.props.radius[i] > T(0);
+        const Particle<T> q{p, i, kind, scale, boxed ? w.grid.get() : nullptr};
         const Kinematics<T> out = split_particle(w, q, Kinematics<T>{st.x[i], st.y[i], st.vx[i], st.vy[i]}, t, h);
         st.x[i] = out.x;
         st.y[i] = out.y;
