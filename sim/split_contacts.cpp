@@ -91,7 +91,8 @@ bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, dou
 //   (R_j + r + tol_j + limit)·(1 + 1e-6) = far_j·(1 + 1e-6),
 // beyond gap_above's far_j·sqrt(1.0000001) and its own rounding; far_j > 0 because
 // r > 0, R_j > 0 and tol_j >= 0 (scene validation), checked for the particle (split_step
-// gives no grid otherwise) and trusted for the obstacles as the box itself does. A non-finite position is never beyond.
+// gives no grid otherwise) and trusted for the obstacles as the box itself does. A
+// non-finite position is never beyond.
 template <class T>
 bool beyond_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit) {
     const ObstacleGrid<T>* g = q.grid;
@@ -102,15 +103,6 @@ bool beyond_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit
            y - double(g->box_y1) > need;
 }
 
-// The next obstacle after `after` (ascending ids; after = -1 for the first) that a loop
-// testing gap_above(q, j, s, limit, shell_j) (limit >= 0) must look at from s: every one
-// skipped would pass that test. Beyond the grid's box, none (above). Inside it, when the
-// disc of radius 1.000001·limit + m around p lies in p's cell (m: the rounding of the
-// cell's corners and of p, 1e-6 of a cell plus 1e-12 of the coordinates), only the cell's
-// list: an obstacle not listed there is farther from the cell than its shell plus the
-// grid's slack, so, by the segment from p to c_j leaving the cell,
-//   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
-// the bound above. Otherwise the next obstacle.
 // Which obstacles a loop looks at, chosen for one position (a loop's s changes only at a
 // contact, and the choice is then made again).
 template <class T>
@@ -122,6 +114,15 @@ struct ObstacleChoice {
     const std::uint32_t* list_end = nullptr;
 };
 
+// The next obstacle after `after` (ascending ids; after = -1 for the first) that a loop
+// testing gap_above(q, j, s, limit, shell_j) (limit >= 0) must look at from s: every one
+// skipped would pass that test. Beyond the grid's box, none (above). Inside it, when the
+// disc of radius 1.000001·limit + m around p lies in p's cell (m: the rounding of the
+// cell's corners and of p, 1e-6 of a cell plus 1e-12 of the coordinates), only the cell's
+// list: an obstacle not listed there is farther from the cell than its shell plus the
+// grid's slack, so, by the segment from p to c_j leaving the cell,
+//   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
+// the bound above. Otherwise the next obstacle.
 template <class T>
 void choose_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
     const ObstacleGrid<T>& g = *q.grid;
