@@ -338,6 +338,48 @@ bool circle_toi(T x0, T y0, T dx, T dy, T cx, T cy, T reach, T& tau) {
     return true;
 }
 
+// The obstacles a sweep from (x0, y0) along (dx, dy) must test, in ascending order: the
+// ids [list, end), or every obstacle. Skipped is only an obstacle the whole segment stays
+// well clear of, for which circle_toi in T finds no contact. Let D be the segment's least
+// distance to c_k and Δ = D - ρ, ρ = R_k + r + tol_k (> 0: scene validation). If Δ >= 9e-5·ρ
+// and Δ >= 0.05·|d|, then with a = |d|², c the start's and q1 the end's squared distance minus
+// ρ², disc's rounding E is within 16·eps·a·|o|² and either the closest approach lies past the
+// end and t > 1 because c·q1 >= Δ²·(D + ρ)·|o| > |E|, or it lies inside the segment and
+// disc < 0 because a·Δ·(2ρ + Δ) > |E| (both with a factor of 50 to spare in float, eps = 2^-24;
+// far more in double); the rounding of o, ρ and the comparisons sits well inside the margins.
+// Such a Δ holds when the disc of radius 1.05·|d| + m around the start (m: the rounding of
+// the cell's corners and of the start, as in split_contacts.cpp) lies in the start's cell
+// and k is not listed there (c_k is then farther from the cell than ρ·(1 + 1e-4) plus the
+// grid's slack, sim/obstacle_grid.h), or lies outside the grid's box (which bounds every
+// such shell) by more than that: the segment's points are then more than 0.05·|d| + m
+// inside the cell or outside the box. A non-finite start or step tests every obstacle.
+template <class T>
+struct SweptCandidates {
+    bool every = true;
+    const std::uint32_t* list = nullptr;
+    const std::uint32_t* end = nullptr;
+};
+
+template <class T>
+SweptCandidates<T> swept_candidates(const ObstacleGrid<T>* g, T x0, T y0, T dx, T dy) {
+    SweptCandidates<T> all;
+    if (!g || g->empty()) return all;
+    const double x = double(x0), y = double(y0), len = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(len)) return all;
+    const double sweep = 1.05 * len + 1e-12 * (std::fabs(x) + std::fabs(y));
+    if (double(g->box_x0) - x > sweep || x - double(g->box_x1) > sweep || double(g->box_y0) - y > sweep ||
+        y - double(g->box_y1) > sweep)
+        return {false, nullptr, nullptr};  // none
+    const std::int64_t c = grid_cell(*g, x0, y0);
+    if (c < 0) return all;
+    const double cell = 1.0 / g->inv_cell;
+    const double rx0 = g->x0 + double(c % g->nx) * cell, ry0 = g->y0 + double(c / g->nx) * cell;
+    const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
+    const double need = 1.05 * len + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g->x0) + std::fabs(g->y0));
+    if (!(in > need)) return all;
+    return {false, g->id.data() + g->start[std::size_t(c)], g->id.data() + g->start[std::size_t(c) + 1]};
+}
+
 }  // namespace
 
 template <class T>
@@ -350,6 +392,9 @@ void swept_contacts(World<T>& w, double t, T h) {
     StepScratch<T>& sc = w.scratch;
     const std::size_t n = s.size();
     for (std::size_t i = 0; i < n; ++i) {
+        // The grid bounds the shells of particles of positive radius only (validation
+        // requires one; a plan built otherwise tests every obstacle).
+        const ObstacleGrid<T>* grid = pr.radius[i] > T(0) ? w.grid.get() : nullptr;
         T x0 = sc.x0[i], y0 = sc.y0[i];
         T dx = s.x[i] - x0, dy = s.y[i] - y0;
         T left = T(1);   // fraction of the step still to travel
@@ -362,16 +407,22 @@ void swept_contacts(World<T>& w, double t, T h) {
                 best = tau;
                 target = -1;
             }
-            for (std::size_t k = 0; k < ob.size(); ++k) {
-                // The scene's contact law: contact where the path reaches the shell
-                // R + r + tol (the listing's "s <= tol"), then the particle is moved in to
-                // touching below, as the discrete test and the reference do.
+            // The scene's contact law: contact where the path reaches the shell R + r + tol
+            // (the listing's "s <= tol"), then the particle is moved in to touching below,
+            // as the discrete test and the reference do.
+            const auto test = [&](std::size_t k) {
                 if (circle_toi(x0, y0, dx, dy, ob.cx[k], ob.cy[k], pr.radius[i] + ob.radius[k] + ob.tolerance[k],
                                tau) &&
                     tau < best) {
                     best = tau;
                     target = static_cast<int>(k);
                 }
+            };
+            const SweptCandidates<T> near = swept_candidates(grid, x0, y0, dx, dy);
+            if (near.every) {
+                for (std::size_t k = 0; k < ob.size(); ++k) test(k);
+            } else {
+                for (const std::uint32_t* e = near.list; e != near.end; ++e) test(*e);
             }
             if (target == -2) { settled = true; break; }
             T hx = x0 + best * dx, hy = y0 + best * dy;
