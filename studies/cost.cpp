@@ -20,7 +20,7 @@
 //          the sweep runs several configurations at once, studies/sweep.h; run_simulation's
 //          own timer reads the clock twice per step, about 3 us, more than a small step
 //          costs), each measurement the mean of as many runs as fill a minimum time,
-//          repeated R times (3 quick, 5 full) with every configuration measured once per
+//          repeated R times (3, quick and full) with every configuration measured once per
 //          round, so that a slow spell of the shared machine hits them alike. The first
 //          round of a run that fills the minimum time by itself is the error run's own
 //          timing (the clock read around its steps between samples), not one run more. The table
@@ -119,7 +119,7 @@ struct Sizes {
 Sizes sizes_for(bool quick) {
     if (quick) return {200, 5.0, {1, 2, 5, 10, 20, 50, 100}, {1e-1, 1e-2, 1e-3, 1e-4}, 3, 0.01, 500};
     return {500, 10.0, {1, 2, 4, 5, 10, 20, 25, 50, 100, 200, 500, 1000}, {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6},
-            5, 0.02, 3000};
+            3, 0.02, 3000};
 }
 
 double median(std::vector<double> v) {
