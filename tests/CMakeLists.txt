@@ -16,8 +16,7 @@ add_executable(eulerlab_tests
   test_scene_toml.cpp
   test_study_geometry.cpp
   test_split.cpp
-  test_split_broadphase.cpp
-  test_swept_broadphase.cpp
+  test_contact_broadphase.cpp
 )
 target_link_libraries(eulerlab_tests PRIVATE eulerlab_sim eulerlab_flags GTest::gtest_main)
 target_compile_definitions(eulerlab_tests PRIVATE EULERLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
