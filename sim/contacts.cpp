@@ -348,36 +348,17 @@ bool circle_toi(T x0, T y0, T dx, T dy, T cx, T cy, T reach, T& tau) {
 // disc < 0 because a·Δ·(2ρ + Δ) > |E| (both with a factor of 50 to spare in float, eps = 2^-24;
 // far more in double); the rounding of o, ρ and the comparisons sits well inside the margins.
 // Such a Δ holds when the disc of radius 1.05·|d| + m around the start (m: the rounding of
-// the cell's corners and of the start, as in split_contacts.cpp) lies in the start's cell
-// and k is not listed there (c_k is then farther from the cell than ρ·(1 + 1e-4) plus the
-// grid's slack, sim/obstacle_grid.h), or lies outside the grid's box (which bounds every
+// the cell's corners and of the start) lies in the start's cell and k is not listed there
+// (c_k is then farther from the cell than ρ·(1 + 1e-4) plus the grid's slack,
+// sim/obstacle_grid.h), or when the start lies outside the grid's box (which bounds every
 // such shell) by more than that: the segment's points are then more than 0.05·|d| + m
-// inside the cell or outside the box. A non-finite start or step tests every obstacle.
+// inside the cell or outside the box. That choice is grid_candidates' with reach 1.05·|d|.
+// A non-finite start or step tests every obstacle.
 template <class T>
-struct SweptCandidates {
-    bool every = true;
-    const std::uint32_t* list = nullptr;
-    const std::uint32_t* end = nullptr;
-};
-
-template <class T>
-SweptCandidates<T> swept_candidates(const ObstacleGrid<T>* g, T x0, T y0, T dx, T dy) {
-    SweptCandidates<T> all;
-    if (!g || g->empty()) return all;
-    const double x = double(x0), y = double(y0), len = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(len)) return all;
-    const double sweep = 1.05 * len + 1e-12 * (std::fabs(x) + std::fabs(y));
-    if (double(g->box_x0) - x > sweep || x - double(g->box_x1) > sweep || double(g->box_y0) - y > sweep ||
-        y - double(g->box_y1) > sweep)
-        return {false, nullptr, nullptr};  // none
-    const std::int64_t c = grid_cell(*g, x0, y0);
-    if (c < 0) return all;
-    const double cell = 1.0 / g->inv_cell;
-    const double rx0 = g->x0 + double(c % g->nx) * cell, ry0 = g->y0 + double(c / g->nx) * cell;
-    const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
-    const double need = 1.05 * len + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g->x0) + std::fabs(g->y0));
-    if (!(in > need)) return all;
-    return {false, g->id.data() + g->start[std::size_t(c)], g->id.data() + g->start[std::size_t(c) + 1]};
+GridCandidates swept_candidates(const ObstacleGrid<T>* g, T x0, T y0, T dx, T dy) {
+    if (!g) return {};
+    const double len = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
+    return grid_candidates(*g, x0, y0, 1.05 * len);
 }
 
 }  // namespace
@@ -418,7 +399,7 @@ void swept_contacts(World<T>& w, double t, T h) {
                     target = static_cast<int>(k);
                 }
             };
-            const SweptCandidates<T> near = swept_candidates(grid, x0, y0, dx, dy);
+            const GridCandidates near = swept_candidates(grid, x0, y0, dx, dy);
             if (near.every) {
                 for (std::size_t k = 0; k < ob.size(); ++k) test(k);
             } else {

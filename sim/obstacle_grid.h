@@ -17,6 +17,8 @@
 // did not account for beyond the margin.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -62,6 +64,37 @@ inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
     fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
     fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
     return static_cast<std::int64_t>(fy) * g.nx + static_cast<std::int64_t>(fx);
+}
+
+// The obstacles a search reaching at most `reach` (m) from (x, y) must look at, for the
+// swept and split contact searches (their callers prove, each for its own test, that
+// what is skipped here is what that test rejects): none when (x, y) lies outside the
+// grid's box by more than reach + 1e-12·(|x| + |y|); the ids [list, end) of (x, y)'s cell
+// when the disc of radius reach + m around it lies inside the cell (m: the rounding of
+// the cell's corners and of the position, 1e-6 of a cell plus 1e-12 of the coordinates);
+// else every obstacle (also for a non-finite position or reach, or an empty grid).
+struct GridCandidates {
+    bool every = true;                        // else the ids in [list, end): none if equal
+    const std::uint32_t* list = nullptr;
+    const std::uint32_t* end = nullptr;
+};
+
+template <class T>
+GridCandidates grid_candidates(const ObstacleGrid<T>& g, T px, T py, double reach) {
+    const double x = double(px), y = double(py);
+    if (g.empty() || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(reach)) return {};
+    const double beyond = reach + 1e-12 * (std::fabs(x) + std::fabs(y));
+    if (double(g.box_x0) - x > beyond || x - double(g.box_x1) > beyond || double(g.box_y0) - y > beyond ||
+        y - double(g.box_y1) > beyond)
+        return {false, nullptr, nullptr};
+    const std::int64_t c = grid_cell(g, px, py);
+    if (c < 0) return {};
+    const double cell = 1.0 / g.inv_cell;
+    const double rx0 = g.x0 + double(c % g.nx) * cell, ry0 = g.y0 + double(c / g.nx) * cell;
+    const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
+    const double need = reach + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g.x0) + std::fabs(g.y0));
+    if (!(in > need)) return {};
+    return {false, g.id.data() + g.start[std::size_t(c)], g.id.data() + g.start[std::size_t(c) + 1]};
 }
 
 // The cell of (x, y) as grid_cell, without branches, and the empty cell nx·ny (the

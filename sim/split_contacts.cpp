@@ -82,74 +82,37 @@ bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, dou
     return gap_above(q, target, s, 0.0, shell) || gap_of(q, target, s, shell) > 0.0;
 }
 
-// Is every obstacle's gap_above(q, j, s, limit, shell_j) surely true (limit >= 0)? Then a
-// loop over the obstacles can stop before the first one: a particle outside the grid's
-// box (sim/obstacle_grid.h) by d in x or y is farther than d from every shell the box
+// Which obstacles a loop testing gap_above(q, j, s, limit, shell_j) (limit >= 0) must
+// look at from s: grid_candidates (sim/obstacle_grid.h) with reach 1.000001·limit, so
+// that every obstacle skipped passes that test.
+// Outside the grid's box by d in x or y, p is farther than d from every shell the box
 // bounds, (R_j + r_max + max(tol_j, 0))·(1 + 1e-4) >= (R_j + r + tol_j)·(1 + 1e-4), so
 //   |p - c_j| >= d + (R_j + r + tol_j)·(1 + 1e-4) - 4e-16·(|p| + |c_j|)  (the box's rounding)
 // and d > 1.000001·limit + 1e-12·(|x| + |y|) makes that more than
 //   (R_j + r + tol_j + limit)·(1 + 1e-6) = far_j·(1 + 1e-6),
 // beyond gap_above's far_j·sqrt(1.0000001) and its own rounding; far_j > 0 because
 // r > 0, R_j > 0 and tol_j >= 0 (scene validation), checked for the particle (split_step
-// gives no grid otherwise) and trusted for the obstacles as the box itself does. A
-// non-finite position is never beyond.
-template <class T>
-bool beyond_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit) {
-    const ObstacleGrid<T>* g = q.grid;
-    const double x = double(s.x), y = double(s.y);
-    if (!g || !std::isfinite(x) || !std::isfinite(y)) return false;
-    const double need = 1.000001 * limit + 1e-12 * (std::fabs(x) + std::fabs(y));
-    return double(g->box_x0) - x > need || x - double(g->box_x1) > need || double(g->box_y0) - y > need ||
-           y - double(g->box_y1) > need;
-}
-
-// Which obstacles a loop looks at, chosen for one position (a loop's s changes only at a
+// gives no grid otherwise) and trusted for the obstacles as the box itself does.
+// Inside the box, when the disc of radius 1.000001·limit + m around p lies in p's cell,
+// an obstacle not listed there is farther from the cell than its shell plus the grid's
+// slack, so, by the segment from p to c_j leaving the cell,
+//   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
+// the bound above. The choice holds for one position (a loop's s changes only at a
 // contact, and the choice is then made again).
 template <class T>
 struct ObstacleChoice {
     bool made = false;
     T x = T(0), y = T(0);
-    bool every = true;                    // else the ids in [list, list_end)
-    const std::uint32_t* list = nullptr;
-    const std::uint32_t* list_end = nullptr;
+    GridCandidates near;
 };
-
-// The next obstacle after `after` (ascending ids; after = -1 for the first) that a loop
-// testing gap_above(q, j, s, limit, shell_j) (limit >= 0) must look at from s: every one
-// skipped would pass that test. Beyond the grid's box, none (above). Inside it, when the
-// disc of radius 1.000001·limit + m around p lies in p's cell (m: the rounding of the
-// cell's corners and of p, 1e-6 of a cell plus 1e-12 of the coordinates), only the cell's
-// list: an obstacle not listed there is farther from the cell than its shell plus the
-// grid's slack, so, by the segment from p to c_j leaving the cell,
-//   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
-// the bound above. Otherwise the next obstacle.
-template <class T>
-void choose_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
-    const ObstacleGrid<T>& g = *q.grid;
-    ch = {true, s.x, s.y, true, nullptr, nullptr};
-    if (beyond_obstacles(q, s, limit)) {
-        ch.every = false;  // none
-        return;
-    }
-    const std::int64_t c = grid_cell(g, s.x, s.y);
-    if (c < 0) return;
-    const double x = double(s.x), y = double(s.y), cell = 1.0 / g.inv_cell;
-    const double rx0 = g.x0 + double(c % g.nx) * cell, ry0 = g.y0 + double(c / g.nx) * cell;
-    const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
-    const double need =
-        1.000001 * limit + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g.x0) + std::fabs(g.y0));
-    if (!(in > need)) return;
-    ch.every = false;
-    ch.list = g.id.data() + g.start[std::size_t(c)];
-    ch.list_end = g.id.data() + g.start[std::size_t(c) + 1];
-}
 
 template <class T>
 int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
     if (!q.grid) return after + 1;
-    if (!ch.made || !(s.x == ch.x && s.y == ch.y)) choose_obstacles(q, s, limit, ch);
-    if (ch.every) return after + 1;
-    for (const std::uint32_t* e = ch.list; e != ch.list_end; ++e)
+    if (!ch.made || !(s.x == ch.x && s.y == ch.y))
+        ch = {true, s.x, s.y, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+    if (ch.near.every) return after + 1;
+    for (const std::uint32_t* e = ch.near.list; e != ch.near.end; ++e)
         if (int(*e) > after) return int(*e);
     return int(q.p.obstacles.size());
 }
