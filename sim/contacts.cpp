@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "sim/cell_contacts.h"
 #include "sim/forces.h"
 #include "sim/ground_lane.h"
 #include "sim/isa.h"
@@ -132,14 +133,15 @@ std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_
 }
 
 // Particle i against the obstacles of its cell c, in obstacle order, with the all-pairs
-// loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h).
-template <class T, ResponseMode R>
-void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, double h_wide) {
+// loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h). The walk
+// starts at entry e, the cell's first that responds (sim/cell_contacts.h).
+template <class T, ResponseMode R, bool Listing>
+void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint32_t e, T h, double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
-    std::uint32_t e = g.start[std::size_t(c)], end = g.start[std::size_t(c) + 1];
+    std::uint32_t end = g.start[std::size_t(c) + 1];
     while (e < end) {
         const T reach = pr.radius[i] + g.radius[e];
         const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
@@ -160,46 +162,20 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::int64_t c, T h, doubl
             sc.iy[i] += ny * J;
         }
         sc.hit[i] = 1;
-        // Back along the normal by the separation (with the code preset's tolerance
-        // a positive s pulls the particle in to touching).
         s.x[i] -= nx * sep;
         s.y[i] -= ny * sep;
         const std::uint32_t k = g.id[e];
         note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
-        // The move may have left the cell: go on after obstacle k in the new one (in the
-        // same cell, that is the next entry: a list holds each obstacle once, ascending).
         const std::int64_t moved = grid_cell(g, s.x[i], s.y[i]);
         if (moved < 0) return;
-        if (moved == c) {
+        if (std::uint32_t(moved) == c) {
             ++e;
             continue;
         }
-        c = moved;
+        c = std::uint32_t(moved);
         e = entry_after(g, c, k);
         end = g.start[std::size_t(c) + 1];
     }
-}
-
-// Whether any obstacle of cell c passes the distance test from (x, y): the exact test's
-// expressions over the cell's padded lanes, branch-free (it vectorises). Where none
-// passes, the ordered test would change nothing and is skipped.
-template <class T>
-EULERLAB_HOT_INLINE inline bool cell_may_touch(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r) {
-    const std::size_t at = g.lane_start[c];
-    const std::uint32_t lanes = g.lane_start[std::size_t(c) + 1] - g.lane_start[c];
-    const T* __restrict cx = g.lane_cx.data() + at;
-    const T* __restrict cy = g.lane_cy.data() + at;
-    const T* __restrict radius = g.lane_radius.data() + at;
-    const T* __restrict tol = g.lane_tolerance.data() + at;
-    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    U any = 0;
-    for (std::uint32_t j = 0; j < lanes; ++j) {
-        const T reach = r + radius[j];
-        const T dx = x - cx[j], dy = y - cy[j];
-        const T sep = std::sqrt(dx * dx + dy * dy) - reach;
-        any |= U(sep <= tol[j]);
-    }
-    return any != 0;
 }
 
 // Whether any of n positions is in the grid's box, branch-free (it vectorises).
@@ -217,9 +193,10 @@ constexpr std::size_t box_chunk = 64;
 
 // Four passes per chunk of particles with any in the grid's box: their cells, found without
 // branches (outside the box: the empty cell); the particles in a non-empty cell listed;
-// each listed one looks at its whole cell at once; only those a lane may touch run the
-// ordered test, from the same position, so skipping the others changes no bit. The first
-// three passes are compiled for each instruction set path (sim/isa.h).
+// each listed one looks at its whole cell at once for the first obstacle that responds;
+// only those with one walk their cell, from that obstacle, so skipping the others and the
+// obstacles before it changes no bit. The first three passes are compiled for each
+// instruction set path (sim/isa.h).
 template <class T, ResponseMode R>
 void obstacle_contacts(World<T>& w, T h, double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
@@ -244,16 +221,36 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
             }
         }
     });
-    std::size_t touching = 0;  // the listed ones a lane may touch, in place at the list's front
-    with_active_isa([&]() EULERLAB_HOT_INLINE {
-        for (std::size_t q = 0; q < count; ++q) {
-            const std::size_t i = near[q];
-            near[touching] = near[q];
-            near_cell[touching] = near_cell[q];
-            touching += cell_may_touch(g, near_cell[q], s.x[i], s.y[i], radius[i]);
-        }
-    });
-    for (std::size_t q = 0; q < touching; ++q) obstacle_contacts_of<T, R>(w, near[q], std::int64_t(near_cell[q]), h, h_wide);
+    // The listed ones an obstacle responds to, in place at the list's front, with the
+    // entry their walk starts at.
+    std::uint32_t* near_entry = w.near_entry.data();
+    std::size_t touching = 0;
+    const auto first_contacts = [&](auto listing) {
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            for (std::size_t q = 0; q < count; ++q) {
+                const std::size_t i = near[q];
+                const std::uint32_t c = near_cell[q];
+                const std::uint32_t f =
+                    cell_first_contact<T, decltype(listing)::value>(g, c, s.x[i], s.y[i], radius[i], s.vx[i], s.vy[i]);
+                near[touching] = near[q];
+                near_cell[touching] = c;
+                near_entry[touching] = g.start[c] + f;
+                touching += f < g.start[std::size_t(c) + 1] - g.start[c];
+            }
+        });
+    };
+    // Each particle walks on from its first responding entry.
+    const auto walk = [&](auto listing) {
+        for (std::size_t q = 0; q < touching; ++q)
+            obstacle_contacts_of<T, R, decltype(listing)::value>(w, near[q], near_cell[q], near_entry[q], h, h_wide);
+    };
+    if (std::is_same_v<T, float> && w.plan->listing) {
+        first_contacts(std::bool_constant<std::is_same_v<T, float>>{});
+        walk(std::bool_constant<std::is_same_v<T, float>>{});
+    } else {
+        first_contacts(std::false_type{});
+        walk(std::false_type{});
+    }
 }
 
 template <class T>

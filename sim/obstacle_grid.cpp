@@ -122,21 +122,23 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
     g.start.push_back(g.start.back());  // the empty cell nx·ny: outside the grid
     for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.listed.push_back(g.start[c + 1] != g.start[c]);
     const std::size_t cells = g.start.size() - 1;
-    g.lane_start.assign(cells + 1, 0);
-    for (std::size_t c = 0; c < cells; ++c) g.lane_start[c + 1] = g.lane_start[c] + (g.start[c + 1] - g.start[c] + 3) / 4 * 4;
-    const std::size_t lanes = g.lane_start.back();
-    g.lane_cx.assign(lanes, std::numeric_limits<T>::infinity());
-    g.lane_cy.assign(lanes, std::numeric_limits<T>::infinity());
-    g.lane_radius.assign(lanes, T(0));
-    g.lane_tolerance.assign(lanes, T(0));
+    constexpr std::size_t L = ObstacleGrid<T>::block_lanes;
+    g.block_start.assign(cells + 1, 0);
+    for (std::size_t c = 0; c < cells; ++c)
+        g.block_start[c + 1] = g.block_start[c] + static_cast<std::uint32_t>((g.start[c + 1] - g.start[c] + L - 1) / L);
+    g.blocks.assign(std::size_t(g.block_start.back()) * 4 * L, T(0));
     for (std::size_t c = 0; c < cells; ++c) {
-        for (std::uint32_t e = g.start[c]; e < g.start[c + 1]; ++e) {
-            const std::size_t lane = g.lane_start[c] + (e - g.start[c]);
-            const std::uint32_t k = g.id[e];
-            g.lane_cx[lane] = ob.cx[k];
-            g.lane_cy[lane] = ob.cy[k];
-            g.lane_radius[lane] = ob.radius[k];
-            g.lane_tolerance[lane] = ob.tolerance[k];
+        for (std::uint32_t b = g.block_start[c]; b < g.block_start[c + 1]; ++b) {
+            T* lane = g.blocks.data() + std::size_t(b) * 4 * L;
+            for (std::size_t j = 0; j < L; ++j) {
+                const std::size_t e = g.start[c] + (b - g.block_start[c]) * L + j;
+                const bool real = e < g.start[c + 1];
+                const std::uint32_t k = real ? g.id[e] : 0;
+                lane[j] = real ? ob.cx[k] : std::numeric_limits<T>::infinity();
+                lane[L + j] = real ? ob.cy[k] : std::numeric_limits<T>::infinity();
+                lane[2 * L + j] = real ? ob.radius[k] : T(0);
+                lane[3 * L + j] = real ? ob.tolerance[k] : T(0);
+            }
         }
     }
     for (std::uint32_t k : g.id) {

@@ -39,11 +39,14 @@ struct ObstacleGrid {
     std::vector<std::uint32_t> start;   // nx·ny + 2 offsets into the entries (the last cell empty)
     std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
     std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
-    // The same lists, each padded to a multiple of 4 lanes (one SSE register of floats)
-    // with entries no test can pass (centre at +inf), for the branch-free first look of
-    // every particle at its whole cell: cell c is lanes [lane_start[c], lane_start[c + 1]).
-    std::vector<std::uint32_t> lane_start;
-    std::vector<T> lane_cx, lane_cy, lane_radius, lane_tolerance;
+    // The same lists in blocks of 4 lanes, for the branch-free first look of every
+    // particle at its whole cell: a block is 4 centre x, 4 centre y, 4 radii and 4
+    // tolerances (one 64-byte line in float), a list's last block padded with entries no
+    // test can pass (centre at +inf). Cell c is blocks [block_start[c], block_start[c + 1]).
+    static constexpr std::size_t block_lanes = 4;
+    std::vector<std::uint32_t> block_start;
+    std::vector<T> blocks;  // 4·block_lanes values per block
+    const T* block(std::uint32_t b) const { return blocks.data() + std::size_t(b) * 4 * block_lanes; }
     std::vector<unsigned char> listed;  // per cell (and the empty one, 0): 1 if its list holds an obstacle
     bool empty() const { return nx == 0; }
 };

@@ -51,6 +51,7 @@ struct World {
     ForcePipeline<T> explicit_forces;  // without the aerodynamic drag (implicit integrator)
     std::shared_ptr<const ObstacleGrid<T>> grid;  // broadphase of the discrete obstacle test
     std::vector<std::uint32_t> near, near_cell;  // N: particles in a non-empty cell, and the cell
+    std::vector<std::uint32_t> near_entry;       // N: the cell entry their obstacle walk starts at
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken

@@ -7,6 +7,7 @@ add_executable(eulerlab_tests
   test_contacts.cpp
   test_book_port.cpp
   test_obstacle_grid.cpp
+  test_cell_contacts.cpp
   test_cache_blocks.cpp
   test_run.cpp
   test_threads.cpp

@@ -1,0 +1,115 @@
+// The discrete obstacle test's first look at a particle's whole cell, four lanes at once.
+//
+// The ordered test (contacts.cpp) walks a cell's obstacles in order; an obstacle responds
+// when its distance test passes (s = |p - c| - (r + R) <= tol) and the particle
+// approaches it (v·n < 0). Until the first obstacle responds, the walk changes nothing:
+// not the position, not the velocity (impacts are summed apart and act in the
+// integration). So the walk can start at the first obstacle that responds from the
+// step's start, and a particle with none skips the walk altogether.
+// These functions find that obstacle with the walk's own expressions, lane for lane:
+// the same IEEE operations (difference, products, sum, square root, quotients, the
+// listing's Normalize as selects), each correctly rounded in a vector lane as in a
+// scalar register, and the sums of two terms commute exactly, so a lane's answer is the
+// walk's answer for that obstacle, bit for bit. GCC does not vectorise four fixed lanes
+// by itself (scalar, a cell costs four square roots and two unpredictable branches per
+// obstacle), hence the SSE2 intrinsics, baseline on x86-64; elsewhere a scalar loop.
+#pragma once
+
+#include <cstdint>
+
+#include "sim/listing.h"
+#include "sim/obstacle_grid.h"
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace eulerlab {
+
+// Bit j set: lane j of the block responds to a particle at (x, y) of radius r moving with
+// (vx, vy). Listing: the normal as the published program's Normalize forms it (float only).
+template <class T, bool Listing>
+EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y, T r, T vx, T vy) {
+    static_assert(ObstacleGrid<T>::block_lanes == 4);
+    static_assert(!Listing || sizeof(T) == 4);
+#if defined(__SSE2__)
+    if constexpr (sizeof(T) == 4) {
+        const __m128 dx = _mm_sub_ps(_mm_set1_ps(x), _mm_loadu_ps(lane));
+        const __m128 dy = _mm_sub_ps(_mm_set1_ps(y), _mm_loadu_ps(lane + 4));
+        const __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)));
+        const __m128 sep = _mm_sub_ps(d, _mm_add_ps(_mm_set1_ps(r), _mm_loadu_ps(lane + 8)));
+        const __m128 pass = _mm_cmple_ps(sep, _mm_loadu_ps(lane + 12));
+        const __m128 one = _mm_set1_ps(1.0f);
+        __m128 nx, ny;
+        if constexpr (Listing) {
+            const __m128 tiny = _mm_set1_ps(listing::tolerance);
+            const __m128 small = _mm_cmple_ps(d, tiny);
+            const __m128 m = _mm_or_ps(_mm_and_ps(small, one), _mm_andnot_ps(small, d));
+            nx = _mm_div_ps(dx, m);
+            ny = _mm_div_ps(dy, m);
+            const __m128 abs = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+            nx = _mm_andnot_ps(_mm_cmplt_ps(_mm_and_ps(nx, abs), tiny), nx);  // +0 where |n| < tol
+            ny = _mm_andnot_ps(_mm_cmplt_ps(_mm_and_ps(ny, abs), tiny), ny);
+        } else {
+            const __m128 positive = _mm_cmpgt_ps(d, _mm_setzero_ps());
+            const __m128 norm = _mm_or_ps(_mm_and_ps(positive, d), _mm_andnot_ps(positive, one));
+            nx = _mm_div_ps(dx, norm);
+            ny = _mm_div_ps(dy, norm);
+        }
+        const __m128 vn = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(vx), nx), _mm_mul_ps(_mm_set1_ps(vy), ny));
+        return _mm_movemask_ps(_mm_and_ps(pass, _mm_cmplt_ps(vn, _mm_setzero_ps())));
+    } else {
+        int bits = 0;
+        for (int half = 0; half < 4; half += 2) {
+            const __m128d dx = _mm_sub_pd(_mm_set1_pd(x), _mm_loadu_pd(lane + half));
+            const __m128d dy = _mm_sub_pd(_mm_set1_pd(y), _mm_loadu_pd(lane + 4 + half));
+            const __m128d d = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+            const __m128d sep = _mm_sub_pd(d, _mm_add_pd(_mm_set1_pd(r), _mm_loadu_pd(lane + 8 + half)));
+            const __m128d pass = _mm_cmple_pd(sep, _mm_loadu_pd(lane + 12 + half));
+            const __m128d positive = _mm_cmpgt_pd(d, _mm_setzero_pd());
+            const __m128d norm = _mm_or_pd(_mm_and_pd(positive, d), _mm_andnot_pd(positive, _mm_set1_pd(1.0)));
+            const __m128d nx = _mm_div_pd(dx, norm), ny = _mm_div_pd(dy, norm);
+            const __m128d vn = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(vx), nx), _mm_mul_pd(_mm_set1_pd(vy), ny));
+            bits |= _mm_movemask_pd(_mm_and_pd(pass, _mm_cmplt_pd(vn, _mm_setzero_pd()))) << half;
+        }
+        return bits;
+    }
+#else
+    int bits = 0;
+    for (int j = 0; j < 4; ++j) {
+        const T dx = x - lane[j], dy = y - lane[4 + j];
+        const T d = std::sqrt(dx * dx + dy * dy);
+        const bool pass = d - (r + lane[8 + j]) <= lane[12 + j];
+        T nx = dx, ny = dy;
+        if constexpr (Listing) {
+            listing::normalize(nx, ny, d);
+        } else {
+            const T norm = d > T(0) ? d : T(1);
+            nx = dx / norm;
+            ny = dy / norm;
+        }
+        bits |= int(pass && vx * nx + vy * ny < T(0)) << j;
+    }
+    return bits;
+#endif
+}
+
+// The offset in cell c's list of its first obstacle that responds to the particle, or
+// an offset past the list's end (at least its length) when none does. For listed cells
+// (at least one block). Whether the first block responds is left to the arithmetic, not
+// to a branch: it is the one question of the pass no predictor can guess; only cells of
+// several blocks, rare where obstacles are sparse, loop.
+template <class T, bool Listing>
+EULERLAB_HOT_INLINE inline std::uint32_t cell_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r,
+                                                            T vx, T vy) {
+    constexpr std::uint32_t L = ObstacleGrid<T>::block_lanes;
+    const std::uint32_t b0 = g.block_start[c], b1 = g.block_start[std::size_t(c) + 1];
+    std::uint32_t b = b0;
+    unsigned bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy));
+    if (b1 - b0 > 1) {
+        while (bits == 0 && ++b < b1) bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy));
+    }
+    return (b - b0) * L + std::uint32_t(__builtin_ctz(bits | (1u << L)));
+}
+
+}  // namespace eulerlab
