@@ -26,10 +26,25 @@
 
 namespace eulerlab {
 
+// What the walk needs of a responding obstacle, as the lanes formed it: the separation,
+// the unit normal and the normal velocity (the same floats the walk would form).
+template <class T>
+struct LaneContact {
+    T sep, nx, ny, vn;
+};
+
+// The four lanes of a block as a block_contacts call left them.
+template <class T>
+struct BlockLanes {
+    alignas(32) T sep[4], nx[4], ny[4], vn[4];
+    LaneContact<T> lane(unsigned j) const { return {sep[j & 3], nx[j & 3], ny[j & 3], vn[j & 3]}; }
+};
+
 // Bit j set: lane j of the block responds to a particle at (x, y) of radius r moving with
 // (vx, vy). Listing: the normal as the published program's Normalize forms it (float only).
 template <class T, bool Listing>
-EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y, T r, T vx, T vy) {
+EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y, T r, T vx, T vy,
+                                              BlockLanes<T>& out) {
     static_assert(ObstacleGrid<T>::block_lanes == 4);
     static_assert(!Listing || sizeof(T) == 4);
 #if defined(__SSE2__)
@@ -57,6 +72,10 @@ EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y
             ny = _mm_div_ps(dy, norm);
         }
         const __m128 vn = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(vx), nx), _mm_mul_ps(_mm_set1_ps(vy), ny));
+        _mm_store_ps(out.sep, sep);
+        _mm_store_ps(out.nx, nx);
+        _mm_store_ps(out.ny, ny);
+        _mm_store_ps(out.vn, vn);
         return _mm_movemask_ps(_mm_and_ps(pass, _mm_cmplt_ps(vn, _mm_setzero_ps())));
     } else {
         int bits = 0;
@@ -70,6 +89,10 @@ EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y
             const __m128d norm = _mm_or_pd(_mm_and_pd(positive, d), _mm_andnot_pd(positive, _mm_set1_pd(1.0)));
             const __m128d nx = _mm_div_pd(dx, norm), ny = _mm_div_pd(dy, norm);
             const __m128d vn = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(vx), nx), _mm_mul_pd(_mm_set1_pd(vy), ny));
+            _mm_store_pd(out.sep + half, sep);
+            _mm_store_pd(out.nx + half, nx);
+            _mm_store_pd(out.ny + half, ny);
+            _mm_store_pd(out.vn + half, vn);
             bits |= _mm_movemask_pd(_mm_and_pd(pass, _mm_cmplt_pd(vn, _mm_setzero_pd()))) << half;
         }
         return bits;
@@ -79,7 +102,7 @@ EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y
     for (int j = 0; j < 4; ++j) {
         const T dx = x - lane[j], dy = y - lane[4 + j];
         const T d = std::sqrt(dx * dx + dy * dy);
-        const bool pass = d - (r + lane[8 + j]) <= lane[12 + j];
+        const T sep = d - (r + lane[8 + j]);
         T nx = dx, ny = dy;
         if constexpr (Listing) {
             listing::normalize(nx, ny, d);
@@ -88,28 +111,37 @@ EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y
             nx = dx / norm;
             ny = dy / norm;
         }
-        bits |= int(pass && vx * nx + vy * ny < T(0)) << j;
+        const T vn = vx * nx + vy * ny;
+        out.sep[j] = sep;
+        out.nx[j] = nx;
+        out.ny[j] = ny;
+        out.vn[j] = vn;
+        bits |= int(sep <= lane[12 + j] && vn < T(0)) << j;
     }
     return bits;
 #endif
 }
 
 // The offset in cell c's list of its first obstacle that responds to the particle, or
-// an offset past the list's end (at least its length) when none does. For listed cells
-// (at least one block). Whether the first block responds is left to the arithmetic, not
-// to a branch: it is the one question of the pass no predictor can guess; only cells of
-// several blocks, rare where obstacles are sparse, loop.
+// an offset past the list's end (at least its length) when none does; `first` gets that
+// obstacle's lanes (anything when none). For listed cells (at least one block). Whether
+// the first block responds is left to the arithmetic, not to a branch: it is the one
+// question of the pass no predictor can guess; only cells of several blocks, rare where
+// obstacles are sparse, loop.
 template <class T, bool Listing>
 EULERLAB_HOT_INLINE inline std::uint32_t cell_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r,
-                                                            T vx, T vy) {
+                                                            T vx, T vy, LaneContact<T>& first) {
     constexpr std::uint32_t L = ObstacleGrid<T>::block_lanes;
     const std::uint32_t b0 = g.block_start[c], b1 = g.block_start[std::size_t(c) + 1];
     std::uint32_t b = b0;
-    unsigned bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy));
+    BlockLanes<T> lanes;
+    unsigned bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy, lanes));
     if (b1 - b0 > 1) {
-        while (bits == 0 && ++b < b1) bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy));
+        while (bits == 0 && ++b < b1) bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy, lanes));
     }
-    return (b - b0) * L + std::uint32_t(__builtin_ctz(bits | (1u << L)));
+    const unsigned j = unsigned(__builtin_ctz(bits | (1u << L)));
+    first = lanes.lane(j);
+    return (b - b0) * L + j;
 }
 
 }  // namespace eulerlab

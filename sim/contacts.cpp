@@ -134,47 +134,57 @@ std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_
 
 // Particle i against the obstacles of its cell c, in obstacle order, with the all-pairs
 // loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h). The walk
-// starts at entry e, the cell's first that responds (sim/cell_contacts.h).
-template <class T, ResponseMode R, bool Listing>
-void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint32_t e, T h, double h_wide) {
+// starts at entry e, the cell's first that responds, with the separation, normal and
+// normal velocity its lanes formed (sim/cell_contacts.h): the floats formed here.
+template <class T, ResponseMode R>
+void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint32_t e, LaneContact<T> at, T h,
+                          double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
     std::uint32_t end = g.start[std::size_t(c) + 1];
-    while (e < end) {
-        const T reach = pr.radius[i] + g.radius[e];
-        const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
-        const T d = std::sqrt(dx * dx + dy * dy);
-        const T sep = d - reach;
-        if (!(sep <= g.tolerance[e])) { ++e; continue; }
-        T nx, ny;
-        obstacle_normal(w, dx, dy, d, nx, ny);
-        const T vn = s.vx[i] * nx + s.vy[i] * ny;
-        if (!(vn < T(0))) { ++e; continue; }
-        const T J = contact_impulse(vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
+    while (true) {
+        // Entry e responds: sep <= tol and v·n < 0.
+        const T J = contact_impulse(at.vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
         if constexpr (R == ResponseMode::force) {
             const T f = impact_force(w, J, h, h_wide);
-            sc.ix[i] += nx * f;
-            sc.iy[i] += ny * f;
+            sc.ix[i] += at.nx * f;
+            sc.iy[i] += at.ny * f;
         } else {
-            sc.ix[i] += nx * J;
-            sc.iy[i] += ny * J;
+            sc.ix[i] += at.nx * J;
+            sc.iy[i] += at.ny * J;
         }
         sc.hit[i] = 1;
-        s.x[i] -= nx * sep;
-        s.y[i] -= ny * sep;
+        // Back along the normal by the separation (with the code preset's tolerance
+        // a positive s pulls the particle in to touching).
+        s.x[i] -= at.nx * at.sep;
+        s.y[i] -= at.ny * at.sep;
         const std::uint32_t k = g.id[e];
-        note_contact(w, i, EventKind::obstacle, static_cast<int>(k), nx, ny, vn);
+        note_contact(w, i, EventKind::obstacle, static_cast<int>(k), at.nx, at.ny, at.vn);
+        // The move may have left the cell: go on after obstacle k in the new one (in the
+        // same cell, that is the next entry: a list holds each obstacle once, ascending).
         const std::int64_t moved = grid_cell(g, s.x[i], s.y[i]);
         if (moved < 0) return;
         if (std::uint32_t(moved) == c) {
             ++e;
-            continue;
+        } else {
+            c = std::uint32_t(moved);
+            e = entry_after(g, c, k);
+            end = g.start[std::size_t(c) + 1];
         }
-        c = std::uint32_t(moved);
-        e = entry_after(g, c, k);
-        end = g.start[std::size_t(c) + 1];
+        // The next entry that responds from the new position.
+        for (;; ++e) {
+            if (e >= end) return;
+            const T reach = pr.radius[i] + g.radius[e];
+            const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
+            const T d = std::sqrt(dx * dx + dy * dy);
+            at.sep = d - reach;
+            if (!(at.sep <= g.tolerance[e])) continue;
+            obstacle_normal(w, dx, dy, d, at.nx, at.ny);
+            at.vn = s.vx[i] * at.nx + s.vy[i] * at.ny;
+            if (at.vn < T(0)) break;
+        }
     }
 }
 
@@ -224,33 +234,28 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
     // The listed ones an obstacle responds to, in place at the list's front, with the
     // entry their walk starts at.
     std::uint32_t* near_entry = w.near_entry.data();
+    LaneContact<T>* near_contact = w.near_contact.data();
     std::size_t touching = 0;
     const auto first_contacts = [&](auto listing) {
         with_active_isa([&]() EULERLAB_HOT_INLINE {
             for (std::size_t q = 0; q < count; ++q) {
                 const std::size_t i = near[q];
                 const std::uint32_t c = near_cell[q];
-                const std::uint32_t f =
-                    cell_first_contact<T, decltype(listing)::value>(g, c, s.x[i], s.y[i], radius[i], s.vx[i], s.vy[i]);
+                LaneContact<T> first;
+                const std::uint32_t f = cell_first_contact<T, decltype(listing)::value>(g, c, s.x[i], s.y[i], radius[i],
+                                                                                         s.vx[i], s.vy[i], first);
                 near[touching] = near[q];
                 near_cell[touching] = c;
                 near_entry[touching] = g.start[c] + f;
+                near_contact[touching] = first;
                 touching += f < g.start[std::size_t(c) + 1] - g.start[c];
             }
         });
     };
-    // Each particle walks on from its first responding entry.
-    const auto walk = [&](auto listing) {
-        for (std::size_t q = 0; q < touching; ++q)
-            obstacle_contacts_of<T, R, decltype(listing)::value>(w, near[q], near_cell[q], near_entry[q], h, h_wide);
-    };
-    if (std::is_same_v<T, float> && w.plan->listing) {
-        first_contacts(std::bool_constant<std::is_same_v<T, float>>{});
-        walk(std::bool_constant<std::is_same_v<T, float>>{});
-    } else {
-        first_contacts(std::false_type{});
-        walk(std::false_type{});
-    }
+    if (std::is_same_v<T, float> && w.plan->listing) first_contacts(std::bool_constant<std::is_same_v<T, float>>{});
+    else first_contacts(std::false_type{});
+    // Each particle with a responding entry walks on from it.
+    for (std::size_t q = 0; q < touching; ++q) obstacle_contacts_of<T, R>(w, near[q], near_cell[q], near_entry[q], near_contact[q], h, h_wide);
 }
 
 template <class T>

@@ -16,10 +16,14 @@ constexpr double shell_margin = 1e-4;
 // A grid of more cells than this (per obstacle, and in all) costs more memory than it saves
 // in tests; the cell then grows until the grid fits.
 constexpr double cells_per_obstacle = 16.0;
-constexpr double min_cells = 1024.0;
+constexpr double min_cells = 4096.0;
 constexpr double max_cells = double(1 << 22);
-// Cells per largest shell radius, k (measured on book-code, 10^4 particles: k = 1, 2, 3).
-constexpr double cells_per_shell = 2.0;
+// Cells per largest shell radius, k. Measured on book-code, 10^4 particles, one thread,
+// with the lane pass of sim/cell_contacts.h: k = 2 with at least 1024 cells 166-170 M
+// particle-steps/s, k = 3 or 4 with at least 4096 cells 178-182 M (fewer particles sit
+// in a cell that a shell only grazes); the crowded 1000-obstacle layout, whose cells the
+// per-obstacle budget sets, runs the same with either (87-93 M).
+constexpr double cells_per_shell = 4.0;
 
 // Distance from (px, py) to the rectangle [x0, x1] x [y0, y1] (0 inside).
 double distance_to_rect(double px, double py, double x0, double y0, double x1, double y1) {

@@ -10,6 +10,7 @@
 
 #include "sim/events.h"
 #include "sim/force_stages.h"
+#include "sim/cell_contacts.h"
 #include "sim/obstacle_grid.h"
 #include "sim/plan.h"
 
@@ -52,6 +53,7 @@ struct World {
     std::shared_ptr<const ObstacleGrid<T>> grid;  // broadphase of the discrete obstacle test
     std::vector<std::uint32_t> near, near_cell;  // N: particles in a non-empty cell, and the cell
     std::vector<std::uint32_t> near_entry;       // N: the cell entry their obstacle walk starts at
+    std::vector<LaneContact<T>> near_contact;    // N: and that entry's separation, normal, v·n
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken

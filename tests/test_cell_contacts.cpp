@@ -1,12 +1,14 @@
 // The discrete obstacle test's first look at a whole cell (sim/cell_contacts.h): for every
 // point and velocity, the first obstacle of the cell's list that responds, found four
-// lanes at once, is the one a scalar walk of the list with the book's rule finds, under
+// lanes at once, is the one a scalar walk of the list with the book's rule finds, with
+// the same separation, normal and normal velocity to the bit, under
 // both instruction set paths, for the listing's Normalize and the plain normal, in float
 // and double; also in cells of several blocks, at obstacle centres (a zero normal) and
 // at rest (v·n = 0, no response).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -36,22 +38,31 @@ Plan<T> crowded_plan(const std::string& scalar, const std::string& count, const 
 // The walk's rule, written out: an entry responds when its distance test passes and the
 // particle approaches along the normal (the listing's Normalize, or d > 0 ? d : 1).
 template <class T, bool Listing>
-std::uint32_t walk_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r, T vx, T vy) {
+std::uint32_t walk_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r, T vx, T vy,
+                                 LaneContact<T>& at) {
     for (std::uint32_t e = g.start[c]; e < g.start[std::size_t(c) + 1]; ++e) {
         const T dx = x - g.cx[e], dy = y - g.cy[e];
         const T d = std::sqrt(dx * dx + dy * dy);
-        if (!(d - (r + g.radius[e]) <= g.tolerance[e])) continue;
-        T nx = dx, ny = dy;
+        at.sep = d - (r + g.radius[e]);
+        if (!(at.sep <= g.tolerance[e])) continue;
+        at.nx = dx;
+        at.ny = dy;
         if constexpr (Listing) {
-            listing::normalize(nx, ny, d);
+            listing::normalize(at.nx, at.ny, d);
         } else {
             const T norm = d > T(0) ? d : T(1);
-            nx = dx / norm;
-            ny = dy / norm;
+            at.nx = dx / norm;
+            at.ny = dy / norm;
         }
-        if (vx * nx + vy * ny < T(0)) return e - g.start[c];
+        at.vn = vx * at.nx + vy * at.ny;
+        if (at.vn < T(0)) return e - g.start[c];
     }
     return g.start[std::size_t(c) + 1] - g.start[c];
+}
+
+template <class T>
+bool same_bits(T a, T b) {
+    return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
 template <class T, bool Listing>
@@ -88,14 +99,23 @@ void expect_lanes_find_the_walks_contact(const Plan<T>& plan, Isa isa) {
         const std::int64_t c = grid_cell(g, x, y);
         if (c < 0 || !g.listed[std::size_t(c)]) continue;
         const std::uint32_t cell = std::uint32_t(c);
-        const std::uint32_t want = walk_first_contact<T, Listing>(g, cell, x, y, r, vx, vy);
+        LaneContact<T> walked{}, lanes{};
+        const std::uint32_t want = walk_first_contact<T, Listing>(g, cell, x, y, r, vx, vy, walked);
         std::uint32_t got = 0;
-        with_active_isa([&]() EULERLAB_HOT_INLINE { got = cell_first_contact<T, Listing>(g, cell, x, y, r, vx, vy); });
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            got = cell_first_contact<T, Listing>(g, cell, x, y, r, vx, vy, lanes);
+        });
         const std::uint32_t length = g.start[cell + 1] - g.start[cell];
         centres += q % 97 == 0;
         if (want < length) {
             ASSERT_EQ(got, want) << "cell " << cell << " point (" << x << ", " << y << ") velocity (" << vx << ", "
                                  << vy << ")";
+            // The values the walk goes on with are the walk's own floats.
+            ASSERT_TRUE(same_bits(lanes.sep, walked.sep) && same_bits(lanes.nx, walked.nx) &&
+                        same_bits(lanes.ny, walked.ny) && same_bits(lanes.vn, walked.vn))
+                << "cell " << cell << " point (" << x << ", " << y << "): lanes " << lanes.sep << " " << lanes.nx
+                << " " << lanes.ny << " " << lanes.vn << ", walk " << walked.sep << " " << walked.nx << " "
+                << walked.ny << " " << walked.vn;
             ++contacts;
             later_blocks += want >= ObstacleGrid<T>::block_lanes;
         } else {
