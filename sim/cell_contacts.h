@@ -132,7 +132,7 @@ template <class T, bool Listing>
 EULERLAB_HOT_INLINE inline std::uint32_t cell_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r,
                                                             T vx, T vy, LaneContact<T>& first) {
     constexpr std::uint32_t L = ObstacleGrid<T>::block_lanes;
-    const std::uint32_t b0 = g.block_start[c], b1 = g.block_start[std::size_t(c) + 1];
+    const std::uint32_t b0 = g.block_first[c], b1 = b0 + (g.start[std::size_t(c) + 1] - g.start[c] + L - 1) / L;
     std::uint32_t b = b0;
     BlockLanes<T> lanes;
     unsigned bits = unsigned(block_contacts<T, Listing>(g.block(b), x, y, r, vx, vy, lanes));

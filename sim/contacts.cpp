@@ -143,10 +143,14 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
     const Properties<T>& pr = w.plan->props;
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
+    const Obstacles<T>& ob = w.plan->obstacles;
     std::uint32_t end = g.start[std::size_t(c) + 1];
     while (true) {
-        // Entry e responds: sep <= tol and v·n < 0.
-        const T J = contact_impulse(at.vn, g.restitution[e], pr.inv_mass[i], g.inv_mass[e]);
+        // Entry e responds: sep <= tol and v·n < 0. Its obstacle's values are read from
+        // the obstacles' own arrays (a few kB, in the first level cache), not from the
+        // entry's copies, a cache line for each spread over the whole grid.
+        const std::uint32_t k = g.id[e];
+        const T J = contact_impulse(at.vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
         if constexpr (R == ResponseMode::force) {
             const T f = impact_force(w, J, h, h_wide);
             sc.ix[i] += at.nx * f;
@@ -160,7 +164,6 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
         // a positive s pulls the particle in to touching).
         s.x[i] -= at.nx * at.sep;
         s.y[i] -= at.ny * at.sep;
-        const std::uint32_t k = g.id[e];
         note_contact(w, i, EventKind::obstacle, static_cast<int>(k), at.nx, at.ny, at.vn);
         // The move may have left the cell: go on after obstacle k in the new one (in the
         // same cell, that is the next entry: a list holds each obstacle once, ascending).
@@ -176,11 +179,12 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
         // The next entry that responds from the new position.
         for (;; ++e) {
             if (e >= end) return;
-            const T reach = pr.radius[i] + g.radius[e];
-            const T dx = s.x[i] - g.cx[e], dy = s.y[i] - g.cy[e];
+            const std::uint32_t j = g.id[e];
+            const T reach = pr.radius[i] + ob.radius[j];
+            const T dx = s.x[i] - ob.cx[j], dy = s.y[i] - ob.cy[j];
             const T d = std::sqrt(dx * dx + dy * dy);
             at.sep = d - reach;
-            if (!(at.sep <= g.tolerance[e])) continue;
+            if (!(at.sep <= ob.tolerance[j])) continue;
             obstacle_normal(w, dx, dy, d, at.nx, at.ny);
             at.vn = s.vx[i] * at.nx + s.vy[i] * at.ny;
             if (at.vn < T(0)) break;

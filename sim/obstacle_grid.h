@@ -28,8 +28,9 @@
 
 namespace eulerlab {
 
-// Obstacle data copied per cell entry (structure of arrays, in the order the cells list
-// them), so that a particle's candidates are contiguous in memory.
+// Each cell's obstacle ids, and its obstacles' centres, radii and tolerances in blocks of
+// lanes (one copy per distinct list), so that a particle's candidates are contiguous in
+// memory; the walk reads the rest from the plan's obstacle arrays by id.
 template <class T>
 struct ObstacleGrid {
     double x0 = 0.0, y0 = 0.0;       // m: lower-left corner of cell (0, 0)
@@ -38,13 +39,13 @@ struct ObstacleGrid {
     std::int32_t nx = 0, ny = 0;     // cells along x and y (0: no obstacles)
     std::vector<std::uint32_t> start;   // nx·ny + 2 offsets into the entries (the last cell empty)
     std::vector<std::uint32_t> id;      // per entry: the obstacle's index (ascending per cell)
-    std::vector<T> cx, cy, radius, tolerance, restitution, inv_mass;  // per entry
     // The same lists in blocks of 4 lanes, for the branch-free first look of every
     // particle at its whole cell: a block is 4 centre x, 4 centre y, 4 radii and 4
     // tolerances (one 64-byte line in float), a list's last block padded with entries no
-    // test can pass (centre at +inf). Cell c is blocks [block_start[c], block_start[c + 1]).
+    // test can pass (centre at +inf). A listed cell c of n entries is the ceil(n / 4)
+    // blocks from block_first[c] (cells with the same list share them).
     static constexpr std::size_t block_lanes = 4;
-    std::vector<std::uint32_t> block_start;
+    std::vector<std::uint32_t> block_first;  // per cell
     std::vector<T> blocks;  // 4·block_lanes values per block
     const T* block(std::uint32_t b) const { return blocks.data() + std::size_t(b) * 4 * block_lanes; }
     std::vector<unsigned char> listed;  // per cell (and the empty one, 0): 1 if its list holds an obstacle

@@ -38,13 +38,14 @@ Plan<T> crowded_plan(const std::string& scalar, const std::string& count, const 
 // The walk's rule, written out: an entry responds when its distance test passes and the
 // particle approaches along the normal (the listing's Normalize, or d > 0 ? d : 1).
 template <class T, bool Listing>
-std::uint32_t walk_first_contact(const ObstacleGrid<T>& g, std::uint32_t c, T x, T y, T r, T vx, T vy,
-                                 LaneContact<T>& at) {
+std::uint32_t walk_first_contact(const ObstacleGrid<T>& g, const Obstacles<T>& ob, std::uint32_t c, T x, T y, T r,
+                                 T vx, T vy, LaneContact<T>& at) {
     for (std::uint32_t e = g.start[c]; e < g.start[std::size_t(c) + 1]; ++e) {
-        const T dx = x - g.cx[e], dy = y - g.cy[e];
+        const std::uint32_t k = g.id[e];
+        const T dx = x - ob.cx[k], dy = y - ob.cy[k];
         const T d = std::sqrt(dx * dx + dy * dy);
-        at.sep = d - (r + g.radius[e]);
-        if (!(at.sep <= g.tolerance[e])) continue;
+        at.sep = d - (r + ob.radius[k]);
+        if (!(at.sep <= ob.tolerance[k])) continue;
         at.nx = dx;
         at.ny = dy;
         if constexpr (Listing) {
@@ -75,8 +76,8 @@ void expect_lanes_find_the_walks_contact(const Plan<T>& plan, Isa isa) {
     std::uniform_real_distribution<double> ux(300.0, 724.0), uy(90.0, 320.0), uv(-30.0, 30.0);
     const T r = plan.props.radius[0];
     std::vector<std::uint32_t> several;  // cells of more than one block
-    for (std::uint32_t c = 0; c + 1 < g.block_start.size(); ++c)
-        if (g.block_start[c + 1] - g.block_start[c] > 1) several.push_back(c);
+    for (std::uint32_t c = 0; c + 1 < g.start.size(); ++c)
+        if (g.start[c + 1] - g.start[c] > ObstacleGrid<T>::block_lanes) several.push_back(c);
     ASSERT_FALSE(several.empty());
     std::uniform_int_distribution<std::size_t> pick(0, several.size() - 1);
     std::uniform_real_distribution<double> in_cell(0.0, 1.0);
@@ -100,7 +101,7 @@ void expect_lanes_find_the_walks_contact(const Plan<T>& plan, Isa isa) {
         if (c < 0 || !g.listed[std::size_t(c)]) continue;
         const std::uint32_t cell = std::uint32_t(c);
         LaneContact<T> walked{}, lanes{};
-        const std::uint32_t want = walk_first_contact<T, Listing>(g, cell, x, y, r, vx, vy, walked);
+        const std::uint32_t want = walk_first_contact<T, Listing>(g, ob, cell, x, y, r, vx, vy, walked);
         std::uint32_t got = 0;
         with_active_isa([&]() EULERLAB_HOT_INLINE {
             got = cell_first_contact<T, Listing>(g, cell, x, y, r, vx, vy, lanes);
