@@ -28,19 +28,17 @@ T impact_force(const World<T>& w, T impulse, T h, double h_wide) {
 // Unit normal from the obstacle's centre to the particle, d its length. A centre exactly
 // on the obstacle's centre has no normal: the book's Normalize leaves the zero vector,
 // v·n = 0 and nothing responds. The listing's Normalize also zeroes tiny components.
-template <class T>
-void obstacle_normal(const World<T>& w, T dx, T dy, T d, T& nx, T& ny) {
-    if constexpr (std::is_same_v<T, float>) {
-        if (w.plan->listing) {
-            nx = dx;
-            ny = dy;
-            listing::normalize(nx, ny, d);
-            return;
-        }
+template <class T, bool Listing>
+void obstacle_normal(T dx, T dy, T d, T& nx, T& ny) {
+    nx = dx;
+    ny = dy;
+    if constexpr (Listing) {
+        listing::normalize(nx, ny, d);
+    } else {
+        const T norm = d > T(0) ? d : T(1);
+        nx = dx / norm;
+        ny = dy / norm;
     }
-    const T norm = d > T(0) ? d : T(1);
-    nx = dx / norm;
-    ny = dy / norm;
 }
 
 template <class T>
@@ -136,7 +134,7 @@ std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_
 // loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h). The walk
 // starts at entry e, the cell's first that responds, with the separation, normal and
 // normal velocity its lanes formed (sim/cell_contacts.h): the floats formed here.
-template <class T, ResponseMode R>
+template <class T, ResponseMode R, bool Listing>
 void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint32_t e, LaneContact<T> at, T h,
                           double h_wide) {
     const ObstacleGrid<T>& g = *w.grid;
@@ -152,7 +150,9 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
         const std::uint32_t k = g.id[e];
         const T J = contact_impulse(at.vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
         if constexpr (R == ResponseMode::force) {
-            const T f = impact_force(w, J, h, h_wide);
+            T f;
+            if constexpr (Listing) f = listing::impact_force(J, h_wide);
+            else f = J / h;
             sc.ix[i] += at.nx * f;
             sc.iy[i] += at.ny * f;
         } else {
@@ -185,7 +185,7 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
             const T d = std::sqrt(dx * dx + dy * dy);
             at.sep = d - reach;
             if (!(at.sep <= ob.tolerance[j])) continue;
-            obstacle_normal(w, dx, dy, d, at.nx, at.ny);
+            obstacle_normal<T, Listing>(dx, dy, d, at.nx, at.ny);
             at.vn = s.vx[i] * at.nx + s.vy[i] * at.ny;
             if (at.vn < T(0)) break;
         }
@@ -266,7 +266,13 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
         touching += e < g.start[std::size_t(c) + 1];
     }
     // Each particle with a responding entry walks on from it.
-    for (std::size_t q = 0; q < touching; ++q) obstacle_contacts_of<T, R>(w, near[q], near_cell[q], near_entry[q], near_contact[q], h, h_wide);
+    const auto walks = [&](auto listing) {
+        for (std::size_t q = 0; q < touching; ++q)
+            obstacle_contacts_of<T, R, decltype(listing)::value>(w, near[q], near_cell[q], near_entry[q],
+                                                                 near_contact[q], h, h_wide);
+    };
+    if (std::is_same_v<T, float> && w.plan->listing) walks(std::bool_constant<std::is_same_v<T, float>>{});
+    else walks(std::false_type{});
 }
 
 template <class T>
