@@ -16,8 +16,10 @@ namespace {
 constexpr double shell_margin = 1e-4;
 
 // A grid of more cells than this (per obstacle, and in all) costs more memory than it saves
-// in tests; the cell then grows until the grid fits.
-constexpr double cells_per_obstacle = 16.0;
+// in tests; the cell then grows until the grid fits. Per obstacle, measured on the crowded
+// 1000-obstacle layout (book-code, 10^4 particles, one thread, blocks shared by equal
+// lists): 8 cells 100.9 M particle-steps/s, 16: 103.0-105.2, 32: 103.9-106.6, 64: 103.3.
+constexpr double cells_per_obstacle = 32.0;
 constexpr double min_cells = 4096.0;
 constexpr double max_cells = double(1 << 22);
 // Cells per largest shell radius, k. Measured on book-code, 10^4 particles, one thread,
