@@ -26,6 +26,22 @@
 
 namespace eulerlab {
 
+// Unit normal from the obstacle's centre to the particle, d its length. A centre exactly
+// on the obstacle's centre has no normal: the book's Normalize leaves the zero vector,
+// v·n = 0 and nothing responds. The listing's Normalize also zeroes tiny components.
+template <class T, bool Listing>
+inline void obstacle_normal(T dx, T dy, T d, T& nx, T& ny) {
+    nx = dx;
+    ny = dy;
+    if constexpr (Listing) {
+        listing::normalize(nx, ny, d);
+    } else {
+        const T norm = d > T(0) ? d : T(1);
+        nx = dx / norm;
+        ny = dy / norm;
+    }
+}
+
 // What the walk needs of a responding obstacle, as the lanes formed it: the separation,
 // the unit normal and the normal velocity (the same floats the walk would form).
 template <class T>
@@ -103,14 +119,8 @@ EULERLAB_HOT_INLINE inline int block_contacts(const T* __restrict lane, T x, T y
         const T dx = x - lane[j], dy = y - lane[4 + j];
         const T d = std::sqrt(dx * dx + dy * dy);
         const T sep = d - (r + lane[8 + j]);
-        T nx = dx, ny = dy;
-        if constexpr (Listing) {
-            listing::normalize(nx, ny, d);
-        } else {
-            const T norm = d > T(0) ? d : T(1);
-            nx = dx / norm;
-            ny = dy / norm;
-        }
+        T nx, ny;
+        obstacle_normal<T, Listing>(dx, dy, d, nx, ny);
         const T vn = vx * nx + vy * ny;
         out.sep[j] = sep;
         out.nx[j] = nx;

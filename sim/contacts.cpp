@@ -25,22 +25,6 @@ T impact_force(const World<T>& w, T impulse, T h, double h_wide) {
     return impulse / h;
 }
 
-// Unit normal from the obstacle's centre to the particle, d its length. A centre exactly
-// on the obstacle's centre has no normal: the book's Normalize leaves the zero vector,
-// v·n = 0 and nothing responds. The listing's Normalize also zeroes tiny components.
-template <class T, bool Listing>
-void obstacle_normal(T dx, T dy, T d, T& nx, T& ny) {
-    nx = dx;
-    ny = dy;
-    if constexpr (Listing) {
-        listing::normalize(nx, ny, d);
-    } else {
-        const T norm = d > T(0) ? d : T(1);
-        nx = dx / norm;
-        ny = dy / norm;
-    }
-}
-
 template <class T>
 void note_contact(World<T>& w, std::size_t i, EventKind kind, int target, T nx, T ny, T vn) {
     if (w.record_events) w.pending.push_back({i, kind, target, nx, ny, vn});
