@@ -15,14 +15,13 @@ namespace eulerlab {
 
 namespace {
 
-// The one-step impact force J/dt. The listing divides its float J by the double
-// _TIMESTEP (h_wide: the step as the scene writes it), the clean arithmetics by h.
+// The one-step impact force in the plan's arithmetic (sim/forces.h).
 template <class T>
 T impact_force(const World<T>& w, T impulse, T h, double h_wide) {
     if constexpr (std::is_same_v<T, float>) {
-        if (w.plan->listing) return listing::impact_force(impulse, h_wide);
+        if (w.plan->listing) return one_step_impact_force<true>(impulse, h, h_wide);
     }
-    return impulse / h;
+    return one_step_impact_force<false>(impulse, h, h_wide);
 }
 
 template <class T>
@@ -134,9 +133,7 @@ void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint
         const std::uint32_t k = g.id[e];
         const T J = contact_impulse(at.vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
         if constexpr (R == ResponseMode::force) {
-            T f;
-            if constexpr (Listing) f = listing::impact_force(J, h_wide);
-            else f = J / h;
+            const T f = one_step_impact_force<Listing>(J, h, h_wide);
             sc.ix[i] += at.nx * f;
             sc.iy[i] += at.ny * f;
         } else {
@@ -220,43 +217,37 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
         }
     });
     // For every listed one: the entry its walk would start at (its cell's list end when
-    // none responds) and that entry's lanes.
+    // none responds) and that entry's lanes; then those an obstacle responds to, moved to
+    // the list's front in order, in a loop of their own (moved in place in the lane pass,
+    // each store's address would wait for the previous particle's answer, and the next
+    // particle's loads with it: measured 6-8 % slower on both layouts); then their walks.
     std::uint32_t* near_entry = w.near_entry.data();
     LaneContact<T>* near_contact = w.near_contact.data();
-    std::size_t touching = 0;
-    const auto first_contacts = [&](auto listing) {
+    const auto lanes_then_walks = [&](auto listing) {
+        constexpr bool Listing = decltype(listing)::value;
         with_active_isa([&]() EULERLAB_HOT_INLINE {
             for (std::size_t q = 0; q < count; ++q) {
                 const std::size_t i = near[q];
                 const std::uint32_t c = near_cell[q];
-                const std::uint32_t f = cell_first_contact<T, decltype(listing)::value>(g, c, s.x[i], s.y[i], radius[i],
-                                                                                         s.vx[i], s.vy[i], near_contact[q]);
+                const std::uint32_t f = cell_first_contact<T, Listing>(g, c, s.x[i], s.y[i], radius[i], s.vx[i],
+                                                                       s.vy[i], near_contact[q]);
                 near_entry[q] = g.start[c] + f;
             }
         });
-    };
-    if (std::is_same_v<T, float> && w.plan->listing) first_contacts(std::bool_constant<std::is_same_v<T, float>>{});
-    else first_contacts(std::false_type{});
-    // Those an obstacle responds to, moved to the list's front in order. A loop of its own:
-    // the lane pass then stores to addresses known at the start of each particle (moved
-    // in place there, each store's address would wait for the previous particle's answer,
-    // and the next particle's loads with it: measured 6-8 % slower on both layouts).
-    for (std::size_t q = 0; q < count; ++q) {
-        const std::uint32_t c = near_cell[q], e = near_entry[q];
-        near[touching] = near[q];
-        near_cell[touching] = c;
-        near_entry[touching] = e;
-        near_contact[touching] = near_contact[q];
-        touching += e < g.start[std::size_t(c) + 1];
-    }
-    // Each particle with a responding entry walks on from it.
-    const auto walks = [&](auto listing) {
+        std::size_t touching = 0;
+        for (std::size_t q = 0; q < count; ++q) {
+            const std::uint32_t c = near_cell[q], e = near_entry[q];
+            near[touching] = near[q];
+            near_cell[touching] = c;
+            near_entry[touching] = e;
+            near_contact[touching] = near_contact[q];
+            touching += e < g.start[std::size_t(c) + 1];
+        }
         for (std::size_t q = 0; q < touching; ++q)
-            obstacle_contacts_of<T, R, decltype(listing)::value>(w, near[q], near_cell[q], near_entry[q],
-                                                                 near_contact[q], h, h_wide);
+            obstacle_contacts_of<T, R, Listing>(w, near[q], near_cell[q], near_entry[q], near_contact[q], h, h_wide);
     };
-    if (std::is_same_v<T, float> && w.plan->listing) walks(std::bool_constant<std::is_same_v<T, float>>{});
-    else walks(std::false_type{});
+    if (std::is_same_v<T, float> && w.plan->listing) lanes_then_walks(std::bool_constant<std::is_same_v<T, float>>{});
+    else lanes_then_walks(std::false_type{});
 }
 
 template <class T>

@@ -57,4 +57,13 @@ inline T contact_impulse(T vn, T restitution, T inv_mass, T inv_mass_other) {
     return -vn * (restitution + T(1)) / (inv_mass + inv_mass_other);
 }
 
+// The book's one-step impact force J/dt. The published program (Listing, float) divides
+// its float J by the double _TIMESTEP (h_wide: the step as the scene writes it) and
+// rounds the quotient to float; the clean arithmetics divide by the step h in their type.
+template <bool Listing, class T>
+inline T one_step_impact_force(T impulse, T h, double h_wide) {
+    if constexpr (Listing) return static_cast<T>(double(impulse) / h_wide);
+    else return impulse / h;
+}
+
 }  // namespace eulerlab

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 
+#include "sim/forces.h"
 #include "sim/isa.h"
 #include "sim/lane_select.h"
 #include "sim/plan.h"
@@ -44,10 +45,7 @@ EULERLAB_HOT_INLINE inline void ground_lane(T ground_y, T restitution, T h, doub
     on = ground_test(contact_y, y, vx, vy);
     const T J = -vn * (restitution + T(1)) * mass;
     T f = J;
-    if constexpr (R == ResponseMode::force) {
-        if constexpr (Listing) f = static_cast<T>(double(J) / h_wide);
-        else f = J / h;
-    }
+    if constexpr (R == ResponseMode::force) f = one_step_impact_force<Listing>(J, h, h_wide);
     impact_y = compare_select(on, T(0) + f, T(0));
     if constexpr (Quirks) {
         // ground_contacts' ratio num/den has num and den the same expression, so the same

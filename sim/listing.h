@@ -8,7 +8,8 @@
 // Where the listing's expressions meet the simulator:
 //   drag and wind  static_cast<float>(0.5 * rho * V * V * (3.14159 * r * r) * Cd), in
 //                  double, left to right, rho and Cd the float constants promoted;
-//   impact force   Fi *= J / _TIMESTEP: float J over the double step, cast to float;
+//   impact force   Fi *= J / _TIMESTEP: float J over the double step, cast to float
+//                  (one_step_impact_force<true> in sim/forces.h);
 //   a * dt, v * dt operator*(Vector, float): the double dt passed as a float (0.1f);
 //   Normalize      mymath.h's: a length <= 1e-15f counts as 1, and components below
 //                  1e-15f in magnitude are set to 0 afterwards.
@@ -61,9 +62,5 @@ inline void drag(const Constants& c, double area, float vx, float vy, float& fx,
     fx = dx * mag;
     fy = dy * mag;
 }
-
-// J / _TIMESTEP with a float impulse and a double step, cast to float where it scales
-// the normal (Vector::operator*=(float)).
-inline float impact_force(float impulse, double dt) { return static_cast<float>(double(impulse) / dt); }
 
 }  // namespace eulerlab::listing

@@ -123,7 +123,8 @@ void expect_lanes_find_the_walks_contact(const Plan<T>& plan, Isa isa) {
             ASSERT_GE(got, length) << "cell " << cell << " point (" << x << ", " << y << "): no entry responds";
         }
     }
-    // Measured 71,000-72,000 contacts, 10,300-14,000 beyond the first block, 2,062 centres.
+    // Measured (the grid of 2a3ebd2): 74,006-76,075 contacts, 7,663-11,294 beyond the first
+    // block, 2,062 centres.
     EXPECT_GT(contacts, 50000);
     EXPECT_GT(later_blocks, 5000);  // first contacts beyond a cell's first block were checked
     EXPECT_GT(centres, 1000);       // and points with a zero normal (no response)
