@@ -41,6 +41,8 @@ struct BackendConfig {
     double rtol, atol;
     double max_step;     // s; +inf: none
     long max_steps;      // per advance
+    double t_end = 0.0;  // s: the last output time (no step need go past it)
+    bool dense_output = true;  // GSL: steps may pass samples (ReferenceOptions)
     int boundary_count;  // B of particle_problem.h
     int root_count;
     std::vector<int> root_directions;

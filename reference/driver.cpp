@@ -384,6 +384,8 @@ ReferenceResult integrate_reference(const Plan<double>& plan, const std::vector<
     cfg.atol = opt.atol;
     cfg.max_step = opt.max_step > 0.0 ? opt.max_step : automatic_max_step(plan, sample_times.back());
     cfg.max_steps = opt.max_steps_per_sample;
+    cfg.t_end = sample_times.back();
+    cfg.dense_output = opt.dense_output;
     const bool shells = plan_has_shells(plan);
     cfg.boundary_count = static_cast<int>(boundaries.size());
     cfg.root_count = root_function_count(cfg.boundary_count, shells);

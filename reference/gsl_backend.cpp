@@ -15,8 +15,17 @@
 //    boundary at its minimum, and this one cannot be negative there;
 //  - after a root the integration goes on from the root with the evolve object reset
 //    (its cached derivative belongs to the end of the abandoned step).
-// The same re-integration is the dense output for samples between steps (none: steps end
-// exactly on each output time) and for the driver's missed-crossing checks.
+// The same re-integration is the dense output for the driver's missed-crossing checks,
+// and for samples where interpolation is not trusted. Samples are otherwise interpolated
+// (reference/hermite_dense.h) and steps pass them: rk8pd has no dense output of its own,
+// and ending a step on each of 300 samples cost 13 evaluations per sample, more than
+// twice CVODE's whole budget. A step passes the samples (to the run's end at most) while
+// the quintic and degree-7 interpolants through the last three steps agree to 1/10 of
+// the tolerance in its predecessor's middle; a sample inside it is interpolated (the
+// quintic) where they agree to half the tolerance there, else integrated, and the next
+// step ends on the next sample again. The interpolants use only the values and
+// derivatives at step ends, which rk8pd computes anyway (no evaluation); after a root or
+// a restart they wait for three steps of the new segment.
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
@@ -26,12 +35,21 @@
 
 #include "reference/backend.h"
 #include "reference/bracket_root.h"
+#include "reference/hermite_dense.h"
 
 namespace eulerlab {
 
 namespace {
 
 constexpr double kEventTimeTolerance = 1e-13;  // s
+// A sample is interpolated when the two interpolants differ by at most this fraction of
+// the step tolerance (hermite_dense.h). The fractions were chosen on book-text (40
+// particles, rtol 1e-13 to 1e-5; README "Reference cost"): stricter ones end more steps
+// on samples and cost more evaluations at every tolerance.
+constexpr double kTrust = 0.5;
+// The next step may pass samples when the interpolants agree this well in the middle of
+// the current one (the next step can be longer: the difference grows as h^6).
+constexpr double kTrustAhead = 0.1;
 
 int gsl_rhs(double t, const double y[], double dydt[], void* params) {
     auto* p = static_cast<ParticleProblem*>(params);
@@ -85,55 +103,23 @@ public:
         std::copy(y0, y0 + 4, ya_);
         roots_at(y_, t_, ga_.data());
         if (h_ <= 0.0) h_ = 1e-3;
+        forget_history();
     }
 
     Advance advance(double tout) override {
         for (long n = 0; n < c_.max_steps; ++n) {
-            // One accepted step from the current point (t_, y_).
-            ta_ = t_;
-            forget_step_start();
-            std::copy(y_, y_ + 4, ya_);
-            double t = t_;
-            double y[4];
-            std::copy(y_, y_ + 4, y);
-            const double h_before = std::min(h_, c_.max_step);
-            double h = h_before;
-            const int status = gsl_odeiv2_evolve_apply(evolve_, control_, step_, &sys_, &t, tout, &h, y);
-            if (status != GSL_SUCCESS)
-                fail_segment(*p_, t, std::string("gsl_odeiv2_evolve_apply failed: ") + gsl_strerror(status));
-            ++steps_;
-            // A step cut short to land on tout says nothing about the step size the
-            // solution allows: keep the previous suggestion.
-            h_ = (t == tout && tout - ta_ < h_before) ? std::max(h, h_before) : h;
-            roots_at(y, t, gb_.data());
-            double t_root = 0.0;
-            if (locate_earliest(t, y, t_root)) {
-                Advance out;
-                out.t = t_root;
-                out.root = true;
-                probe(t_root, y_);
-                t_ = t_root;
-                // The evolve object keeps the derivative at the end of its last step as
-                // the first stage of the next one. The integration goes on from the root
-                // instead, inside that step: with the stale derivative the next step's
-                // error estimate is wrong by h·|f(tb) - f(t_root)|, and the control
-                // halved the step some twenty times before it passed (then regrew it
-                // by 5x a step). Forgetting it costs one evaluation.
-                check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
-                std::copy(y_, y_ + 4, out.y.begin());
-                roots_at(y_, t_, ga_.data());
-                out.flags = flags_;
-                return out;
+            if (pending_) {
+                if (root_pending_ && t_root_ <= tout) return at_root();
+                if (tout < tb_) return sample(tout);
+                consume_step();  // the step ends at or before tout, with no root
+                if (t_ == tout) {
+                    Advance out;
+                    out.t = t_;
+                    std::copy(y_, y_ + 4, out.y.begin());
+                    return out;
+                }
             }
-            t_ = t;
-            std::copy(y, y + 4, y_);
-            ga_ = gb_;
-            if (t == tout) {
-                Advance out;
-                out.t = t;
-                std::copy(y, y + 4, out.y.begin());
-                return out;
-            }
+            take_step(tout);
         }
         fail_segment(*p_, t_, "GSL: too many steps between two outputs");
     }
@@ -145,11 +131,122 @@ public:
         s.steps += steps_;
         s.root_evals += root_evals_;
         s.rhs_evals += p_ ? p_->rhs_calls - rhs_base_ : 0;
-        steps_ = root_evals_ = 0;
+        s.interpolated += interpolated_;
+        steps_ = root_evals_ = interpolated_ = 0;
         if (p_) rhs_base_ = p_->rhs_calls;
     }
 
 private:
+    // One accepted step from the current point (t_, y_): to tout while samples end steps,
+    // else as far as the control allows (to the run's end at most). Its roots are
+    // located at once; the step is then pending until advance has returned everything
+    // in it.
+    void take_step(double tout) {
+        ta_ = t_;
+        forget_step_start();
+        std::copy(y_, y_ + 4, ya_);
+        const double target = free_steps_ ? std::max(tout, c_.t_end) : tout;
+        double t = t_;
+        double y[4];
+        std::copy(y_, y_ + 4, y);
+        const double h_before = std::min(h_, c_.max_step);
+        double h = h_before;
+        const int status = gsl_odeiv2_evolve_apply(evolve_, control_, step_, &sys_, &t, target, &h, y);
+        if (status != GSL_SUCCESS)
+            fail_segment(*p_, t, std::string("gsl_odeiv2_evolve_apply failed: ") + gsl_strerror(status));
+        ++steps_;
+        // A step cut short to land on the target says nothing about the step size the
+        // solution allows: keep the previous suggestion.
+        h_ = (t == target && target - ta_ < h_before) ? std::max(h, h_before) : h;
+        // The evolve object holds f at both ends of the step it took (dydt_in, dydt_out):
+        // the probes' first stage and the interpolants' derivatives, at no evaluation.
+        std::copy(evolve_->dydt_in, evolve_->dydt_in + 4, fa_);
+        fa_valid_ = true;
+        tb_ = t;
+        std::copy(y, y + 4, yb_);
+        std::copy(evolve_->dydt_out, evolve_->dydt_out + 4, fb_);
+        roots_at(yb_, tb_, gb_.data());
+        root_pending_ = locate_earliest(tb_, yb_, t_root_);
+        pending_ = true;
+        // Whether the next step may pass samples: the interpolants agree to kTrustAhead of
+        // the tolerance in the middle of this one.
+        if (c_.dense_output && history_ == 2) {
+            const double tm = 0.5 * (ta_ + tb_);
+            State4 q;
+            free_steps_ = interpolation_trusted(tm, q, kTrustAhead);
+        }
+    }
+
+    // The pending step ends at or before the next output and has no root: its end is the
+    // current point, and its start the previous one of the interpolants.
+    void consume_step() {
+        older_ = previous_;
+        previous_.t = ta_;
+        std::copy(ya_, ya_ + 4, previous_.y.begin());
+        std::copy(fa_, fa_ + 4, previous_.f.begin());
+        history_ = std::min(history_ + 1, 2);
+        t_ = tb_;
+        std::copy(yb_, yb_ + 4, y_);
+        ga_ = gb_;
+        pending_ = false;
+    }
+
+    // A sample inside the pending step (before its root, if any): the quintic when the
+    // interpolants agree, else the exact re-integration.
+    Advance sample(double tout) {
+        Advance out;
+        out.t = tout;
+        State4 q;
+        if (history_ == 2 && interpolation_trusted(tout, q, kTrust)) {
+            out.y = q;
+            ++interpolated_;
+        } else {
+            probe(tout, out.y.data());
+            free_steps_ = false;
+        }
+        return out;
+    }
+
+    // The pending step's root: the integration goes on from it.
+    Advance at_root() {
+        pending_ = false;
+        Advance out;
+        out.t = t_root_;
+        out.root = true;
+        probe(t_root_, y_);
+        t_ = t_root_;
+        // The evolve object keeps the derivative at the end of its last step as the
+        // first stage of the next one. The integration goes on from the root instead,
+        // inside that step: with the stale derivative the next step's error estimate is
+        // wrong by h·|f(tb) - f(t_root)|, and the control halved the step some twenty
+        // times before it passed (then regrew it by 5x a step). Forgetting it costs one
+        // evaluation.
+        check(gsl_odeiv2_evolve_reset(evolve_), "gsl_odeiv2_evolve_reset");
+        std::copy(y_, y_ + 4, out.y.begin());
+        roots_at(y_, t_, ga_.data());
+        out.flags = flags_;
+        forget_history();
+        return out;
+    }
+
+    void forget_history() {
+        pending_ = root_pending_ = free_steps_ = false;
+        history_ = 0;
+    }
+
+    // The quintic through the previous step's start and the pending step's ends at t, in
+    // q; true if the degree-7 one through the step before as well agrees with it to the
+    // given fraction of the step tolerance (GSL's standard control: atol + rtol |y|) in
+    // every component.
+    bool interpolation_trusted(double t, State4& q, double fraction) const {
+        const HermitePoint a = step_point(ta_, ya_, fa_), b = step_point(tb_, yb_, fb_);
+        q = hermite_quintic(previous_, a, b, t);
+        const State4 c = hermite_septic(older_, previous_, a, b, t);
+        for (int i = 0; i < 4; ++i)
+            if (!(std::fabs(q[i] - c[i]) <= fraction * (c_.atol + c_.rtol * std::fabs(q[i])))) return false;
+        return true;
+    }
+
     void check(int status, const char* call) {
         if (status != GSL_SUCCESS) fail_segment(*p_, t_, std::string(call) + " failed: " + gsl_strerror(status));
     }
@@ -225,17 +322,13 @@ private:
         return std::min(ga_[b], gb_[b]) > path;
     }
 
-    // The position at t on the cubic Hermite through (ta, xa, va) and (tb, xb, vb) (the
-    // velocity entries are left linear: a boundary function reads the position only). Its
-    // error, h^4 |d4x/dt4| / 384, is ~1e-7 m for a 0.1 s step of these scenes: too coarse
-    // for the event, close enough to say where to look for it.
-    void hermite_position(double t, double tb, const double* yb, double* y) const {
-        const double h = tb - ta_, s = (t - ta_) / h, r = 1.0 - s;
-        const double h00 = (1.0 + 2.0 * s) * r * r, h10 = s * r * r, h01 = s * s * (3.0 - 2.0 * s), h11 = -s * s * r;
-        for (int c = 0; c < 2; ++c) {
-            y[c] = h00 * ya_[c] + h10 * h * ya_[c + 2] + h01 * yb[c] + h11 * h * yb[c + 2];
-            y[c + 2] = r * ya_[c + 2] + s * yb[c + 2];
-        }
+    // The pending step's ends as interpolation points (f from the evolve object).
+    HermitePoint step_point(double t, const double* y, const double* f) const {
+        HermitePoint q;
+        q.t = t;
+        std::copy(y, y + 4, q.y.begin());
+        std::copy(f, f + 4, q.f.begin());
+        return q;
     }
 
     // The crossing of root function i in the step, to kEventTimeTolerance on the exact
@@ -247,10 +340,13 @@ private:
         const Bracket whole{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
         const auto exact = [&](double t) { return zero_as_positive(root_value(i, t)); };
         if (i < boundary_count_) {
-            double yh[4];
+            // The guess on the step's cubic Hermite position: its error, h^4 |d4x/dt4| / 384,
+            // is ~1e-7 m for a 0.1 s step of these scenes, too coarse for the event, close
+            // enough to say where to look for it.
+            const HermitePoint a = step_point(ta_, ya_, fa_), b = step_point(tb, yb, fb_);
             const auto cheap = [&](double t) {
-                hermite_position(t, tb, yb, yh);
-                return zero_as_positive(boundary_value(*p_, i, yh));
+                const State4 yh = hermite_cubic(a, b, t);
+                return zero_as_positive(boundary_value(*p_, i, yh.data()));
             };
             const double guess = brent_bracket(cheap, whole, kEventTimeTolerance).hi;
             double t_newton = 0.0;
@@ -339,6 +435,14 @@ private:
     std::vector<std::pair<int, double>> found_;  // crossings of the step (kept: no allocation per step)
     int boundary_count_ = 0;
     double fa_[4] = {0, 0, 0, 0};  // f(ta, ya), when fa_valid_
+    // The pending step [ta_, tb_] (taken, not yet returned past), its end and f there, its
+    // earliest root; the previous step's start; whether steps may pass samples.
+    bool pending_ = false, root_pending_ = false, free_steps_ = false;
+    int history_ = 0;  // points of previous_, older_ valid (steps consumed in this segment)
+    double tb_ = 0.0, t_root_ = 0.0;
+    double yb_[4] = {0, 0, 0, 0}, fb_[4] = {0, 0, 0, 0};
+    HermitePoint previous_, older_;
+    long interpolated_ = 0;
     bool fa_valid_ = false;
     struct Probe {
         double t;

@@ -20,6 +20,7 @@ ReferenceStats& ReferenceStats::operator+=(const ReferenceStats& o) {
     rhs_calls += o.rhs_calls;
     recovered += o.recovered;
     fallbacks += o.fallbacks;
+    interpolated += o.interpolated;
     restarts_obstacle += o.restarts_obstacle;
     restarts_ground += o.restarts_ground;
     restarts_wrap += o.restarts_wrap;

@@ -69,6 +69,10 @@ struct ReferenceOptions {
     long max_steps_per_sample = 1000000;  // solver steps between two outputs before failing
     long max_events = 1000000;            // events per particle before failing (never a hang)
     int threads = 1;                      // particles are independent; results do not depend on it
+    // GSL only: samples inside a step are interpolated when the interpolants agree
+    // (reference/hermite_dense.h), so steps need not end on them; false: every sample
+    // ends a step (the step sequence before the dense output).
+    bool dense_output = true;
 };
 
 struct ReferenceStats {
@@ -82,6 +86,7 @@ struct ReferenceStats {
     long rhs_calls = 0;     // right-hand side calls counted by our own wrapper (cross-check)
     long recovered = 0;     // crossings found by a turning-point check, not by a sign change
     long fallbacks = 0;     // contact resolutions that needed the inelastic fallback
+    long interpolated = 0;  // samples interpolated between steps (GSL's dense output), not integrated
     // The driver's re-initialisations by cause (their sum and the solvers' own recoveries
     // after a degenerate root make up `reinits`): an impact with an obstacle (with or
     // without the ground at once), with the ground alone, a wrap alone, a change of the

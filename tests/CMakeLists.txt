@@ -30,6 +30,7 @@ add_executable(eulerlab_reference_tests
   test_reference_notch.cpp
   test_reference.cpp
   test_reference_internals.cpp
+  test_hermite_dense.cpp
   test_split_order.cpp
   test_split_shell.cpp
 )

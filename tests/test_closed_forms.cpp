@@ -64,7 +64,8 @@ double book_drag_constant() {
 // Limits: the measured error times 10, rounded up to 1, 2 or 5 x 10^k. Measured values
 // {position m, velocity m/s} in the comments. CVODE's errors follow rtol x the distance
 // travelled (global error of a local-error control); GSL's rk8pd is more accurate than
-// asked on these smooth problems; ARKODE's are those of its degree-5 Hermite dense output.
+// asked on these smooth problems (its samples, interpolated, to half the tolerance);
+// ARKODE's are those of its degree-5 Hermite dense output.
 using S = ReferenceSolver;
 const Limits FREE_FALL_LIMITS = {
     {S::cvode_adams, {1e-11, 5e-13}},  // 7.96e-13, 2.84e-14
@@ -74,7 +75,10 @@ const Limits FREE_FALL_LIMITS = {
 };
 const Limits DRAG_FALL_LIMITS = {
     {S::cvode_adams, {1e-9, 5e-10}},   // 8.55e-11, 4.36e-11
-    {S::gsl_rk8pd, {2e-11, 5e-12}},    // 1.82e-12, 2.45e-13
+    // GSL: 2.37e-11, 1.51e-11 since its samples are interpolated where the interpolants
+    // agree to half the tolerance (rtol 1e-10 of a displacement of hundreds of metres);
+    // 1.82e-12, 2.45e-13 when every sample ended a step (dense_output = false).
+    {S::gsl_rk8pd, {5e-10, 2e-10}},
     {S::arkode_erk, {5e-9, 5e-9}},     // 4.18e-10, 2.81e-10
     {S::cvode_bdf, {2e-8, 5e-9}},      // 1.85e-9, 3.43e-10
 };

@@ -56,6 +56,47 @@ TEST(ReferenceCrossCheck, CvodeAgreesWithGslOnTheBookScene) {
     EXPECT_LE(std::max(m.impacts_a, m.impacts_b) - std::min(m.impacts_a, m.impacts_b), 5u);
 }
 
+// GSL's dense output (reference/gsl_backend.cpp): steps pass the samples where the
+// interpolants agree, and the samples there are interpolated. On the book scene, against
+// the same solver with every sample ending a step (dense_output = false) and against CVODE
+// at rtol 1e-13:
+//  - at rtol 1e-8 most samples are interpolated, the run costs fewer evaluations, and
+//    the two GSL runs differ by no more than GSL's own error;
+//  - at rtol 1e-13 (the cross-check's setting) it is no less accurate against CVODE.
+TEST(GslDenseOutput, InterpolatedSamplesCostLessAndKeepTheAccuracy) {
+    const Plan<double> plan = compile_plan<double>(book_text_scene(20));
+    const std::vector<double> t = uniform_sample_times(30.0, 0.1);
+    const ReferenceResult cv = integrate_reference(plan, t, options_for(ReferenceSolver::cvode_adams, 1e-13, 1e-12));
+    for (double rtol : {1e-8, 1e-13}) {
+        ReferenceOptions on = options_for(ReferenceSolver::gsl_rk8pd, rtol, 1e-12), off = on;
+        off.dense_output = false;
+        const ReferenceResult a = integrate_reference(plan, t, on), b = integrate_reference(plan, t, off);
+        const double samples = double(plan.particle_count() * (t.size() - 1));
+        const TrajectoryError ab = compare_trajectories(a.trajectory, b.trajectory, plan.world);
+        const TrajectoryError ac = compare_trajectories(cv.trajectory, a.trajectory, plan.world);
+        const TrajectoryError bc = compare_trajectories(cv.trajectory, b.trajectory, plan.world);
+        std::printf("[measured] gsl dense output, rtol %.0e: %.1f%% of samples interpolated; evaluations %ld vs %ld "
+                    "(%.3f); on vs off %.3e m; vs cvode 1e-13: on %.3e m, off %.3e m\n",
+                    rtol, 100.0 * double(a.stats.interpolated) / samples, a.stats.rhs_evals, b.stats.rhs_evals,
+                    double(a.stats.rhs_evals) / double(b.stats.rhs_evals), ab.max_position_error, ac.max_position_error,
+                    bc.max_position_error);
+        EXPECT_EQ(b.stats.interpolated, 0);
+        if (rtol == 1e-8) {
+            // Measured: 67.0 % interpolated, 0.856 of the evaluations, on vs off 2.3e-8 m
+            // (GSL's own error estimate at 1e-8: 1.8e-8 to 2.3e-8 m).
+            EXPECT_GT(double(a.stats.interpolated) / samples, 0.4);
+            EXPECT_LT(double(a.stats.rhs_evals) / double(b.stats.rhs_evals), 0.95);
+            EXPECT_LT(ab.max_position_error, 2e-7);
+        } else {
+            // Measured: 8.0 % interpolated, 1.002 of the evaluations, on vs off 2.2e-12 m,
+            // 3.266e-9 m against CVODE with and without.
+            EXPECT_LT(double(a.stats.rhs_evals) / double(b.stats.rhs_evals), 1.03);
+            EXPECT_LT(ab.max_position_error, 2e-11);
+            EXPECT_LT(ac.max_position_error, bc.max_position_error + 1e-10);
+        }
+    }
+}
+
 // The book-code preset, whose obstacles have the 1 m overlap tolerance: contact on the
 // shell, the move in to touching and the re-approach inside the shell are the same in
 // both solvers. 40 particles, 30 s, rtol 1e-13: measured max 4.9e-9 m, impacts 334 / 329

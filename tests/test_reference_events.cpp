@@ -271,11 +271,16 @@ TEST_P(Events, Wrap) {
     const ReferenceResult res = integrate_reference(plan, uniform_sample_times(3.0, 0.05), options_for(GetParam()));
     const double t_y = std::sqrt(2.0 * 10.0 / 9.8);  // y = 0 reached
     int wraps0 = 0, wraps1 = 0;
+    double t_x = 2.0;  // the x wrap as found: a sample at it or after is wrapped
+    // The x wrap falls on a sample time. CVODE finds it exactly; GSL's steps pass the
+    // samples (dense output) and locate it like any crossing, to its 1e-13 s tolerance.
+    const double x_wrap_tolerance = GetParam() == ReferenceSolver::gsl_rk8pd ? 2e-13 : 1e-14;
     for (const ImpactEvent& e : res.trajectory.events) {
         ASSERT_EQ(e.kind, EventKind::wrap);
         EXPECT_EQ(e.target, -1);
-        // Measured: x wrap exact (2 s); y wrap 7e-16 s (adams), 5.0e-14 s (gsl).
-        if (e.id == 0) { ++wraps0; EXPECT_NEAR(e.t, 2.0, 1e-14); EXPECT_EQ(e.vn_in, 12.0); }
+        // Measured: x wrap exact (adams), 5.0e-14 s late (gsl); y wrap 7e-16 s (adams),
+        // 5.0e-14 s (gsl).
+        if (e.id == 0) { ++wraps0; t_x = e.t; EXPECT_NEAR(e.t, 2.0, x_wrap_tolerance); EXPECT_EQ(e.vn_in, 12.0); }
         if (e.id == 1) { ++wraps1; EXPECT_NEAR(e.t, t_y, 5e-13); }
         std::printf("[measured] wrap %s: particle %zu at %.17g s\n", to_string(GetParam()), e.id, e.t);
     }
@@ -287,7 +292,7 @@ TEST_P(Events, Wrap) {
     for (std::size_t k = 0; k < res.trajectory.t.size(); ++k) {
         const double t = res.trajectory.t[k];
         const State<double>& s = res.trajectory.samples[k];
-        const double x0 = t < 2.0 ? 1000.0 + 12.0 * t : 12.0 * (t - 2.0);
+        const double x0 = t < t_x ? 1000.0 + 12.0 * t : 12.0 * (t - 2.0);
         const double y1 = t < t_y ? 10.0 - 4.9 * t * t : 768.0 + 10.0 - 4.9 * t * t;
         err = std::max({err, std::fabs(s.x[0] - x0), std::fabs(s.y[1] - y1)});
     }
