@@ -340,12 +340,14 @@ private:
         const Bracket whole{ta_, tb, zero_as_positive(ga_[i]), zero_as_positive(gb_[i])};
         const auto exact = [&](double t) { return zero_as_positive(root_value(i, t)); };
         if (i < boundary_count_) {
-            // The guess on the step's cubic Hermite position: its error, h^4 |d4x/dt4| / 384,
-            // is ~1e-7 m for a 0.1 s step of these scenes, too coarse for the event, close
-            // enough to say where to look for it.
+            // The guess on the step's Hermite position: the quintic through the previous
+            // step when this segment has one, else the cubic of this step (its error,
+            // h^4 |d4x/dt4| / 384, is ~1e-7 m for a 0.1 s step of these scenes). Too coarse
+            // for the event either way, close enough to say where to look for it; the
+            // closer the guess, the fewer Newton iterations on the exact solution.
             const HermitePoint a = step_point(ta_, ya_, fa_), b = step_point(tb, yb, fb_);
             const auto cheap = [&](double t) {
-                const State4 yh = hermite_cubic(a, b, t);
+                const State4 yh = history_ >= 1 ? hermite_quintic(previous_, a, b, t) : hermite_cubic(a, b, t);
                 return zero_as_positive(boundary_value(*p_, i, yh.data()));
             };
             const double guess = brent_bracket(cheap, whole, kEventTimeTolerance).hi;
