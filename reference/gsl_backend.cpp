@@ -44,8 +44,8 @@ namespace {
 constexpr double kEventTimeTolerance = 1e-13;  // s
 // A sample is interpolated when the two interpolants differ by at most this fraction of
 // the step tolerance (hermite_dense.h). The fractions were chosen on book-text (40
-// particles, rtol 1e-13 to 1e-5; README "Reference cost"): stricter ones end more steps
-// on samples and cost more evaluations at every tolerance.
+// particles, rtol 1e-13 to 1e-5; README "What the reference costs"): stricter ones end
+// more steps on samples and cost more evaluations at every tolerance.
 constexpr double kTrust = 0.5;
 // The next step may pass samples when the interpolants agree this well in the middle of
 // the current one (the next step can be longer: the difference grows as h^6).
