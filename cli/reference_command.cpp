@@ -138,6 +138,7 @@ nlohmann::json stats_json(const ReferenceStats& s, std::size_t particles, double
             {"root_evals", s.root_evals},
             {"reinits", s.reinits},
             {"events", s.events},
+            {"interpolated_samples", s.interpolated},
             {"cpu_seconds", s.cpu_seconds},
             {"us_per_particle", particles ? 1e6 * s.cpu_seconds / double(particles) : 0.0},
             {"rhs_evals_per_particle_second", work > 0 ? double(s.rhs_evals) / work : 0.0}};
