@@ -29,13 +29,27 @@ inline T drag_magnitude(T half_rho, T speed, T area, T cd) {
 // Still-air drag on a particle moving with velocity (vx, vy): -v̂ · ½ρ|v|²ACd.
 // A zero velocity gives zero drag: the book's Normalize leaves a zero vector unchanged
 // (it divides by 1 when the length is zero), never 0/0.
+// In two halves, so that a loop can take the square roots of many particles in one pass
+// and the divisions in another (sim/fused_kick.cpp): norm, the divisor of the direction
+// (the speed, 1 for a zero one), and mag, the magnitude; then the force from them.
 template <class T>
-inline void drag_force(T vx, T vy, T half_rho, T area, T cd, T& fx, T& fy) {
+inline void drag_norm_and_magnitude(T vx, T vy, T half_rho, T area, T cd, T& norm, T& mag) {
     const T speed = std::sqrt(vx * vx + vy * vy);
-    const T mag = drag_magnitude(half_rho, speed, area, cd);
-    const T norm = speed > T(0) ? speed : T(1);
+    mag = drag_magnitude(half_rho, speed, area, cd);
+    norm = speed > T(0) ? speed : T(1);
+}
+
+template <class T>
+inline void drag_from_norm(T vx, T vy, T norm, T mag, T& fx, T& fy) {
     fx = (-vx / norm) * mag;
     fy = (-vy / norm) * mag;
+}
+
+template <class T>
+inline void drag_force(T vx, T vy, T half_rho, T area, T cd, T& fx, T& fy) {
+    T norm, mag;
+    drag_norm_and_magnitude(vx, vy, half_rho, area, cd, norm, mag);
+    drag_from_norm(vx, vy, norm, mag, fx, fy);
 }
 
 // The drag constant k of F = k|v|v (N s²/m²), for time scales and stability limits.

@@ -27,18 +27,22 @@ struct KickConstants {
     T h = T(0);
     T ground_y = T(0), restitution = T(0);  // folded ground
     double h_wide = 0.0;                    // the step in double (the listing's J / _TIMESTEP)
+    T width = T(0);                         // folded x wrap: the world's width
 };
 
 // The arrays are passed one by one as __restrict parameters (GCC honours restrict on
 // parameters, not on struct members), so that the loop vectorises.
 // Pow2: every mass a power of two (Properties::masses_powers_of_two), F·(1/m) for F/m.
+// Swap (with Prev): the new position goes to px, py and the one it moved from stays in
+// x, y (stored only where the ground moved it); the caller then swaps the arrays, so that
+// keeping the previous position costs no copy. WrapX: the wrap of x (sim/step.cpp's
+// wrap_kernel, the same two selects) on the new position.
 // Compiled for each instruction set path (sim/isa.h).
-template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2>
+template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2, bool Swap, bool WrapX>
 EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
-               const T* __restrict area,
                const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
                const T* __restrict iy, const unsigned char* __restrict hit, const T* __restrict radius,
-               T* __restrict x, T* __restrict y, T* __restrict vx, T* __restrict vy, T* __restrict px,
+               const T* __restrict drag_norm, const T* __restrict drag_mag, T* __restrict x, T* __restrict y, T* __restrict vx, T* __restrict vy, T* __restrict px,
                T* __restrict py) {
     constexpr bool folded_ground = Imp == Impacts::ground_replace || Imp == Impacts::ground_add;
     for (std::size_t i = 0; i < n; ++i) {
@@ -61,7 +65,7 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         }
         if constexpr (Drag == DragForm::clean) {
             T dx, dy;
-            drag_force(u, v, c.half_rho, area[i], c.cd, dx, dy);
+            drag_from_norm(u, v, drag_norm[i], drag_mag[i], dx, dy);
             fx += dx;
             fy += dy;
         } else if constexpr (Drag == DragForm::listing) {
@@ -87,9 +91,12 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
             fx += T(0);
             fy += ground_fy;
         }
-        if constexpr (Prev) {
+        if constexpr (Prev && !Swap) {
             px[i] = xi;
             py[i] = yi;
+        } else if constexpr (Swap && folded_ground) {
+            x[i] = xi;
+            y[i] = yi;
         }
         T ax, ay;
         if constexpr (Pow2) {
@@ -103,13 +110,44 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         const T nvy = v + ay * c.h;
         vx[i] = nvx;
         vy[i] = nvy;
-        x[i] = xi + nvx * c.h;
-        y[i] = yi + nvy * c.h;
+        T nx = xi + nvx * c.h;
+        const T ny = yi + nvy * c.h;
+        if constexpr (WrapX) {
+            nx = compare_select(nx > c.width, T(0), nx);
+            nx = compare_select(nx < T(0), c.width, nx);
+        }
+        if constexpr (Swap) {
+            px[i] = nx;
+            py[i] = ny;
+        } else {
+            x[i] = nx;
+            y[i] = ny;
+        }
     }
 }
 
-// Particles a folded ground looks at together (sim/ground_lane.h, any_ground_contact).
-constexpr std::size_t ground_chunk = 256;
+// Particles a folded ground looks at together (sim/ground_lane.h, any_ground_contact),
+// and that the drag's first pass (below) runs ahead of the kick.
+constexpr std::size_t pass_chunk = 256;
+
+// The first pass over m particles: the clean drag's divisor and magnitude into norm and
+// mag (sim/forces.h), and whether any particle meets the ground test (Ground). The square
+// roots of the drag then issue back to back here and the two divisions per particle in
+// the kick's pass: in one loop each division waits for its particle's root, and the
+// divider, which both share, idles between them.
+template <class T, DragForm Drag, bool Ground>
+EULERLAB_HOT_INLINE inline bool first_pass(std::size_t m, const KickConstants<T> c, const T* __restrict area,
+                                           const T* __restrict radius, const T* __restrict y,
+                                           const T* __restrict vx, const T* __restrict vy, T* __restrict norm,
+                                           T* __restrict mag) {
+    decltype(ground_test_bit(T(0), T(0), T(0), T(0), T(0))) any = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+        if constexpr (Drag == DragForm::clean)
+            drag_norm_and_magnitude(vx[i], vy[i], c.half_rho, area[i], c.cd, norm[i], mag[i]);
+        if constexpr (Ground) any |= ground_test_bit(c.ground_y, radius[i], y[i], vx[i], vy[i]);
+    }
+    return any != 0;
+}
 
 // p + i, or null for an array the plan does not have.
 template <class P>
@@ -125,8 +163,9 @@ void with_bool(bool b, F&& f) {
 }
 
 // imp: what the loop does with impacts; the folded ground needs imp ground_*.
+// wrap_x: fold the wrap of x into the loop (the folded ground's path only).
 template <class T>
-bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wide) {
+bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wide, bool wrap_x) {
     const Plan<T>& p = *w.plan;
     if (p.wind && p.wind->model == WindModel::relative) return false;
     // The listing's drag exists only in float plans (sim/plan.cpp); should a double plan
@@ -161,41 +200,53 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
         c.ground_y = p.ground->y;
         c.restitution = p.ground->restitution;
         c.h_wide = h_wide;
+        c.width = static_cast<T>(p.world.width);
     }
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
     const T* wind_force = p.wind ? p.wind->force.data() : nullptr;
     const auto run = [&](auto gravity, auto wind, auto prev, auto drag_c, auto imp_c) {
-        const auto go = [&](auto pow2) {
+        constexpr bool ground_path = decltype(imp_c)::value == Impacts::ground_replace ||
+                                     decltype(imp_c)::value == Impacts::ground_add;
+        // The folded ground's path swaps the positions with the previous ones (kick_loop).
+        constexpr bool swap = ground_path && decltype(prev)::value;
+        const auto go = [&](auto pow2, auto wrap) {
             with_active_isa([&]() EULERLAB_HOT_INLINE {
+                constexpr DragForm drag_form = decltype(drag_c)::value;
+                constexpr bool ground_test_first = decltype(imp_c)::value == Impacts::ground_replace;
+                alignas(32) T drag_norm[pass_chunk], drag_mag[pass_chunk];
                 // Particles [i0, i0 + m) with impacts imp_here.
                 const auto loop = [&](auto imp_here, std::size_t i0, std::size_t m) EULERLAB_HOT_INLINE {
-                    kick_loop<T, decltype(gravity)::value, decltype(drag_c)::value, decltype(wind)::value,
-                              decltype(imp_here)::value, decltype(prev)::value, decltype(pow2)::value>(
-                        m, c, p.props.mass.data() + i0, p.props.inv_mass.data() + i0, p.props.area.data() + i0,
+                    kick_loop<T, decltype(gravity)::value, drag_form, decltype(wind)::value,
+                              decltype(imp_here)::value, decltype(prev)::value, decltype(pow2)::value, swap,
+                              decltype(wrap)::value>(
+                        m, c, p.props.mass.data() + i0, p.props.inv_mass.data() + i0,
                         offset(area_wide, i0), offset(wind_force, i0), sc.ix.data() + i0, sc.iy.data() + i0,
-                        sc.hit.data() + i0, p.props.radius.data() + i0, s.x.data() + i0, s.y.data() + i0,
-                        s.vx.data() + i0, s.vy.data() + i0, w.px.data() + i0, w.py.data() + i0);
+                        sc.hit.data() + i0, p.props.radius.data() + i0, drag_norm, drag_mag, s.x.data() + i0,
+                        s.y.data() + i0, s.vx.data() + i0, s.vy.data() + i0, w.px.data() + i0, w.py.data() + i0);
                 };
                 const std::size_t n = s.size();
-                if constexpr (decltype(imp_c)::value == Impacts::ground_replace) {
+                for (std::size_t i0 = 0; i0 < n; i0 += pass_chunk) {
+                    const std::size_t m = std::min(pass_chunk, n - i0);
+                    const bool any = first_pass<T, drag_form, ground_test_first>(
+                        m, c, p.props.area.data() + i0, p.props.radius.data() + i0, s.y.data() + i0,
+                        s.vx.data() + i0, s.vy.data() + i0, drag_norm, drag_mag);
                     // A chunk where no particle meets the ground is the loop without impacts:
                     // the selects keep the loads and the position, the same bits without the
                     // division of the impact force in every lane.
-                    for (std::size_t i0 = 0; i0 < n; i0 += ground_chunk) {
-                        const std::size_t m = std::min(ground_chunk, n - i0);
-                        if (any_ground_contact(m, c.ground_y, p.props.radius.data() + i0, s.y.data() + i0,
-                                               s.vx.data() + i0, s.vy.data() + i0))
-                            loop(imp_c, i0, m);
-                        else
-                            loop(std::integral_constant<Impacts, Impacts::none>{}, i0, m);
-                    }
-                } else {
-                    loop(imp_c, 0, n);
+                    if (!ground_test_first || any) loop(imp_c, i0, m);
+                    else loop(std::integral_constant<Impacts, Impacts::none>{}, i0, m);
                 }
             });
+            if constexpr (swap) {
+                s.x.swap(w.px);
+                s.y.swap(w.py);
+            }
         };
-        with_bool<T>(p.props.masses_powers_of_two, go);
+        with_bool<T>(p.props.masses_powers_of_two, [&](auto pow2) {
+            if constexpr (ground_path) with_bool<T>(wrap_x, [&](auto wrap) { go(pow2, wrap); });
+            else go(pow2, std::false_type{});
+        });
     };
     const auto with_drag_and_impacts = [&](auto gravity, auto wind, auto prev) {
         const auto with_impacts = [&](auto drag_c) {
@@ -233,7 +284,7 @@ template <class T>
 bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
     const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
     const Impacts imp = !impacts_as_forces ? Impacts::none : keep ? Impacts::add : Impacts::replace;
-    return fused_update(w, h, imp, keep_previous, double(h));
+    return fused_update(w, h, imp, keep_previous, double(h), false);
 }
 
 template <class T>
@@ -242,7 +293,7 @@ bool fused_ground_kick_then_drift(World<T>& w, T h, double h_wide, bool book) {
     // slower than the two passes in SSE2, which has no blend instruction for the selects.
     if (std::is_same_v<T, double> && active_isa() == Isa::baseline) return false;
     const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
-    return fused_update(w, h, keep ? Impacts::ground_add : Impacts::ground_replace, book, h_wide);
+    return fused_update(w, h, keep ? Impacts::ground_add : Impacts::ground_replace, book, h_wide, w.plan->world.wrap_x);
 }
 
 template bool fused_kick_then_drift(World<float>&, float, bool, bool);

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
 #include "sim/forces.h"
 #include "sim/isa.h"
@@ -27,14 +29,12 @@ EULERLAB_HOT_INLINE inline bool ground_test(T contact_y, T y, T vx, T vy) {
     return (y <= contact_y) & (vn < T(0));
 }
 
-// Whether any of n particles meets the ground test (branch-free, it vectorises).
+// The ground test as an integer lane of T's width, for an OR over many particles: the
+// compare's mask then needs no narrowing to another width before the OR.
 template <class T>
-EULERLAB_HOT_INLINE inline bool any_ground_contact(std::size_t n, T ground_y, const T* __restrict radius,
-                                                   const T* __restrict y, const T* __restrict vx,
-                                                   const T* __restrict vy) {
-    unsigned any = 0;
-    for (std::size_t i = 0; i < n; ++i) any |= unsigned(ground_test(ground_y + radius[i], y[i], vx[i], vy[i]));
-    return any != 0;
+EULERLAB_HOT_INLINE inline auto ground_test_bit(T ground_y, T radius, T y, T vx, T vy) {
+    using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+    return U(ground_test(ground_y + radius, y, vx, vy));
 }
 
 template <class T, ResponseMode R, bool Quirks, bool Listing>
