@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "sim/forces.h"
@@ -27,7 +28,11 @@ struct KickConstants {
     T h = T(0);
     T ground_y = T(0), restitution = T(0);  // folded ground
     double h_wide = 0.0;                    // the step in double (the listing's J / _TIMESTEP)
-    T width = T(0);                         // folded x wrap: the world's width
+    // The folded wrap (sim/step.cpp's wrap_kernel, the same two selects per axis): a
+    // coordinate above hi becomes 0, then one below lo becomes the extent. An axis that
+    // does not wrap has hi = +inf and lo = -inf, and both selects keep the coordinate.
+    T x_hi = T(0), x_lo = T(0), width = T(0);
+    T y_hi = T(0), y_lo = T(0), height = T(0);
 };
 
 // The arrays are passed one by one as __restrict parameters (GCC honours restrict on
@@ -35,10 +40,12 @@ struct KickConstants {
 // Pow2: every mass a power of two (Properties::masses_powers_of_two), F·(1/m) for F/m.
 // Swap (with Prev): the new position goes to px, py and the one it moved from stays in
 // x, y (stored only where the ground moved it); the caller then swaps the arrays, so that
-// keeping the previous position costs no copy. WrapX: the wrap of x (sim/step.cpp's
-// wrap_kernel, the same two selects) on the new position.
+// keeping the previous position costs no copy. Wrap: the wrap of the new position
+// (KickConstants). Uniform: every particle has the same properties
+// (Properties::uniform), read from the first particle, once.
 // Compiled for each instruction set path (sim/isa.h).
-template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2, bool Swap, bool WrapX>
+template <class T, bool Gravity, DragForm Drag, bool Wind, Impacts Imp, bool Prev, bool Pow2, bool Swap, bool Wrap,
+          bool Uniform>
 EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> c, const T* __restrict m, const T* __restrict inv_m,
                const double* __restrict area_wide, const T* __restrict wind_force, const T* __restrict ix,
                const T* __restrict iy, const unsigned char* __restrict hit, const T* __restrict radius,
@@ -46,6 +53,7 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
                T* __restrict py) {
     constexpr bool folded_ground = Imp == Impacts::ground_replace || Imp == Impacts::ground_add;
     for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = Uniform ? 0 : i;  // the particle's properties
         const T u = vx[i], v = vy[i];
         // The ground stage's lane first, as the stage would have run before the loads; it
         // reads the previous positions of the last step (the book integrator's quirk: Prev).
@@ -53,12 +61,12 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         bool on = false;
         if constexpr (folded_ground) {
             ground_lane<T, ResponseMode::force, Prev, Drag == DragForm::listing>(
-                c.ground_y, c.restitution, c.h, c.h_wide, radius[i], m[i], px[i], py[i], u, v, xi, yi, ground_fy, on);
+                c.ground_y, c.restitution, c.h, c.h_wide, radius[j], m[j], px[i], py[i], u, v, xi, yi, ground_fy, on);
         }
         T fx, fy;
         if constexpr (Gravity) {
-            fx = m[i] * c.gx;
-            fy = m[i] * c.gy;
+            fx = m[j] * c.gx;
+            fy = m[j] * c.gy;
         } else {
             fx = T(0);
             fy = T(0);
@@ -70,13 +78,13 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
             fy += dy;
         } else if constexpr (Drag == DragForm::listing) {
             float dx, dy;
-            listing::drag(*c.listing, area_wide[i], u, v, dx, dy);
+            listing::drag(*c.listing, area_wide[j], u, v, dx, dy);
             fx += dx;
             fy += dy;
         }
         if constexpr (Wind) {
-            fx += wind_force[i] * c.wind_x;
-            fy += wind_force[i] * c.wind_y;
+            fx += wind_force[j] * c.wind_x;
+            fy += wind_force[j] * c.wind_y;
         }
         if constexpr (Imp == Impacts::replace) {
             fx = lane_select(hit[i] != 0, ix[i], fx);
@@ -100,11 +108,11 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         }
         T ax, ay;
         if constexpr (Pow2) {
-            ax = fx * inv_m[i];
-            ay = fy * inv_m[i];
+            ax = fx * inv_m[j];
+            ay = fy * inv_m[j];
         } else {
-            ax = fx / m[i];
-            ay = fy / m[i];
+            ax = fx / m[j];
+            ay = fy / m[j];
         }
         const T nvx = u + ax * c.h;
         const T nvy = v + ay * c.h;
@@ -112,16 +120,19 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         vy[i] = nvy;
         T nx = xi + nvx * c.h;
         const T ny = yi + nvy * c.h;
-        if constexpr (WrapX) {
-            nx = compare_select(nx > c.width, T(0), nx);
-            nx = compare_select(nx < T(0), c.width, nx);
+        T wy = ny;
+        if constexpr (Wrap) {
+            nx = compare_select(nx > c.x_hi, T(0), nx);
+            nx = compare_select(nx < c.x_lo, c.width, nx);
+            wy = compare_select(wy > c.y_hi, T(0), wy);
+            wy = compare_select(wy < c.y_lo, c.height, wy);
         }
         if constexpr (Swap) {
             px[i] = nx;
-            py[i] = ny;
+            py[i] = wy;
         } else {
             x[i] = nx;
-            y[i] = ny;
+            y[i] = wy;
         }
     }
 }
@@ -135,16 +146,17 @@ constexpr std::size_t pass_chunk = 256;
 // roots of the drag then issue back to back here and the two divisions per particle in
 // the kick's pass: in one loop each division waits for its particle's root, and the
 // divider, which both share, idles between them.
-template <class T, DragForm Drag, bool Ground>
+template <class T, DragForm Drag, bool Ground, bool Uniform>
 EULERLAB_HOT_INLINE inline bool first_pass(std::size_t m, const KickConstants<T> c, const T* __restrict area,
                                            const T* __restrict radius, const T* __restrict y,
                                            const T* __restrict vx, const T* __restrict vy, T* __restrict norm,
                                            T* __restrict mag) {
     decltype(ground_test_bit(T(0), T(0), T(0), T(0), T(0))) any = 0;
     for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t j = Uniform ? 0 : i;
         if constexpr (Drag == DragForm::clean)
-            drag_norm_and_magnitude(vx[i], vy[i], c.half_rho, area[i], c.cd, norm[i], mag[i]);
-        if constexpr (Ground) any |= ground_test_bit(c.ground_y, radius[i], y[i], vx[i], vy[i]);
+            drag_norm_and_magnitude(vx[i], vy[i], c.half_rho, area[j], c.cd, norm[i], mag[i]);
+        if constexpr (Ground) any |= ground_test_bit(c.ground_y, radius[j], y[i], vx[i], vy[i]);
     }
     return any != 0;
 }
@@ -163,9 +175,8 @@ void with_bool(bool b, F&& f) {
 }
 
 // imp: what the loop does with impacts; the folded ground needs imp ground_*.
-// wrap_x: fold the wrap of x into the loop (the folded ground's path only).
 template <class T>
-bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wide, bool wrap_x) {
+bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wide) {
     const Plan<T>& p = *w.plan;
     if (p.wind && p.wind->model == WindModel::relative) return false;
     // The listing's drag exists only in float plans (sim/plan.cpp); should a double plan
@@ -200,7 +211,13 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
         c.ground_y = p.ground->y;
         c.restitution = p.ground->restitution;
         c.h_wide = h_wide;
+        constexpr T inf = std::numeric_limits<T>::infinity();
         c.width = static_cast<T>(p.world.width);
+        c.height = static_cast<T>(p.world.height);
+        c.x_hi = p.world.wrap_x ? c.width : inf;
+        c.x_lo = p.world.wrap_x ? T(0) : -inf;
+        c.y_hi = p.world.wrap_y ? c.height : inf;
+        c.y_lo = p.world.wrap_y ? T(0) : -inf;
     }
     State<T>& s = w.state;
     StepScratch<T>& sc = w.scratch;
@@ -210,7 +227,7 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
                                      decltype(imp_c)::value == Impacts::ground_add;
         // The folded ground's path swaps the positions with the previous ones (kick_loop).
         constexpr bool swap = ground_path && decltype(prev)::value;
-        const auto go = [&](auto pow2, auto wrap) {
+        const auto go = [&](auto pow2, auto uniform) {
             with_active_isa([&]() EULERLAB_HOT_INLINE {
                 constexpr DragForm drag_form = decltype(drag_c)::value;
                 constexpr bool ground_test_first = decltype(imp_c)::value == Impacts::ground_replace;
@@ -219,7 +236,7 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
                 const auto loop = [&](auto imp_here, std::size_t i0, std::size_t m) EULERLAB_HOT_INLINE {
                     kick_loop<T, decltype(gravity)::value, drag_form, decltype(wind)::value,
                               decltype(imp_here)::value, decltype(prev)::value, decltype(pow2)::value, swap,
-                              decltype(wrap)::value>(
+                              ground_path, decltype(uniform)::value>(
                         m, c, p.props.mass.data() + i0, p.props.inv_mass.data() + i0,
                         offset(area_wide, i0), offset(wind_force, i0), sc.ix.data() + i0, sc.iy.data() + i0,
                         sc.hit.data() + i0, p.props.radius.data() + i0, drag_norm, drag_mag, s.x.data() + i0,
@@ -228,7 +245,7 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
                 const std::size_t n = s.size();
                 for (std::size_t i0 = 0; i0 < n; i0 += pass_chunk) {
                     const std::size_t m = std::min(pass_chunk, n - i0);
-                    const bool any = first_pass<T, drag_form, ground_test_first>(
+                    const bool any = first_pass<T, drag_form, ground_test_first, decltype(uniform)::value>(
                         m, c, p.props.area.data() + i0, p.props.radius.data() + i0, s.y.data() + i0,
                         s.vx.data() + i0, s.vy.data() + i0, drag_norm, drag_mag);
                     // A chunk where no particle meets the ground is the loop without impacts:
@@ -244,7 +261,7 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
             }
         };
         with_bool<T>(p.props.masses_powers_of_two, [&](auto pow2) {
-            if constexpr (ground_path) with_bool<T>(wrap_x, [&](auto wrap) { go(pow2, wrap); });
+            if constexpr (ground_path) with_bool<T>(p.props.uniform, [&](auto uniform) { go(pow2, uniform); });
             else go(pow2, std::false_type{});
         });
     };
@@ -284,7 +301,7 @@ template <class T>
 bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_previous) {
     const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
     const Impacts imp = !impacts_as_forces ? Impacts::none : keep ? Impacts::add : Impacts::replace;
-    return fused_update(w, h, imp, keep_previous, double(h), false);
+    return fused_update(w, h, imp, keep_previous, double(h));
 }
 
 template <class T>
@@ -293,7 +310,7 @@ bool fused_ground_kick_then_drift(World<T>& w, T h, double h_wide, bool book) {
     // slower than the two passes in SSE2, which has no blend instruction for the selects.
     if (std::is_same_v<T, double> && active_isa() == Isa::baseline) return false;
     const bool keep = w.plan->run.contact_loads == ContactLoads::keep;
-    return fused_update(w, h, keep ? Impacts::ground_add : Impacts::ground_replace, book, h_wide, w.plan->world.wrap_x);
+    return fused_update(w, h, keep ? Impacts::ground_add : Impacts::ground_replace, book, h_wide);
 }
 
 template bool fused_kick_then_drift(World<float>&, float, bool, bool);

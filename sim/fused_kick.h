@@ -24,10 +24,10 @@ bool fused_kick_then_drift(World<T>& w, T h, bool impacts_as_forces, bool keep_p
 // no events recorded: one pass instead of the ground stage's and the kick's (the ground's
 // lane is sim/ground_lane.h, so the bits are those of the two stages). book: the book
 // integrator (the listing's x quirk and prev = p), else semi-implicit Euler. h_wide as
-// for discrete_contacts. The loop also wraps x where the world wraps x (never y: the
-// caller wraps y). With the book integrator the positions and the previous positions
-// trade arrays (State::x with World::px, y with py) instead of copying one into the
-// other. True if it did the update, the ground test and the x wrap.
+// for discrete_contacts. The loop also wraps the new positions (wrap_positions without
+// events). With the book integrator the positions and the previous positions trade
+// arrays (State::x with World::px, y with py) instead of copying one into the other.
+// True if it did the update, the ground test and the wrap.
 template <class T>
 bool fused_ground_kick_then_drift(World<T>& w, T h, double h_wide, bool book);
 

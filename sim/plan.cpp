@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "sim/forces.h"
@@ -12,6 +13,19 @@
 namespace eulerlab {
 
 namespace {
+
+// Whether every element has the first one's bits (true for none or one).
+template <class V>
+bool all_same_bits(const V& v) {
+    return std::all_of(v.begin(), v.end(), [&v](const auto& e) { return std::memcmp(&e, &v.front(), sizeof e) == 0; });
+}
+
+template <class T>
+bool uniform_properties(const Plan<T>& plan) {
+    return all_same_bits(plan.props.mass) && all_same_bits(plan.props.inv_mass) && all_same_bits(plan.props.radius) &&
+           all_same_bits(plan.props.area) && (!plan.wind || all_same_bits(plan.wind->force)) &&
+           (!plan.listing || all_same_bits(plan.listing->area));
+}
 
 // The book's GetRandomNumber(min, max) gives integers in [min, max]; the real-valued
 // variant is uniform in [min, max).
@@ -183,6 +197,7 @@ Plan<T> compile_plan(const Scene& scene) {
         plan.ground = GroundEffect<T>{static_cast<T>(scene.ground->y),
                                       static_cast<T>(scene.ground->restitution)};
     }
+    plan.props.uniform = uniform_properties(plan);
     const std::size_t no = layout.obstacle_center.size();
     for (std::size_t k = 0; k < no; ++k) {
         plan.obstacles.cx.push_back(static_cast<T>(layout.obstacle_center[k].x));
@@ -213,6 +228,7 @@ Plan<T> slice_plan(const Plan<T>& plan, std::size_t begin, std::size_t end) {
         keep_range(*v, begin, end);
     if (p.wind) keep_range(p.wind->force, begin, end);
     if (p.listing) keep_range(p.listing->area, begin, end);
+    p.props.uniform = uniform_properties(p);
     return p;
 }
 

@@ -32,6 +32,11 @@ struct Properties {
     // Every mass and its inverse a normal power of two (the presets' 1 kg): then f/m and
     // f·(1/m) are the same real number, rounded once, so the kick multiplies (same bits).
     bool masses_powers_of_two = false;
+    // Every particle has the same bits in each of these arrays, in the book wind's force
+    // and in the listing's area (as the presets' particles do): a loop may then read the
+    // first particle's once (sim/fused_kick.cpp). Set by compile_plan and slice_plan;
+    // code that edits the arrays of a compiled plan must clear it.
+    bool uniform = false;
     std::size_t size() const { return mass.size(); }
 };
 

@@ -30,13 +30,13 @@ EULERLAB_HOT_INLINE inline void wrap_kernel(std::size_t n, T extent, T* __restri
 }  // namespace
 
 template <class T>
-void wrap_positions(World<T>& w, double t, bool x) {
+void wrap_positions(World<T>& w, double t) {
     const WorldDef& wd = w.plan->world;
     State<T>& s = w.state;
     const std::size_t n = s.size();
     if (!w.record_events) {
         with_active_isa([&]() EULERLAB_HOT_INLINE {
-            if (wd.wrap_x && x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
+            if (wd.wrap_x) wrap_kernel(n, static_cast<T>(wd.width), s.x.data());
             if (wd.wrap_y) wrap_kernel(n, static_cast<T>(wd.height), s.y.data());
         });
         return;
@@ -54,7 +54,7 @@ void wrap_positions(World<T>& w, double t, bool x) {
             }
         }
     };
-    if (wd.wrap_x && x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
+    if (wd.wrap_x) wrap_axis(s.x, s.vx, static_cast<T>(wd.width));
     if (wd.wrap_y) wrap_axis(s.y, s.vy, static_cast<T>(wd.height));
 }
 
@@ -74,13 +74,11 @@ void full_step(World<T>& w, IntegratorKind kind, double t, T h, double h_wide) {
     const bool swept = p.run.collisions == CollisionMode::swept;
     const bool discrete = contacts && !swept;
     const bool impacts_as_forces = discrete && p.response == ResponseMode::force;
-    // The ground alone, no events: its test folded into the kick, one pass over the block.
+    // The ground alone, no events: its test and the wrap folded into the kick.
     const bool symplectic = kind == IntegratorKind::book || kind == IntegratorKind::symplectic;
     if (impacts_as_forces && symplectic && !w.record_events && p.obstacles.size() == 0 &&
-        fused_ground_kick_then_drift(w, h, h_wide, kind == IntegratorKind::book)) {
-        if (p.world.wrap_y) wrap_positions(w, t + static_cast<double>(h), false);  // x: wrapped in the loop
-        return;
-    }
+        fused_ground_kick_then_drift(w, h, h_wide, kind == IntegratorKind::book))
+        return;  // the loop has wrapped the positions too
     if (discrete) discrete_contacts(w, t, h, h_wide, kind == IntegratorKind::book);
     if (swept && contacts) {
         std::copy(w.state.x.begin(), w.state.x.end(), w.scratch.x0.begin());
@@ -123,7 +121,7 @@ template void step_stages(World<float>&, IntegratorKind, double, float);
 template void step_stages(World<double>&, IntegratorKind, double, double);
 template void step(World<float>&);
 template void step(World<double>&);
-template void wrap_positions(World<float>&, double, bool);
-template void wrap_positions(World<double>&, double, bool);
+template void wrap_positions(World<float>&, double);
+template void wrap_positions(World<double>&, double);
 
 }  // namespace eulerlab

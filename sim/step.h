@@ -26,10 +26,9 @@ template <class T>
 void step(World<T>& w);
 
 // Stage 5 on its own (for the stage benchmarks): positions that left the window re-enter
-// at the opposite edge, with a wrap event at time t when events are recorded. x false:
-// y only (the loop that folds the ground in has wrapped x; no events are recorded then).
+// at the opposite edge, with a wrap event at time t when events are recorded.
 template <class T>
-void wrap_positions(World<T>& w, double t, bool x = true);
+void wrap_positions(World<T>& w, double t);
 
 // Stages 1-6 once, with step h from time t, by integrator `kind` (the building block of
 // the substep and adaptive integrators).
@@ -40,7 +39,7 @@ extern template void step_stages(World<float>&, IntegratorKind, double, float);
 extern template void step_stages(World<double>&, IntegratorKind, double, double);
 extern template void step(World<float>&);
 extern template void step(World<double>&);
-extern template void wrap_positions(World<float>&, double, bool);
-extern template void wrap_positions(World<double>&, double, bool);
+extern template void wrap_positions(World<float>&, double);
+extern template void wrap_positions(World<double>&, double);
 
 }  // namespace eulerlab

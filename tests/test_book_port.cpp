@@ -23,10 +23,7 @@ Scene preset_scene(const std::string& preset, std::vector<std::string> overrides
 
 // Returns the wraps the port made (a jump of more than half the window in x or y).
 template <class T>
-long long expect_identical_runs(const std::string& preset, int steps, const std::string& scalar,
-                                std::vector<std::string> overrides = {}) {
-    overrides.push_back("run.scalar=\"" + scalar + "\"");
-    const Scene scene = preset_scene(preset, overrides);
+long long expect_identical_runs(const Scene& scene, int steps, const std::string& preset) {
     const Plan<T> plan = compile_plan<T>(scene);
     EXPECT_EQ(plan.run.integrator, IntegratorKind::book);
     EXPECT_EQ(plan.response, ResponseMode::force);
@@ -54,6 +51,31 @@ long long expect_identical_runs(const std::string& preset, int steps, const std:
     // The comparison covered impacts, not only free fall.
     EXPECT_GT(contacts, 1000) << preset;
     return wraps;
+}
+
+template <class T>
+long long expect_identical_runs(const std::string& preset, int steps, const std::string& scalar,
+                                std::vector<std::string> overrides = {}) {
+    overrides.push_back("run.scalar=\"" + scalar + "\"");
+    return expect_identical_runs<T>(preset_scene(preset, overrides), steps, preset);
+}
+
+// The preset's particles and, beside them, particles of other masses and sizes near the
+// ground: Properties::uniform is false, and the folded ground's loop must read each
+// particle's own properties (with the preset alone it reads the first particle's).
+template <class T>
+void expect_mixed_particles_match_port(const std::string& scalar) {
+    Scene scene = preset_scene("book-code.toml", {"obstacles.count=0", "particles.count=300",
+                                                  "run.scalar=\"" + scalar + "\""});
+    EXPECT_TRUE(compile_plan<T>(scene).props.uniform);
+    for (int k = 0; k < 60; ++k)
+        add_particle(scene, {20.0 + 16.0 * k, 101.0 + 9.0 * (k % 5)}, {2.0 - k % 3, -1.0 * (k % 7)},
+                     k % 2 ? 3.0 : 0.5, 0.05 + 0.05 * (k % 4));
+    const Plan<T> plan = compile_plan<T>(scene);
+    EXPECT_FALSE(plan.props.uniform);
+    EXPECT_FALSE(slice_plan(plan, 0, plan.particle_count()).props.uniform);
+    EXPECT_TRUE(slice_plan(plan, 60, 360).props.uniform);  // the preset's alone (after the listed ones)
+    expect_identical_runs<T>(scene, 300, "book-code.toml with mixed particles, " + scalar);
 }
 
 TEST(BookPort, FastPathMatchesPortBookTextListing) { expect_identical_runs<float>("book-text.toml", 300, "listing"); }
@@ -86,6 +108,10 @@ TEST(BookPort, FastPathMatchesPortWithoutObstaclesFloat) {
 TEST(BookPort, FastPathMatchesPortWithoutObstaclesDouble) {
     expect_identical_runs<double>("book-code.toml", 300, "double", {"obstacles.count=0"});
 }
+
+TEST(BookPort, MixedParticlesMatchPortWithoutObstaclesListing) { expect_mixed_particles_match_port<float>("listing"); }
+TEST(BookPort, MixedParticlesMatchPortWithoutObstaclesFloat) { expect_mixed_particles_match_port<float>("float"); }
+TEST(BookPort, MixedParticlesMatchPortWithoutObstaclesDouble) { expect_mixed_particles_match_port<double>("double"); }
 
 TEST(BookPort, FastPathMatchesPortWhenUnitsWrapListing) { expect_wrapping_runs("listing"); }
 TEST(BookPort, FastPathMatchesPortWhenUnitsWrapFloat) { expect_wrapping_runs("float"); }
