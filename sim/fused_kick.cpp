@@ -243,6 +243,10 @@ bool fused_update(World<T>& w, T h, Impacts imp, bool keep_previous, double h_wi
                         s.y.data() + i0, s.vx.data() + i0, s.vy.data() + i0, w.px.data() + i0, w.py.data() + i0);
                 };
                 const std::size_t n = s.size();
+                if constexpr (drag_form != DragForm::clean && !ground_test_first) {
+                    loop(imp_c, 0, n);  // no first pass: one loop over the block
+                    return;
+                }
                 for (std::size_t i0 = 0; i0 < n; i0 += pass_chunk) {
                     const std::size_t m = std::min(pass_chunk, n - i0);
                     const bool any = first_pass<T, drag_form, ground_test_first, decltype(uniform)::value>(
