@@ -102,7 +102,7 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         if constexpr (Prev && !Swap) {
             px[i] = xi;
             py[i] = yi;
-        } else if constexpr (Swap && folded_ground) {
+        } else if constexpr (Wrap && folded_ground) {  // the drift's pass starts from here
             x[i] = xi;
             y[i] = yi;
         }
@@ -118,21 +118,29 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         const T nvy = v + ay * c.h;
         vx[i] = nvx;
         vy[i] = nvy;
-        T nx = xi + nvx * c.h;
-        const T ny = yi + nvy * c.h;
-        T wy = ny;
-        if constexpr (Wrap) {
+        if constexpr (!Wrap) {
+            x[i] = xi + nvx * c.h;
+            y[i] = yi + nvy * c.h;
+        }
+    }
+    if constexpr (Wrap) {
+        // The drift and the wrap in a pass of their own over the velocities just stored:
+        // in the kick's loop they lengthen the chain behind each division, and fewer
+        // particles' divisions are in flight at once.
+        for (std::size_t i = 0; i < n; ++i) {
+            T nx = x[i] + vx[i] * c.h;
+            T ny = y[i] + vy[i] * c.h;
             nx = compare_select(nx > c.x_hi, T(0), nx);
             nx = compare_select(nx < c.x_lo, c.width, nx);
-            wy = compare_select(wy > c.y_hi, T(0), wy);
-            wy = compare_select(wy < c.y_lo, c.height, wy);
-        }
-        if constexpr (Swap) {
-            px[i] = nx;
-            py[i] = wy;
-        } else {
-            x[i] = nx;
-            y[i] = wy;
+            ny = compare_select(ny > c.y_hi, T(0), ny);
+            ny = compare_select(ny < c.y_lo, c.height, ny);
+            if constexpr (Swap) {
+                px[i] = nx;
+                py[i] = ny;
+            } else {
+                x[i] = nx;
+                y[i] = ny;
+            }
         }
     }
 }
