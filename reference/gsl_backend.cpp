@@ -45,7 +45,8 @@ constexpr double kEventTimeTolerance = 1e-13;  // s
 // A sample is interpolated when the two interpolants differ by at most this fraction of
 // the step tolerance (hermite_dense.h). The fractions were chosen on book-text (40
 // particles, rtol 1e-13 to 1e-5; README "What the reference costs"): stricter ones end
-// more steps on samples and cost more evaluations at every tolerance.
+// more steps on samples; 1/100 and 1/10, for instance, cost 6,035 evaluations against
+// 5,950 at rtol 1e-13 and 4,428 against 4,281 at 1e-6 (5,368 against 5,401 at 1e-10).
 constexpr double kTrust = 0.5;
 // The next step may pass samples when the interpolants agree this well in the middle of
 // the current one (the next step can be longer: the difference grows as h^6).

@@ -9,6 +9,7 @@
 #include "sim/ground_lane.h"
 #include "sim/isa.h"
 #include "sim/lane_select.h"
+#include "sim/wrap_lane.h"
 
 namespace eulerlab {
 
@@ -28,9 +29,8 @@ struct KickConstants {
     T h = T(0);
     T ground_y = T(0), restitution = T(0);  // folded ground
     double h_wide = 0.0;                    // the step in double (the listing's J / _TIMESTEP)
-    // The folded wrap (sim/step.cpp's wrap_kernel, the same two selects per axis): a
-    // coordinate above hi becomes 0, then one below lo becomes the extent. An axis that
-    // does not wrap has hi = +inf and lo = -inf, and both selects keep the coordinate.
+    // The folded wrap's bounds (sim/wrap_lane.h): an axis that does not wrap has
+    // hi = +inf and lo = -inf, and both selects keep the coordinate.
     T x_hi = T(0), x_lo = T(0), width = T(0);
     T y_hi = T(0), y_lo = T(0), height = T(0);
 };
@@ -128,12 +128,8 @@ EULERLAB_HOT_INLINE inline void kick_loop(std::size_t n, const KickConstants<T> 
         // in the kick's loop they lengthen the chain behind each division, and fewer
         // particles' divisions are in flight at once.
         for (std::size_t i = 0; i < n; ++i) {
-            T nx = x[i] + vx[i] * c.h;
-            T ny = y[i] + vy[i] * c.h;
-            nx = compare_select(nx > c.x_hi, T(0), nx);
-            nx = compare_select(nx < c.x_lo, c.width, nx);
-            ny = compare_select(ny > c.y_hi, T(0), ny);
-            ny = compare_select(ny < c.y_lo, c.height, ny);
+            const T nx = wrap_lane(x[i] + vx[i] * c.h, c.x_hi, c.x_lo, c.width);
+            const T ny = wrap_lane(y[i] + vy[i] * c.h, c.y_hi, c.y_lo, c.height);
             if constexpr (Swap) {
                 px[i] = nx;
                 py[i] = ny;

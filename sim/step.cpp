@@ -8,23 +8,19 @@
 #include "sim/fused_kick.h"
 #include "sim/integrators.h"
 #include "sim/isa.h"
-#include "sim/lane_select.h"
 #include "sim/run.h"
 #include "sim/split_contacts.h"
+#include "sim/wrap_lane.h"
 
 namespace eulerlab {
 
 namespace {
 
-// The wrap of one axis without events, branch-free (it vectorises): the same two tests
-// in the same order as wrap_positions' loop, each keeping one of two values. Compiled for
-// each instruction set path (sim/isa.h).
+// The wrap of one axis without events (sim/wrap_lane.h). Compiled for each instruction
+// set path (sim/isa.h).
 template <class T>
 EULERLAB_HOT_INLINE inline void wrap_kernel(std::size_t n, T extent, T* __restrict pos) {
-    for (std::size_t i = 0; i < n; ++i) {
-        T p = compare_select(pos[i] > extent, T(0), pos[i]);
-        pos[i] = compare_select(p < T(0), extent, p);
-    }
+    for (std::size_t i = 0; i < n; ++i) pos[i] = wrap_lane(pos[i], extent, T(0), extent);
 }
 
 }  // namespace
