@@ -76,8 +76,9 @@ const Limits FREE_FALL_LIMITS = {
 const Limits DRAG_FALL_LIMITS = {
     {S::cvode_adams, {1e-9, 5e-10}},   // 8.55e-11, 4.36e-11
     // GSL: 2.37e-11, 1.51e-11 since its samples are interpolated where the interpolants
-    // agree to half the tolerance (rtol 1e-10 of a displacement of hundreds of metres);
-    // 1.82e-12, 2.45e-13 when every sample ended a step (dense_output = false).
+    // agree to half the tolerance (rtol 1e-12 of the 522 m fallen: 2.6e-10 m, ten times
+    // the error); 1.82e-12, 2.45e-13 when every sample ends a step (dense_output = false,
+    // held to the old limits below).
     {S::gsl_rk8pd, {5e-10, 2e-10}},
     {S::arkode_erk, {5e-9, 5e-9}},     // 4.18e-10, 2.81e-10
     {S::cvode_bdf, {2e-8, 5e-9}},      // 1.85e-9, 3.43e-10
@@ -132,14 +133,25 @@ TEST_P(ClosedForm, FallFromRestWithDrag) {
     sc.drag = DragDef{};
     const Plan<double> plan = compile_plan<double>(sc);
     const double vt = closed_form::terminal_speed(1.0, kG, book_drag_constant());
-    const ReferenceResult r = integrate_reference(plan, uniform_sample_times(20.0, 0.25), opt());
-    const Errors e = max_errors(r, [vt](double t, double& x, double& y, double& vx, double& vy) {
+    const auto exact = [vt](double t, double& x, double& y, double& vx, double& vy) {
         x = 0.0;
         y = closed_form::drag_fall_position(10000.0, vt, kG, t);
         vx = 0.0;
         vy = closed_form::drag_fall_velocity(vt, kG, t);
-    });
-    expect_within("fall from rest with drag", e, DRAG_FALL_LIMITS);
+    };
+    const ReferenceResult r = integrate_reference(plan, uniform_sample_times(20.0, 0.25), opt());
+    expect_within("fall from rest with drag", max_errors(r, exact), DRAG_FALL_LIMITS);
+    if (GetParam() == ReferenceSolver::gsl_rk8pd) {
+        // The integration itself, every sample ending a step: the limits from before the
+        // dense output (measured 1.82e-12 m, 2.45e-13 m/s).
+        ReferenceOptions o = opt();
+        o.dense_output = false;
+        const Errors es = max_errors(integrate_reference(plan, uniform_sample_times(20.0, 0.25), o), exact);
+        std::printf("[measured] fall from rest with drag, gsl without dense output: position %.3e m, velocity %.3e m/s\n",
+                    es.position, es.velocity);
+        EXPECT_LT(es.position, 2e-11);
+        EXPECT_LT(es.velocity, 5e-12);
+    }
 }
 
 TEST_P(ClosedForm, ThrownUpwardWithDrag) {

@@ -298,6 +298,20 @@ TEST_P(Events, Wrap) {
     }
     std::printf("[measured] wrap %s: position error %.3e m\n", to_string(GetParam()), err);
     EXPECT_LT(err, 1e-11);  // measured 1.1e-13 m (adams), 8.0e-13 m (gsl)
+    if (GetParam() == ReferenceSolver::gsl_rk8pd) {
+        // With every sample ending a step, GSL's step ends on the x wrap: found exactly,
+        // as before the dense output.
+        ReferenceOptions o = options_for(GetParam());
+        o.dense_output = false;
+        const ReferenceResult cut = integrate_reference(plan, uniform_sample_times(3.0, 0.05), o);
+        int x_wraps = 0;
+        for (const ImpactEvent& e : cut.trajectory.events)
+            if (e.id == 0) {
+                ++x_wraps;
+                EXPECT_NEAR(e.t, 2.0, 1e-14);
+            }
+        EXPECT_EQ(x_wraps, 1);
+    }
 }
 
 // A particle released at rest on an obstacle, 0.05 rad from the top, no drag: it slides
