@@ -5,11 +5,13 @@
 //    sign change in the function's direction is an event in the step (zero counts as
 //    positive: a function that is exactly zero at a segment start, the particle placed on
 //    a surface, is found when it first becomes negative);
-//  - the event time is located on g(y(t)), where y(t) is obtained by re-integrating from
-//    the step start (ta, ya) with one rk8pd step of size t - ta, to 1e-13 s: a boundary's
-//    crossing by Newton's method from a guess on the step's cubic Hermite position, checked
-//    by a bracket one tolerance wide; anything else (or a check that fails) by Brent's
-//    method. The earliest root over all functions is reported, past the crossing;
+//  - the event time is located on g(y(t)), to 1e-13 s. A boundary's crossing: Newton's
+//    method from a guess on the Hermite position, checked by a bracket one tolerance wide,
+//    on y(t) from one probe at the guess (re-integrating from the step start (ta, ya) with
+//    one rk8pd step of size t - ta) and short RK4 steps from that probe (near_root_state:
+//    19 evaluations for a typical event, where probes alone took 36 to 48). Anything else,
+//    or a check that fails, by Brent's method on probes. The earliest root over all
+//    functions is reported, past the crossing;
 //  - a turning point (root functions [B, 2B)) whose boundary is out of reach over the
 //    step is not located at all (see turning_out_of_reach): the driver only checks a
 //    boundary at its minimum, and this one cannot be negative there;
@@ -51,6 +53,9 @@ constexpr double kTrust = 0.5;
 // The next step may pass samples when the interpolants agree this well in the middle of
 // the current one (the next step can be longer: the difference grows as h^6).
 constexpr double kTrustAhead = 0.1;
+// How far from its anchor probe near_root_state takes an RK4 step, as a fraction of the
+// step being searched (the derivation is there).
+constexpr double kNearSpan = 1e-3;
 
 int gsl_rhs(double t, const double y[], double dydt[], void* params) {
     auto* p = static_cast<ParticleProblem*>(params);
@@ -261,7 +266,7 @@ private:
     // step (rk8pd takes it as dydt_in and gives the same numbers as evaluating it itself).
     const double* start_derivative() {
         if (!fa_valid_) {
-            if (!particle_rhs(*p_, ta_, ya_, fa_)) fail_segment(*p_, ta_, "non-finite right-hand side");
+            rhs_or_fail(ta_, ya_, fa_);
             fa_valid_ = true;
         }
         return fa_;
@@ -289,6 +294,7 @@ private:
     // A new step start: its derivative and probes are not known yet.
     void forget_step_start() {
         fa_valid_ = false;
+        anchor_valid_ = false;
         probes_.clear();
     }
 
@@ -366,22 +372,28 @@ private:
         return brent_bracket(exact, whole, kEventTimeTolerance).hi;
     }
 
-    // Newton's method on the exact (probe) solution from the Hermite guess, with the
-    // boundary's rate (its time derivative, read off the probe's velocity). The guess is
-    // off by ~1e-7 s; convergence is quadratic (the error goes as (g''/2g') dt², g''/g' ~
-    // a/v), so the second or third iterate is within the tolerance. Once the correction is
-    // below half the tolerance, the probed point is one end of a bracket one tolerance wide
-    // (on the side its sign says) and one more probe, just past the corrected root on the
-    // other side, checks the other end: three or four probes in all, where the bracket
-    // search below takes five or more. False if that check fails or the iteration does not
-    // settle (the caller then searches as before).
+    // Newton's method from the Hermite guess, with the boundary's rate (its time
+    // derivative, read off the velocity). The guess is off by ~1e-7 s; convergence is
+    // quadratic (the error goes as (g''/2g') dt², g''/g' ~ a/v), so the second or third
+    // iterate is within the tolerance. Once the correction is below half the tolerance, the
+    // point is one end of a bracket one tolerance wide (on the side its sign says) and one
+    // more state, just past the corrected root on the other side, checks the other end.
+    // The states come from near_root_state: one probe at the guess, then short RK4 steps
+    // from it. False if that check fails or the iteration does not settle (the caller
+    // then searches on the probes as before).
     bool newton_root(int i, double guess, double tb, const Bracket& whole, double& t_root) {
         constexpr int kIterations = 4;
         const double tol = kEventTimeTolerance;
+        anchor_valid_ = false;
         double t = guess;
+        const auto value_at = [&](double tv) {
+            double y[4];
+            near_root_state(tv, y);
+            return zero_as_positive(boundary_value(*p_, i, y));
+        };
         for (int k = 0; k < kIterations; ++k) {
             double y[4];
-            probe(t, y);
+            near_root_state(t, y);
             double rate = 0.0;
             const double value = zero_as_positive(boundary_and_rate(*p_, i, y, rate));
             if (!(rate < 0.0) || !std::isfinite(value)) return false;  // not falling through zero here
@@ -389,12 +401,12 @@ private:
             if (std::fabs(dt) <= 0.5 * tol) {
                 if (value > 0.0) {  // t is the bracket's positive end
                     const double hi = std::min(tb, t + dt + 0.5 * tol);
-                    const double f_hi = hi == tb ? whole.f_hi : zero_as_positive(root_value(i, hi));
+                    const double f_hi = hi == tb ? whole.f_hi : value_at(hi);
                     if (!(f_hi < 0.0)) return false;
                     t_root = hi;
                 } else {            // t is its negative end
                     const double lo = std::max(ta_, t + dt - 0.5 * tol);
-                    const double f_lo = lo == ta_ ? whole.f_lo : zero_as_positive(root_value(i, lo));
+                    const double f_lo = lo == ta_ ? whole.f_lo : value_at(lo);
                     if (!(f_lo > 0.0)) return false;
                     t_root = t;
                 }
@@ -403,6 +415,55 @@ private:
             t = std::clamp(t + dt, ta_, tb);
         }
         return false;
+    }
+
+    // The state at t near an event: a classical RK4 step from the anchor (a probe near the
+    // root, with f there) when t is within kNearSpan of the step length from it, else a
+    // probe, which becomes the anchor. A probe costs 12 evaluations, the RK4 step 3.
+    // Why RK4 is enough: its local error is ~|y| (λδ)^5 for a step δ where the solution
+    // varies on the time scale 1/λ, and rk8pd's is ~|y| (λh)^9 ≈ rtol |y| for its step h.
+    // With δ ≤ 1e-3 h the RK4 error is below 1e-3 rtol |y| for every rtol ≥ 1e-13 the
+    // reference is run at ((1e-3 rtol)^(1/5) ≥ 1e-3 rtol^(1/9) there), and far below it
+    // where, as here, h is held by the samples or the maximum step rather than the error.
+    // The state is kept with the probes: the root returned, and the driver's dense
+    // output, give the same numbers that located it.
+    void near_root_state(double t, double* y) {
+        if (!c_.dense_output) {  // the old path: every state a probe
+            probe(t, y);
+            return;
+        }
+        if (anchor_valid_ && std::fabs(t - anchor_t_) <= kNearSpan * (tb_ - ta_)) {
+            for (const Probe& q : probes_) {
+                if (q.t == t) {
+                    std::copy(q.y.begin(), q.y.end(), y);
+                    return;
+                }
+            }
+            rk4_from_anchor(t, y);
+            probes_.push_back({t, {y[0], y[1], y[2], y[3]}});
+            return;
+        }
+        probe(t, y);
+        anchor_t_ = t;
+        std::copy(y, y + 4, anchor_y_);
+        rhs_or_fail(t, y, anchor_f_);
+        anchor_valid_ = true;
+    }
+
+    void rk4_from_anchor(double t, double* y) {
+        const double d = t - anchor_t_;
+        double k2[4], k3[4], k4[4], s[4];
+        for (int j = 0; j < 4; ++j) s[j] = anchor_y_[j] + 0.5 * d * anchor_f_[j];
+        rhs_or_fail(anchor_t_ + 0.5 * d, s, k2);
+        for (int j = 0; j < 4; ++j) s[j] = anchor_y_[j] + 0.5 * d * k2[j];
+        rhs_or_fail(anchor_t_ + 0.5 * d, s, k3);
+        for (int j = 0; j < 4; ++j) s[j] = anchor_y_[j] + d * k3[j];
+        rhs_or_fail(t, s, k4);
+        for (int j = 0; j < 4; ++j) y[j] = anchor_y_[j] + d / 6.0 * (anchor_f_[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    }
+
+    void rhs_or_fail(double t, const double* y, double* f) {
+        if (!particle_rhs(*p_, t, y, f)) fail_segment(*p_, t, "non-finite right-hand side");
     }
 
     // Locates every crossing of the step [ta, tb]; the earliest one wins, and every
@@ -452,6 +513,9 @@ private:
         std::array<double, 4> y;
     };
     std::vector<Probe> probes_;    // this step's probes (kept: no allocation per step)
+    // The anchor of near_root_state: a probe near the event being located, and f there.
+    bool anchor_valid_ = false;
+    double anchor_t_ = 0.0, anchor_y_[4] = {0, 0, 0, 0}, anchor_f_[4] = {0, 0, 0, 0};
     long steps_ = 0, root_evals_ = 0, rhs_base_ = 0;
 };
 

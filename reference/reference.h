@@ -70,8 +70,9 @@ struct ReferenceOptions {
     long max_events = 1000000;            // events per particle before failing (never a hang)
     int threads = 1;                      // particles are independent; results do not depend on it
     // GSL only: samples inside a step are interpolated when the interpolants agree
-    // (reference/hermite_dense.h), so steps need not end on them; false: every sample
-    // ends a step (the step sequence before the dense output).
+    // (reference/hermite_dense.h), so steps need not end on them, and events are located
+    // on short RK4 steps from one probe near the crossing; false: every sample ends a
+    // step and every state inside a step is an rk8pd probe (the numbers before both).
     bool dense_output = true;
 };
 

@@ -126,6 +126,14 @@ TEST_P(ClosedForm, FreeFall) {
     expect_within("free fall", e, FREE_FALL_LIMITS);
 }
 
+// {time s, speed m/s} of the first impact; measured values in the comments.
+const Limits DROP_ONTO_GROUND_LIMITS = {
+    {S::cvode_adams, {2e-11, 2e-10}},  // 1.43e-12, 1.54e-11
+    {S::gsl_rk8pd, {1e-12, 5e-12}},    // 7.82e-14, 3.13e-13
+    {S::arkode_erk, {5e-11, 1e-9}},    // 3.90e-12, 7.65e-11
+    {S::cvode_bdf, {1e-9, 2e-9}},      // 5.62e-11, 1.45e-10
+};
+
 TEST_P(ClosedForm, FallFromRestWithDrag) {
     Scene sc = bare_scene();
     sc.particle.push_back(particle_at(0.0, 10000.0));
@@ -151,6 +159,57 @@ TEST_P(ClosedForm, FallFromRestWithDrag) {
                     es.position, es.velocity);
         EXPECT_LT(es.position, 2e-11);
         EXPECT_LT(es.velocity, 5e-12);
+    }
+}
+
+// A drop from rest with drag onto the ground (y = 100 m, e = 0.6): the first impact at
+// the closed form's time, y(t*) = 100 + r, i.e. t* = (vt/g) acosh(exp(g (y0 - 100 - r)/vt²)),
+// and speed vt tanh(g t*/vt). The event is located on the solver's own solution, so the
+// time error is that of the position over the speed, plus the location tolerance.
+// For GSL also at rtol 1e-5 (where the Hermite guess is farthest from the crossing) and
+// without the dense output, which locates the event on rk8pd probes alone: the near-root
+// RK4 steps (reference/gsl_backend.cpp) must keep the time and cost fewer evaluations.
+TEST_P(ClosedForm, DragFallHitsTheGroundAtTheClosedFormTime) {
+    const double y0 = 600.0, r = 0.1;
+    Scene sc = bare_scene();
+    sc.particle.push_back(particle_at(0.0, y0));
+    sc.gravity = GravityDef{};
+    sc.drag = DragDef{};
+    sc.ground = GroundDef{};
+    const Plan<double> plan = compile_plan<double>(sc);
+    const double vt = closed_form::terminal_speed(1.0, kG, book_drag_constant());
+    const double t_hit = vt / kG * std::acosh(std::exp(kG * (y0 - 100.0 - r) / (vt * vt)));
+    const double v_hit = vt * std::tanh(kG * t_hit / vt);
+    const auto first_impact = [&](const ReferenceOptions& o, long& evals) {
+        const ReferenceResult res = integrate_reference(plan, {0.0, t_hit + 0.05}, o);
+        evals = res.stats.rhs_evals;
+        EXPECT_EQ(res.trajectory.events.size(), 1u);
+        return res.trajectory.events.empty() ? ImpactEvent{} : res.trajectory.events[0];
+    };
+    long evals = 0;
+    const ImpactEvent e = first_impact(opt(), evals);
+    const double time_error = std::fabs(e.t - t_hit), speed_error = std::fabs(std::fabs(e.vn_in) - v_hit);
+    std::printf("[measured] drag fall onto the ground %s: t* %.15g s, time error %.3e s, speed error %.3e m/s\n",
+                to_string(GetParam()), t_hit, time_error, speed_error);
+    EXPECT_LT(time_error, DROP_ONTO_GROUND_LIMITS.at(GetParam()).position);  // here: {s, m/s}
+    EXPECT_LT(speed_error, DROP_ONTO_GROUND_LIMITS.at(GetParam()).velocity);
+    if (GetParam() == ReferenceSolver::gsl_rk8pd) {
+        for (double rtol : {1e-12, 1e-5}) {
+            ReferenceOptions on = options_for(GetParam(), rtol, 1e-12), off = on;
+            off.dense_output = false;
+            long evals_on = 0, evals_off = 0;
+            const ImpactEvent a = first_impact(on, evals_on), b = first_impact(off, evals_off);
+            std::printf("[measured]   gsl rtol %.0e: time error %.3e s, with the near-root steps minus on probes "
+                        "alone %.3e s; speed error %.3e m/s, difference %.3e m/s; evaluations %ld, %ld\n",
+                        rtol, a.t - t_hit, a.t - b.t, std::fabs(a.vn_in) - v_hit, a.vn_in - b.vn_in, evals_on, evals_off);
+            // Measured: the same time at both tolerances, speeds 3.6e-15 and 4.9e-13 m/s apart,
+            // and 17 evaluations fewer for the one event (645 against 662, 190 against 207).
+            // The two paths locate the same crossing, each to 1e-13 s; half the saving is
+            // the limit.
+            EXPECT_LE(std::fabs(a.t - b.t), 2e-13);
+            EXPECT_LE(std::fabs(a.vn_in - b.vn_in), 1e-11);
+            EXPECT_LE(evals_on, evals_off - 8);
+        }
     }
 }
 

@@ -82,16 +82,17 @@ TEST(GslDenseOutput, InterpolatedSamplesCostLessAndKeepTheAccuracy) {
                     bc.max_position_error);
         EXPECT_EQ(b.stats.interpolated, 0);
         if (rtol == 1e-8) {
-            // Measured: 67.0 % interpolated, 0.855 of the evaluations, on vs off 2.3e-8 m
-            // (GSL's own error estimate at 1e-8: 1.8e-8 to 2.3e-8 m).
+            // Measured: 67.0 % interpolated, 0.760 of the evaluations (0.855 before the
+            // events' near-root RK4 steps), on vs off 2.3e-8 m (GSL's own error estimate at
+            // 1e-8: 1.8e-8 to 2.3e-8 m).
             EXPECT_GT(double(a.stats.interpolated) / samples, 0.4);
             EXPECT_LT(double(a.stats.rhs_evals) / double(b.stats.rhs_evals), 0.95);
             EXPECT_LT(ab.max_position_error, 2e-7);
         } else {
-            // Measured: 8.0 % interpolated, 1.003 of the evaluations, on vs off 1.5e-11 m
-            // (2.2e-12 m with the events' Newton guess on the cubic: the root times move
-            // within their 1e-13 s and impacts amplify it), 2.957e-9 m against CVODE with
-            // and without.
+            // Measured: 8.0 % interpolated, 0.915 of the evaluations (1.003 before the
+            // events' near-root RK4 steps), on vs off 1.4e-11 m (2.2e-12 m with the events'
+            // Newton guess on the cubic: the root times move within their 1e-13 s and
+            // impacts amplify it), 2.947e-9 m against CVODE with and 2.957e-9 m without.
             EXPECT_LT(double(a.stats.rhs_evals) / double(b.stats.rhs_evals), 1.03);
             EXPECT_LT(ab.max_position_error, 2e-10);
             EXPECT_LT(ac.max_position_error, bc.max_position_error + 1e-10);

@@ -173,9 +173,9 @@ TEST_P(Events, OverlapToleranceShellIsTheContact) {
                 end.vy[0]);
     EXPECT_EQ(t_hit.size(), 4u);  // rebounds 22.97, 13.17, 7.25 m/s leave the shell; 3.35 m/s does not
     // Limits: measured x 10, rounded up.
-    EXPECT_LT(worst_t, 5e-12);  // measured 3.3e-13 s (adams), 1.8e-13 s (gsl)
-    EXPECT_LT(worst_v, 1e-11);  // measured 6.0e-13, 4.7e-13 m/s
-    EXPECT_LT(worst_y, 3e-11);  // measured 2.4e-12, 2.3e-12 m
+    EXPECT_LT(worst_t, 5e-12);  // measured 3.3e-13 s (adams), 4.1e-13 s (gsl; 1.8e-13 on probes alone)
+    EXPECT_LT(worst_v, 1e-11);  // measured 6.0e-13, 6.4e-13 m/s
+    EXPECT_LT(worst_y, 3e-11);  // measured 2.4e-12, 2.5e-12 m
     EXPECT_NEAR(end.y[0], cy + R + r, 1e-12);
     EXPECT_NEAR(end.x[0], cx, 1e-12);
     EXPECT_EQ(end.vy[0], 0.0);
@@ -297,7 +297,7 @@ TEST_P(Events, Wrap) {
         err = std::max({err, std::fabs(s.x[0] - x0), std::fabs(s.y[1] - y1)});
     }
     std::printf("[measured] wrap %s: position error %.3e m\n", to_string(GetParam()), err);
-    EXPECT_LT(err, 1e-11);  // measured 1.1e-13 m (adams), 8.0e-13 m (gsl)
+    EXPECT_LT(err, 1e-11);  // measured 1.1e-13 m (adams), 6.0e-13 m (gsl)
     if (GetParam() == ReferenceSolver::gsl_rk8pd) {
         // With every sample ending a step, GSL's step ends on the x wrap: found exactly,
         // as before the dense output.
