@@ -14,7 +14,9 @@
 //    step is not located at all (see turning_out_of_reach): the driver only checks a
 //    boundary at its minimum, and this one cannot be negative there;
 //  - after a root the integration goes on from the root with the evolve object reset
-//    (its cached derivative belongs to the end of the abandoned step).
+//    (its cached derivative belongs to the end of the abandoned step);
+//  - a step that starts leaving an obstacle which pulls the particle back is no longer
+//    than the time back to its surface (hop_cap), so that no step holds a whole hop.
 // The same re-integration is the dense output for the driver's missed-crossing checks,
 // and for samples where interpolation is not trusted. Samples are otherwise interpolated
 // (reference/hermite_dense.h) and steps pass them: rk8pd has no dense output of its own,
@@ -31,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include "reference/backend.h"
@@ -102,6 +105,7 @@ public:
         forget_step_start();
         std::copy(y0, y0 + 4, y_);
         std::copy(y0, y0 + 4, ya_);
+        f_now_valid_ = false;
         roots_at(y_, t_, ga_.data());
         if (h_ <= 0.0) h_ = 1e-3;
         forget_history();
@@ -151,14 +155,17 @@ private:
         double y[4];
         std::copy(y_, y_ + 4, y);
         const double h_before = std::min(h_, c_.max_step);
-        double h = h_before;
+        const double cap = hop_cap(h_before);
+        double h = std::min(h_before, cap);
         const int status = gsl_odeiv2_evolve_apply(evolve_, control_, step_, &sys_, &t, target, &h, y);
         if (status != GSL_SUCCESS)
             fail_segment(*p_, t, std::string("gsl_odeiv2_evolve_apply failed: ") + gsl_strerror(status));
         ++steps_;
-        // A step cut short to land on the target says nothing about the step size the
-        // solution allows: keep the previous suggestion.
-        h_ = (t == target && target - ta_ < h_before) ? std::max(h, h_before) : h;
+        // A step cut short to land on the target, or to the hop cap, says nothing about
+        // the step size the solution allows: keep the previous suggestion.
+        const bool cut = (t == target && target - ta_ < h_before) || (cap < h_before && t - ta_ >= cap);
+        h_ = cut ? std::max(h, h_before) : h;
+        f_now_valid_ = false;
         // The evolve object holds f at both ends of the step it took (dydt_in, dydt_out):
         // the probes' first stage and the interpolants' derivatives, at no evaluation.
         std::copy(evolve_->dydt_in, evolve_->dydt_in + 4, fa_);
@@ -189,7 +196,46 @@ private:
         t_ = tb_;
         std::copy(yb_, yb_ + 4, y_);
         ga_ = gb_;
+        std::copy(fb_, fb_ + 4, f_now_);
+        f_now_valid_ = true;
         pending_ = false;
+    }
+
+    // The longest next step that cannot hold a whole hop off an obstacle. A particle
+    // leaving an obstacle's surface (gap >= 0, rate > 0) and pulled back (the gap's
+    // acceleration a.n + |v_t|²/|p - c| < 0) can rise, fall back in and, on a curved
+    // surface, leave it again, all within one step: neither the gap (>= 0 at both ends)
+    // nor its rate (> 0 at both ends, a maximum and a minimum cancelling) then changes
+    // sign, and the contact is never seen (tests/test_reference_hop.cpp: 9.1e-5 m deep
+    // on book-text). A step no longer than the parabola's time back to the surface ends
+    // after the maximum (the rate < 0 there, so the minimum is one sign change) or inside
+    // (the gap < 0). Obstacles only: a line, once re-entered, is not left again.
+    double hop_cap(double h) {
+        const double speed2 = y_[2] * y_[2] + y_[3] * y_[3];
+        const double reach = 2.0 * std::sqrt(speed2) * h;
+        double cap = std::numeric_limits<double>::infinity();
+        for (int b = 0; b < boundary_count_; ++b) {
+            if ((*p_->boundaries)[b].kind != BoundaryKind::obstacle || p_->masked[b]) continue;
+            double rate = 0.0;
+            const double gap = boundary_and_rate(*p_, b, y_, rate);
+            if (!(gap >= 0.0 && gap < reach && rate > 0.0)) continue;  // not leaving it, or out of reach
+            const double* f = derivative_now();
+            const double px = p_->ax[b] + y_[0], py = p_->ay[b] + y_[1];
+            const double d = std::sqrt(px * px + py * py);
+            const double pull = -((f[2] * px + f[3] * py) / d + (speed2 - rate * rate) / d);
+            if (!(pull > 0.0)) continue;  // curving away from the surface
+            cap = std::min(cap, (rate + std::sqrt(rate * rate + 2.0 * pull * gap)) / pull);
+        }
+        return cap;
+    }
+
+    // f(t_, y_): the last consumed step's end derivative, else evaluated.
+    const double* derivative_now() {
+        if (!f_now_valid_) {
+            if (!particle_rhs(*p_, t_, y_, f_now_)) fail_segment(*p_, t_, "non-finite right-hand side");
+            f_now_valid_ = true;
+        }
+        return f_now_;
     }
 
     // A sample inside the pending step (before its root, if any): the quintic when the
@@ -216,6 +262,7 @@ private:
         out.root = true;
         probe(t_root_, y_);
         t_ = t_root_;
+        f_now_valid_ = false;
         // The evolve object keeps the derivative at the end of its last step as the
         // first stage of the next one. The integration goes on from the root instead,
         // inside that step: with the stale derivative the next step's error estimate is
@@ -447,6 +494,8 @@ private:
     HermitePoint previous_, older_;
     long interpolated_ = 0;
     bool fa_valid_ = false;
+    double f_now_[4] = {0, 0, 0, 0};  // f(t_, y_), when f_now_valid_ (hop_cap)
+    bool f_now_valid_ = false;
     struct Probe {
         double t;
         std::array<double, 4> y;

@@ -14,7 +14,10 @@
 //   [B, 2B)     turning point of boundary b: its rate of change, a root at a minimum of
 //               the distance (direction +1). A grazing pass that enters and leaves a
 //               boundary within one step gives no sign change of b, but its minimum is
-//               always found: at that root the driver checks b < 0 (see driver.cpp);
+//               found when the step starts approaching (rate < 0): at that root the
+//               driver checks b < 0 (see driver.cpp). A step that starts leaving the
+//               boundary and holds a whole hop (its maximum and minimum) shows neither
+//               change: GSL caps such steps (gsl_backend.cpp, hop_cap);
 //   [2B, 2B+2)  lift-off from active contact j: the reaction N_j / m crossing zero
 //               downwards (direction -1);
 //   [2B+2, 3B+2) re-approach inside the shell of obstacle b (overlap tolerance > 0): the

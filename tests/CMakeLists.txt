@@ -28,6 +28,7 @@ add_executable(eulerlab_reference_tests
   test_closed_forms.cpp
   test_reference_events.cpp
   test_reference_notch.cpp
+  test_reference_hop.cpp
   test_reference.cpp
   test_reference_internals.cpp
   test_hermite_dense.cpp
