@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "sim/forces.h"
+#include "sim/isa.h"
 
 namespace eulerlab {
 
@@ -29,16 +30,26 @@ void assign_zero(const ForceArgs<T>& a) {
     }
 }
 
+// The still-air drag over __restrict arrays, compiled for each instruction set path
+// (sim/isa.h): through ForceArgs' plain pointers the loop stayed scalar (a store to fx
+// could alias the next vx). The same operations per particle.
+template <class T>
+EULERLAB_HOT_INLINE inline void still_air_drag_kernel(std::size_t n, T half_rho, T cd, const T* __restrict area,
+                                                      const T* __restrict vx, const T* __restrict vy,
+                                                      T* __restrict fx, T* __restrict fy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        T dx, dy;
+        drag_force(vx[i], vy[i], half_rho, area[i], cd, dx, dy);
+        fx[i] += dx;
+        fy[i] += dy;
+    }
+}
+
 template <class T>
 void add_still_air_drag(const ForceArgs<T>& a) {
     const T half_rho = a.plan->drag->half_rho, cd = a.plan->drag->cd;
     const T* area = a.plan->props.area.data();
-    for (std::size_t i = 0; i < a.n; ++i) {
-        T dx, dy;
-        drag_force(a.vx[i], a.vy[i], half_rho, area[i], cd, dx, dy);
-        a.fx[i] += dx;
-        a.fy[i] += dy;
-    }
+    with_active_isa([&]() EULERLAB_HOT_INLINE { still_air_drag_kernel(a.n, half_rho, cd, area, a.vx, a.vy, a.fx, a.fy); });
 }
 
 // The listing's still-air drag (listing::drag): fDrag formed in double from the speed

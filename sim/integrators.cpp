@@ -6,6 +6,7 @@
 #include "sim/drag_scale.h"
 #include "sim/forces.h"
 #include "sim/fused_kick.h"
+#include "sim/isa.h"
 
 namespace eulerlab {
 
@@ -96,6 +97,34 @@ void update_explicit_euler(World<T>& w, T h, bool imp) {
                     s.y.data(), s.vx.data(), s.vy.data());
 }
 
+// The multi-stage loops as kernels over __restrict arrays, compiled for each instruction
+// set path (sim/isa.h): read through the scratch's vectors, every store could alias the
+// next load, and the loops stayed scalar. The same operations in the same order.
+template <class T>
+EULERLAB_HOT_INLINE inline void heun_predict(std::size_t n, T h, const T* __restrict fx, const T* __restrict fy,
+                                             const T* __restrict m, const T* __restrict vx, const T* __restrict vy,
+                                             T* __restrict ax, T* __restrict ay, T* __restrict svx, T* __restrict svy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        ax[i] = fx[i] / m[i];
+        ay[i] = fy[i] / m[i];
+        svx[i] = vx[i] + ax[i] * h;
+        svy[i] = vy[i] + ay[i] * h;
+    }
+}
+
+template <class T>
+EULERLAB_HOT_INLINE inline void heun_correct(std::size_t n, T half, const T* __restrict fx, const T* __restrict fy,
+                                             const T* __restrict m, const T* __restrict ax, const T* __restrict ay,
+                                             const T* __restrict svx, const T* __restrict svy, T* __restrict x,
+                                             T* __restrict y, T* __restrict vx, T* __restrict vy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = x[i] + (vx[i] + svx[i]) * half;
+        y[i] = y[i] + (vy[i] + svy[i]) * half;
+        vx[i] = vx[i] + (ax[i] + fx[i] / m[i]) * half;
+        vy[i] = vy[i] + (ay[i] + fy[i] / m[i]) * half;
+    }
+}
+
 // Improved Euler (Heun): predictor with the start slope, corrector with the average.
 template <class T>
 void update_heun(World<T>& w, T h, bool imp) {
@@ -105,18 +134,71 @@ void update_heun(World<T>& w, T h, bool imp) {
     const std::size_t n = s.size();
     const T half = h / T(2);
     eval_forces(w, w.forces, s.vx.data(), s.vy.data(), imp);
-    for (std::size_t i = 0; i < n; ++i) {
-        sc.ax_sum[i] = sc.fx[i] / m[i];
-        sc.ay_sum[i] = sc.fy[i] / m[i];
-        sc.svx[i] = s.vx[i] + sc.ax_sum[i] * h;
-        sc.svy[i] = s.vy[i] + sc.ay_sum[i] * h;
-    }
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        heun_predict(n, h, sc.fx.data(), sc.fy.data(), m, s.vx.data(), s.vy.data(), sc.ax_sum.data(),
+                     sc.ay_sum.data(), sc.svx.data(), sc.svy.data());
+    });
     eval_forces(w, w.forces, sc.svx.data(), sc.svy.data(), imp);
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        heun_correct(n, half, sc.fx.data(), sc.fy.data(), m, sc.ax_sum.data(), sc.ay_sum.data(), sc.svx.data(),
+                     sc.svy.data(), s.x.data(), s.y.data(), s.vx.data(), s.vy.data());
+    });
+}
+
+// RK4's sums: a_sum, v_sum (accelerations and velocities, weighted) and the trial velocity.
+template <class T>
+struct Rk4Sums {
+    T* __restrict ax;
+    T* __restrict ay;
+    T* __restrict vx;
+    T* __restrict vy;
+    T* __restrict svx;
+    T* __restrict svy;
+};
+
+template <class T>
+EULERLAB_HOT_INLINE inline void rk4_first(std::size_t n, T half, const T* __restrict fx, const T* __restrict fy,
+                                          const T* __restrict m, const T* __restrict vx, const T* __restrict vy,
+                                          Rk4Sums<T> u) {
     for (std::size_t i = 0; i < n; ++i) {
-        s.x[i] = s.x[i] + (s.vx[i] + sc.svx[i]) * half;
-        s.y[i] = s.y[i] + (s.vy[i] + sc.svy[i]) * half;
-        s.vx[i] = s.vx[i] + (sc.ax_sum[i] + sc.fx[i] / m[i]) * half;
-        s.vy[i] = s.vy[i] + (sc.ay_sum[i] + sc.fy[i] / m[i]) * half;
+        const T ax = fx[i] / m[i], ay = fy[i] / m[i];
+        u.ax[i] = ax;
+        u.ay[i] = ay;
+        u.vx[i] = vx[i];
+        u.vy[i] = vy[i];
+        u.svx[i] = vx[i] + ax * half;
+        u.svy[i] = vy[i] + ay * half;
+    }
+}
+
+template <class T>
+EULERLAB_HOT_INLINE inline void rk4_middle(std::size_t n, T step, const T* __restrict fx, const T* __restrict fy,
+                                           const T* __restrict m, const T* __restrict vx, const T* __restrict vy,
+                                           Rk4Sums<T> u) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const T ax = fx[i] / m[i], ay = fy[i] / m[i];
+        u.ax[i] += T(2) * ax;
+        u.ay[i] += T(2) * ay;
+        u.vx[i] += T(2) * u.svx[i];
+        u.vy[i] += T(2) * u.svy[i];
+        u.svx[i] = vx[i] + ax * step;
+        u.svy[i] = vy[i] + ay * step;
+    }
+}
+
+template <class T>
+EULERLAB_HOT_INLINE inline void rk4_last(std::size_t n, T sixth, const T* __restrict fx, const T* __restrict fy,
+                                         const T* __restrict m, Rk4Sums<T> u, T* __restrict x, T* __restrict y,
+                                         T* __restrict vx, T* __restrict vy) {
+    for (std::size_t i = 0; i < n; ++i) {
+        u.ax[i] += fx[i] / m[i];
+        u.ay[i] += fy[i] / m[i];
+        u.vx[i] += u.svx[i];
+        u.vy[i] += u.svy[i];
+        x[i] = x[i] + u.vx[i] * sixth;
+        y[i] = y[i] + u.vy[i] * sixth;
+        vx[i] = vx[i] + u.ax[i] * sixth;
+        vy[i] = vy[i] + u.ay[i] * sixth;
     }
 }
 
@@ -129,42 +211,61 @@ void update_rk4(World<T>& w, T h, bool imp) {
     const T* m = w.plan->props.mass.data();
     const std::size_t n = s.size();
     const T half = h / T(2), sixth = h / T(6);
+    const Rk4Sums<T> u{sc.ax_sum.data(), sc.ay_sum.data(), sc.vx_sum.data(), sc.vy_sum.data(), sc.svx.data(),
+                       sc.svy.data()};
     // Stage 1 at v0.
     eval_forces(w, w.forces, s.vx.data(), s.vy.data(), imp);
-    for (std::size_t i = 0; i < n; ++i) {
-        const T ax = sc.fx[i] / m[i], ay = sc.fy[i] / m[i];
-        sc.ax_sum[i] = ax;
-        sc.ay_sum[i] = ay;
-        sc.vx_sum[i] = s.vx[i];
-        sc.vy_sum[i] = s.vy[i];
-        sc.svx[i] = s.vx[i] + ax * half;
-        sc.svy[i] = s.vy[i] + ay * half;
-    }
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        rk4_first(n, half, sc.fx.data(), sc.fy.data(), m, s.vx.data(), s.vy.data(), u);
+    });
     // Stages 2 and 3 at the midpoint, weight 2 each.
     for (int stage = 2; stage <= 3; ++stage) {
         eval_forces(w, w.forces, sc.svx.data(), sc.svy.data(), imp);
         const T step = stage == 2 ? half : h;
-        for (std::size_t i = 0; i < n; ++i) {
-            const T ax = sc.fx[i] / m[i], ay = sc.fy[i] / m[i];
-            sc.ax_sum[i] += T(2) * ax;
-            sc.ay_sum[i] += T(2) * ay;
-            sc.vx_sum[i] += T(2) * sc.svx[i];
-            sc.vy_sum[i] += T(2) * sc.svy[i];
-            sc.svx[i] = s.vx[i] + ax * step;
-            sc.svy[i] = s.vy[i] + ay * step;
-        }
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            rk4_middle(n, step, sc.fx.data(), sc.fy.data(), m, s.vx.data(), s.vy.data(), u);
+        });
     }
     // Stage 4 at the end point.
     eval_forces(w, w.forces, sc.svx.data(), sc.svy.data(), imp);
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        rk4_last(n, sixth, sc.fx.data(), sc.fy.data(), m, u, s.x.data(), s.y.data(), s.vx.data(), s.vy.data());
+    });
+}
+
+// The air of the implicit drag update: whether it acts, whether a contact drops it, and
+// its constants.
+template <class T>
+struct ImplicitAir {
+    bool aero, drop;
+    T half_rho, cd, wx, wy;
+};
+
+// The update below over __restrict arrays: the drag's branch becomes a select between the
+// two values the branch would have kept, each formed by the same operations.
+template <class T>
+EULERLAB_HOT_INLINE inline void implicit_drag_kernel(std::size_t n, T h, ImplicitAir<T> a, const T* __restrict fx,
+                                                     const T* __restrict fy, const T* __restrict m,
+                                                     const T* __restrict area, const unsigned char* __restrict hit,
+                                                     T* __restrict x, T* __restrict y, T* __restrict vx,
+                                                     T* __restrict vy) {
     for (std::size_t i = 0; i < n; ++i) {
-        sc.ax_sum[i] += sc.fx[i] / m[i];
-        sc.ay_sum[i] += sc.fy[i] / m[i];
-        sc.vx_sum[i] += sc.svx[i];
-        sc.vy_sum[i] += sc.svy[i];
-        s.x[i] = s.x[i] + sc.vx_sum[i] * sixth;
-        s.y[i] = s.y[i] + sc.vy_sum[i] * sixth;
-        s.vx[i] = s.vx[i] + sc.ax_sum[i] * sixth;
-        s.vy[i] = s.vy[i] + sc.ay_sum[i] * sixth;
+        T ux = vx[i] + (fx[i] / m[i]) * h;
+        T uy = vy[i] + (fy[i] / m[i]) * h;
+        if (a.aero) {
+            const T qx = ux - a.wx, qy = uy - a.wy;
+            const T q = std::sqrt(qx * qx + qy * qy);
+            const T c = h * drag_constant(a.half_rho, area[i], a.cd) / m[i];
+            const T speed = T(2) * q / (T(1) + std::sqrt(T(1) + T(4) * c * q));
+            const T factor = T(1) / (T(1) + c * speed);
+            const bool dragged = !(a.drop && hit[i]);
+            ux = dragged ? a.wx + qx * factor : ux;
+            uy = dragged ? a.wy + qy * factor : uy;
+        }
+        vx[i] = ux;
+        vy[i] = uy;
+        x[i] = x[i] + ux * h;
+        y[i] = y[i] + uy * h;
     }
 }
 
@@ -194,23 +295,10 @@ void update_implicit_drag(World<T>& w, T h, bool imp) {
     } else if (p.drag) {
         half_rho = p.drag->half_rho; cd = p.drag->cd;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        T vx = s.vx[i] + (sc.fx[i] / m[i]) * h;
-        T vy = s.vy[i] + (sc.fy[i] / m[i]) * h;
-        if (aero && !(drop && sc.hit[i])) {
-            const T qx = vx - wx, qy = vy - wy;
-            const T q = std::sqrt(qx * qx + qy * qy);
-            const T c = h * drag_constant(half_rho, area[i], cd) / m[i];
-            const T speed = T(2) * q / (T(1) + std::sqrt(T(1) + T(4) * c * q));
-            const T factor = T(1) / (T(1) + c * speed);
-            vx = wx + qx * factor;
-            vy = wy + qy * factor;
-        }
-        s.vx[i] = vx;
-        s.vy[i] = vy;
-        s.x[i] = s.x[i] + vx * h;
-        s.y[i] = s.y[i] + vy * h;
-    }
+    with_active_isa([&]() EULERLAB_HOT_INLINE {
+        implicit_drag_kernel(n, h, ImplicitAir<T>{aero, drop, half_rho, cd, wx, wy}, sc.fx.data(), sc.fy.data(), m,
+                             area, sc.hit.data(), s.x.data(), s.y.data(), s.vx.data(), s.vy.data());
+    });
 }
 
 }  // namespace

@@ -23,6 +23,20 @@ Instability stalled_run(const World<T>& w) {
                        double(w.state.vy[i]), b};
 }
 
+// Whether any particle is non-finite or beyond the bounds: one pass without branches over
+// __restrict arrays (with the arrays read through the State's vectors, every iteration
+// reloaded their data pointers and the && made a branch per component: no vector code).
+// |v| <= bound and |x| <= bound are false for NaN.
+template <class T>
+bool any_unstable(std::size_t n, const T* __restrict x, const T* __restrict y, const T* __restrict vx,
+                  const T* __restrict vy) {
+    unsigned bad = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        bad |= unsigned(!((std::fabs(x[i]) <= T(unstable_position)) & (std::fabs(y[i]) <= T(unstable_position)) &
+                          (std::fabs(vx[i]) <= T(unstable_speed)) & (std::fabs(vy[i]) <= T(unstable_speed))));
+    return bad != 0;
+}
+
 }  // namespace
 
 template <class T>
@@ -30,14 +44,7 @@ std::optional<Instability> find_instability(const World<T>& w) {
     if (w.stalled) return stalled_run(w);
     const State<T>& s = w.state;
     const std::size_t n = s.size();
-    // One branch-free pass (vectorises): |v| <= bound and |x| <= bound are false for NaN.
-    bool bad = false;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool ok = std::fabs(s.x[i]) <= T(unstable_position) && std::fabs(s.y[i]) <= T(unstable_position) &&
-                        std::fabs(s.vx[i]) <= T(unstable_speed) && std::fabs(s.vy[i]) <= T(unstable_speed);
-        bad |= !ok;
-    }
-    if (!bad) return std::nullopt;
+    if (!any_unstable(n, s.x.data(), s.y.data(), s.vx.data(), s.vy.data())) return std::nullopt;
     for (std::size_t i = 0; i < n; ++i) {
         const bool ok = std::fabs(s.x[i]) <= T(unstable_position) && std::fabs(s.y[i]) <= T(unstable_position) &&
                         std::fabs(s.vx[i]) <= T(unstable_speed) && std::fabs(s.vy[i]) <= T(unstable_speed);
