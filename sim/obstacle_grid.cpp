@@ -56,6 +56,7 @@ void single_cell(ObstacleGrid<T>& g, std::size_t m) {
     g.nx = g.ny = 1;
     g.x0 = g.y0 = 0.0;
     g.inv_cell = 0.0;
+    g.cell = 1.0 / g.inv_cell;
     g.box_x0 = g.box_y0 = -inf;
     g.box_x1 = g.box_y1 = inf;
     g.start = {0, static_cast<std::uint32_t>(m)};
@@ -100,6 +101,7 @@ ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan) {
         g.x0 = x0;
         g.y0 = y0;
         g.inv_cell = 1.0 / cell;
+        g.cell = 1.0 / g.inv_cell;
         g.box_x0 = round_down<T>(x0);
         g.box_y0 = round_down<T>(y0);
         g.box_x1 = round_up<T>(x0 + double(g.nx) * cell);

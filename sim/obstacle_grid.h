@@ -35,6 +35,7 @@ template <class T>
 struct ObstacleGrid {
     double x0 = 0.0, y0 = 0.0;       // m: lower-left corner of cell (0, 0)
     double inv_cell = 0.0;           // 1/m
+    double cell = 0.0;               // m: 1.0 / inv_cell, formed once (grid_candidates)
     T box_x0 = T(0), box_y0 = T(0), box_x1 = T(0), box_y1 = T(0);  // m: the grid's box
     std::int32_t nx = 0, ny = 0;     // cells along x and y (0: no obstacles)
     std::vector<std::uint32_t> start;   // nx·ny + 2 offsets into the entries (the last cell empty)
@@ -56,10 +57,11 @@ struct ObstacleGrid {
 template <class T>
 ObstacleGrid<T> build_obstacle_grid(const Plan<T>& plan);
 
-// The cell of (x, y), or -1 outside the grid (also for a non-finite position).
+// The cell coordinates (ix, iy) of (x, y); false outside the grid (also for a non-finite
+// position), and then ix and iy are not set.
 template <class T>
-inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
-    if (!(x >= g.box_x0 && x <= g.box_x1 && y >= g.box_y0 && y <= g.box_y1)) return -1;
+inline bool grid_cell_xy(const ObstacleGrid<T>& g, T x, T y, std::int64_t& ix, std::int64_t& iy) {
+    if (!(x >= g.box_x0 && x <= g.box_x1 && y >= g.box_y0 && y <= g.box_y1)) return false;
     // Clamped in double before the conversion, which a NaN or a coordinate beyond the
     // last cell (an infinite box) must never reach.
     double fx = (double(x) - g.x0) * g.inv_cell, fy = (double(y) - g.y0) * g.inv_cell;
@@ -67,7 +69,16 @@ inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
     fy = fy > 0.0 ? fy : 0.0;
     fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
     fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
-    return static_cast<std::int64_t>(fy) * g.nx + static_cast<std::int64_t>(fx);
+    ix = static_cast<std::int64_t>(fx);
+    iy = static_cast<std::int64_t>(fy);
+    return true;
+}
+
+// The cell of (x, y), or -1 outside the grid (also for a non-finite position).
+template <class T>
+inline std::int64_t grid_cell(const ObstacleGrid<T>& g, T x, T y) {
+    std::int64_t ix, iy;
+    return grid_cell_xy(g, x, y, ix, iy) ? iy * g.nx + ix : -1;
 }
 
 // The obstacles a search reaching at most `reach` (m) from (x, y) must look at, for the
@@ -91,10 +102,12 @@ GridCandidates grid_candidates(const ObstacleGrid<T>& g, T px, T py, double reac
     if (double(g.box_x0) - x > beyond || x - double(g.box_x1) > beyond || double(g.box_y0) - y > beyond ||
         y - double(g.box_y1) > beyond)
         return {false, nullptr, nullptr};
-    const std::int64_t c = grid_cell(g, px, py);
-    if (c < 0) return {};
-    const double cell = 1.0 / g.inv_cell;
-    const double rx0 = g.x0 + double(c % g.nx) * cell, ry0 = g.y0 + double(c / g.nx) * cell;
+    // The cell's coordinates as grid_cell forms them, without dividing its index by nx.
+    std::int64_t ix, iy;
+    if (!grid_cell_xy(g, px, py, ix, iy)) return {};
+    const std::int64_t c = iy * g.nx + ix;
+    const double cell = g.cell;
+    const double rx0 = g.x0 + double(ix) * cell, ry0 = g.y0 + double(iy) * cell;
     const double in = std::min({x - rx0, rx0 + cell - x, y - ry0, ry0 + cell - y});
     const double need = reach + 1e-6 * cell + 1e-12 * (std::fabs(x) + std::fabs(y) + std::fabs(g.x0) + std::fabs(g.y0));
     if (!(in > need)) return {};
