@@ -105,69 +105,100 @@ void ground_pass(World<T>& w, T h, double h_wide, bool book_quirks) {
     else run(std::false_type{}, std::false_type{});
 }
 
+// What the obstacle walks read and write, taken from the world once per step as plain
+// pointers and values: a walk's store to a hit flag (unsigned char, which may alias
+// anything) would otherwise make the compiler load each array's address again through
+// the world, the plan and the grid.
+template <class T>
+struct WalkView {
+    const T *radius, *inv_mass, *vx, *vy;
+    T *x, *y, *ix, *iy;
+    unsigned char* hit;
+    const T *cx, *cy, *obstacle_radius, *tolerance, *restitution, *obstacle_inv_mass;
+    const std::uint32_t *start, *id;  // the grid's lists
+    GridFrame<T> frame;
+    bool record;
+};
+
+template <class T>
+WalkView<T> walk_view(World<T>& w) {
+    const Properties<T>& pr = w.plan->props;
+    const Obstacles<T>& ob = w.plan->obstacles;
+    const ObstacleGrid<T>& g = *w.grid;
+    return {pr.radius.data(), pr.inv_mass.data(), w.state.vx.data(), w.state.vy.data(), w.state.x.data(),
+            w.state.y.data(), w.scratch.ix.data(), w.scratch.iy.data(), w.scratch.hit.data(), ob.cx.data(),
+            ob.cy.data(), ob.radius.data(), ob.tolerance.data(), ob.restitution.data(), ob.inv_mass.data(),
+            g.start.data(), g.id.data(), grid_frame(g), w.record_events};
+}
+
 // The first entry of cell c whose obstacle comes after obstacle k (the lists ascend).
 template <class T>
-std::uint32_t entry_after(const ObstacleGrid<T>& g, std::int64_t c, std::uint32_t k) {
-    const std::uint32_t* b = g.id.data() + g.start[std::size_t(c)];
-    const std::uint32_t* e = g.id.data() + g.start[std::size_t(c) + 1];
-    return static_cast<std::uint32_t>(std::upper_bound(b, e, k) - g.id.data());
+std::uint32_t entry_after(const WalkView<T>& v, std::uint32_t c, std::uint32_t k) {
+    const std::uint32_t* b = v.id + v.start[c];
+    const std::uint32_t* e = v.id + v.start[std::size_t(c) + 1];
+    return static_cast<std::uint32_t>(std::upper_bound(b, e, k) - v.id);
 }
 
 // Particle i against the obstacles of its cell c, in obstacle order, with the all-pairs
 // loop's expressions: the same contacts, the same bits (sim/obstacle_grid.h). The walk
 // starts at entry e, the cell's first that responds, with the separation, normal and
-// normal velocity its lanes formed (sim/cell_contacts.h): the floats formed here.
+// normal velocity its lanes formed (sim/cell_contacts.h): the floats formed here. The
+// particle's position and impact sums stay in registers for the walk and are stored at
+// its end: the same float operations in the same order.
 template <class T, ResponseMode R, bool Listing>
-void obstacle_contacts_of(World<T>& w, std::size_t i, std::uint32_t c, std::uint32_t e, LaneContact<T> at, T h,
-                          double h_wide) {
-    const ObstacleGrid<T>& g = *w.grid;
-    const Properties<T>& pr = w.plan->props;
-    State<T>& s = w.state;
-    StepScratch<T>& sc = w.scratch;
-    const Obstacles<T>& ob = w.plan->obstacles;
-    std::uint32_t end = g.start[std::size_t(c) + 1];
+void obstacle_contacts_of(World<T>& w, const WalkView<T>& v, std::size_t i, std::uint32_t c, std::uint32_t e,
+                          LaneContact<T> at, T h, double h_wide) {
+    const T r = v.radius[i], inv_m = v.inv_mass[i], vx = v.vx[i], vy = v.vy[i];
+    T x = v.x[i], y = v.y[i], ix = v.ix[i], iy = v.iy[i];
+    std::uint32_t end = v.start[std::size_t(c) + 1];
     while (true) {
         // Entry e responds: sep <= tol and v·n < 0. Its obstacle's values are read from
         // the obstacles' own arrays (a few kB, in the first level cache), not from the
         // entry's copies, a cache line for each spread over the whole grid.
-        const std::uint32_t k = g.id[e];
-        const T J = contact_impulse(at.vn, ob.restitution[k], pr.inv_mass[i], ob.inv_mass[k]);
+        const std::uint32_t k = v.id[e];
+        const T J = contact_impulse(at.vn, v.restitution[k], inv_m, v.obstacle_inv_mass[k]);
         if constexpr (R == ResponseMode::force) {
             const T f = one_step_impact_force<Listing>(J, h, h_wide);
-            sc.ix[i] += at.nx * f;
-            sc.iy[i] += at.ny * f;
+            ix += at.nx * f;
+            iy += at.ny * f;
         } else {
-            sc.ix[i] += at.nx * J;
-            sc.iy[i] += at.ny * J;
+            ix += at.nx * J;
+            iy += at.ny * J;
         }
-        sc.hit[i] = 1;
         // Back along the normal by the separation (with the code preset's tolerance
         // a positive s pulls the particle in to touching).
-        s.x[i] -= at.nx * at.sep;
-        s.y[i] -= at.ny * at.sep;
-        note_contact(w, i, EventKind::obstacle, static_cast<int>(k), at.nx, at.ny, at.vn);
+        x -= at.nx * at.sep;
+        y -= at.ny * at.sep;
+        if (v.record) note_contact(w, i, EventKind::obstacle, static_cast<int>(k), at.nx, at.ny, at.vn);
         // The move may have left the cell: go on after obstacle k in the new one (in the
         // same cell, that is the next entry: a list holds each obstacle once, ascending).
-        const std::int64_t moved = grid_cell(g, s.x[i], s.y[i]);
-        if (moved < 0) return;
-        if (std::uint32_t(moved) == c) {
+        // Outside the grid the cell is the empty one, whose list ends the walk.
+        const std::uint32_t moved = frame_cell(v.frame, x, y);
+        if (moved == c) {
             ++e;
         } else {
-            c = std::uint32_t(moved);
-            e = entry_after(g, c, k);
-            end = g.start[std::size_t(c) + 1];
+            c = moved;
+            e = entry_after(v, c, k);
+            end = v.start[std::size_t(c) + 1];
         }
         // The next entry that responds from the new position.
         for (;; ++e) {
-            if (e >= end) return;
-            const std::uint32_t j = g.id[e];
-            const T reach = pr.radius[i] + ob.radius[j];
-            const T dx = s.x[i] - ob.cx[j], dy = s.y[i] - ob.cy[j];
+            if (e >= end) {
+                v.x[i] = x;
+                v.y[i] = y;
+                v.ix[i] = ix;
+                v.iy[i] = iy;
+                v.hit[i] = 1;
+                return;
+            }
+            const std::uint32_t j = v.id[e];
+            const T reach = r + v.obstacle_radius[j];
+            const T dx = x - v.cx[j], dy = y - v.cy[j];
             const T d = std::sqrt(dx * dx + dy * dy);
             at.sep = d - reach;
-            if (!(at.sep <= ob.tolerance[j])) continue;
+            if (!(at.sep <= v.tolerance[j])) continue;
             obstacle_normal<T, Listing>(dx, dy, d, at.nx, at.ny);
-            at.vn = s.vx[i] * at.nx + s.vy[i] * at.ny;
+            at.vn = vx * at.nx + vy * at.ny;
             if (at.vn < T(0)) break;
         }
     }
@@ -216,13 +247,18 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
             }
         }
     });
-    // For every listed one: the entry its walk would start at (its cell's list end when
-    // none responds) and that entry's lanes; then those an obstacle responds to, moved to
-    // the list's front in order, in a loop of their own (moved in place in the lane pass,
-    // each store's address would wait for the previous particle's answer, and the next
-    // particle's loads with it: measured 6-8 % slower on both layouts); then their walks.
+    // For every listed one: the entry its walk would start at (no_entry when none
+    // responds: the lane pass has the cell's list length at hand, where a later test of
+    // the entry against the list's end would load it again) and that entry's lanes; then
+    // the offsets of those an obstacle responds to, in order, in a loop of their own
+    // (moved in place in the lane pass, each store's address would wait for the previous
+    // particle's answer, and the next particle's loads with it: measured 6-8 % slower on
+    // both layouts); then their walks, which read their particle, cell, entry and lanes
+    // through that offset instead of each being copied to the front.
+    constexpr std::uint32_t no_entry = ~std::uint32_t(0);
     std::uint32_t* near_entry = w.near_entry.data();
     LaneContact<T>* near_contact = w.near_contact.data();
+    std::uint32_t* touching = w.touching.data();
     const auto lanes_then_walks = [&](auto listing) {
         constexpr bool Listing = decltype(listing)::value;
         with_active_isa([&]() EULERLAB_HOT_INLINE {
@@ -231,20 +267,22 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
                 const std::uint32_t c = near_cell[q];
                 const std::uint32_t f = cell_first_contact<T, Listing>(g, c, s.x[i], s.y[i], radius[i], s.vx[i],
                                                                        s.vy[i], near_contact[q]);
-                near_entry[q] = g.start[c] + f;
+                const std::uint32_t length = g.start[std::size_t(c) + 1] - g.start[c];
+                // All ones when none responds, as a mask (GCC made a select a branch).
+                near_entry[q] = (g.start[c] + f) | (std::uint32_t(0) - std::uint32_t(f >= length));
             }
         });
-        std::size_t touching = 0;
+        std::size_t walks = 0;
         for (std::size_t q = 0; q < count; ++q) {
-            const std::uint32_t c = near_cell[q], e = near_entry[q];
-            near[touching] = near[q];
-            near_cell[touching] = c;
-            near_entry[touching] = e;
-            near_contact[touching] = near_contact[q];
-            touching += e < g.start[std::size_t(c) + 1];
+            touching[walks] = static_cast<std::uint32_t>(q);
+            walks += near_entry[q] != no_entry;
         }
-        for (std::size_t q = 0; q < touching; ++q)
-            obstacle_contacts_of<T, R, Listing>(w, near[q], near_cell[q], near_entry[q], near_contact[q], h, h_wide);
+        const WalkView<T> view = walk_view(w);
+        for (std::size_t t = 0; t < walks; ++t) {
+            const std::uint32_t q = touching[t];
+            obstacle_contacts_of<T, R, Listing>(w, view, near[q], near_cell[q], near_entry[q], near_contact[q], h,
+                                                h_wide);
+        }
     };
     if (std::is_same_v<T, float> && w.plan->listing) lanes_then_walks(std::bool_constant<std::is_same_v<T, float>>{});
     else lanes_then_walks(std::false_type{});

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sim/isa.h"
+#include "sim/line_allocator.h"
 #include "sim/plan.h"
 
 namespace eulerlab {
@@ -46,7 +47,10 @@ struct ObstacleGrid {
     // blocks from block_first[c] (cells with the same list share them).
     static constexpr std::size_t block_lanes = 4;
     std::vector<std::uint32_t> block_first;  // per cell
-    std::vector<T> blocks;  // 4·block_lanes values per block
+    // 4·block_lanes values per block, each block at the start of a cache line (a float
+    // block is one line; at std::allocator's 16-byte alignment it straddled two, and the
+    // lane pass loaded both).
+    std::vector<T, LineAllocator<T>> blocks;
     const T* block(std::uint32_t b) const { return blocks.data() + std::size_t(b) * 4 * block_lanes; }
     std::vector<unsigned char> listed;  // per cell (and the empty one, 0): 1 if its list holds an obstacle
     bool empty() const { return nx == 0; }
@@ -101,39 +105,42 @@ GridCandidates grid_candidates(const ObstacleGrid<T>& g, T px, T py, double reac
     return {false, g.id.data() + g.start[std::size_t(c)], g.id.data() + g.start[std::size_t(c) + 1]};
 }
 
-// The cell of (x, y) as grid_cell, without branches, and the empty cell nx·ny (the
-// offsets' last, holding no entry) outside the grid.
+// The grid's box and cell arithmetic as values, for loops that keep them in registers
+// (the grid itself is read through a pointer that every char store may alias).
 template <class T>
-inline std::uint32_t grid_cell_or_none(const ObstacleGrid<T>& g, T x, T y) {
-    const bool in = (x >= g.box_x0) & (x <= g.box_x1) & (y >= g.box_y0) & (y <= g.box_y1);
-    double fx = (double(x) - g.x0) * g.inv_cell, fy = (double(y) - g.y0) * g.inv_cell;
-    fx = fx > 0.0 ? fx : 0.0;
-    fy = fy > 0.0 ? fy : 0.0;
-    fx = fx < double(g.nx - 1) ? fx : double(g.nx - 1);
-    fy = fy < double(g.ny - 1) ? fy : double(g.ny - 1);
-    const std::uint32_t c = static_cast<std::uint32_t>(fy) * std::uint32_t(g.nx) + static_cast<std::uint32_t>(fx);
-    return in ? c : std::uint32_t(g.nx) * std::uint32_t(g.ny);
+struct GridFrame {
+    T box_x0, box_y0, box_x1, box_y1;
+    double x0, y0, inv_cell, last_x, last_y;  // last_*: the last cell coordinate (n - 1)
+    std::int32_t nx, none;                    // none = nx·ny: the empty cell outside the grid
+};
+
+template <class T>
+GridFrame<T> grid_frame(const ObstacleGrid<T>& g) {
+    return {g.box_x0, g.box_y0, g.box_x1, g.box_y1, g.x0, g.y0, g.inv_cell, double(g.nx - 1), double(g.ny - 1),
+            g.nx, g.nx * g.ny};
 }
 
-// grid_cell_or_none over n particles, branch-free (it vectorises: the cell coordinates
-// are clamped to [0, n - 1] before the conversion, so a 32-bit signed one gives the same
-// cell), into cell[0, n).
+// The cell of (x, y) as grid_cell, without branches, and the empty cell nx·ny (the
+// offsets' last, holding no entry) outside the grid. The cell coordinates are clamped to
+// [0, n - 1] before the conversion (a NaN to 0), so a 32-bit signed one gives grid_cell's.
+template <class T>
+EULERLAB_HOT_INLINE inline std::uint32_t frame_cell(const GridFrame<T>& f, T x, T y) {
+    const bool in = (x >= f.box_x0) & (x <= f.box_x1) & (y >= f.box_y0) & (y <= f.box_y1);
+    double fx = (double(x) - f.x0) * f.inv_cell, fy = (double(y) - f.y0) * f.inv_cell;
+    fx = fx > 0.0 ? fx : 0.0;
+    fy = fy > 0.0 ? fy : 0.0;
+    fx = fx < f.last_x ? fx : f.last_x;
+    fy = fy < f.last_y ? fy : f.last_y;
+    const std::int32_t c = static_cast<std::int32_t>(fy) * f.nx + static_cast<std::int32_t>(fx);
+    return static_cast<std::uint32_t>(in ? c : f.none);
+}
+
+// frame_cell over n particles, branch-free (it vectorises), into cell[0, n).
 template <class T>
 EULERLAB_HOT_INLINE inline void grid_cells_or_none(const ObstacleGrid<T>& g, std::size_t n, const T* __restrict x, const T* __restrict y,
                         std::uint32_t* __restrict cell) {
-    const T bx0 = g.box_x0, by0 = g.box_y0, bx1 = g.box_x1, by1 = g.box_y1;
-    const double x0 = g.x0, y0 = g.y0, inv = g.inv_cell, last_x = double(g.nx - 1), last_y = double(g.ny - 1);
-    const std::int32_t nx = g.nx, none = g.nx * g.ny;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool in = (x[i] >= bx0) & (x[i] <= bx1) & (y[i] >= by0) & (y[i] <= by1);
-        double fx = (double(x[i]) - x0) * inv, fy = (double(y[i]) - y0) * inv;
-        fx = fx > 0.0 ? fx : 0.0;
-        fy = fy > 0.0 ? fy : 0.0;
-        fx = fx < last_x ? fx : last_x;
-        fy = fy < last_y ? fy : last_y;
-        const std::int32_t c = static_cast<std::int32_t>(fy) * nx + static_cast<std::int32_t>(fx);
-        cell[i] = static_cast<std::uint32_t>(in ? c : none);
-    }
+    const GridFrame<T> f = grid_frame(g);
+    for (std::size_t i = 0; i < n; ++i) cell[i] = frame_cell(f, x[i], y[i]);
 }
 
 extern template ObstacleGrid<float> build_obstacle_grid(const Plan<float>&);

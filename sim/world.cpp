@@ -34,6 +34,7 @@ World<T> make_world(const Plan<T>& plan, bool record_events, std::shared_ptr<con
         w.near_cell.resize(plan.particle_count());
         w.near_entry.resize(plan.particle_count());
         w.near_contact.resize(plan.particle_count());
+        w.touching.resize(plan.particle_count());
     }
     w.adaptive_h = static_cast<T>(plan.run.dt);
     const AeroDrag<T> air = aero_drag(plan);

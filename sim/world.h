@@ -54,6 +54,7 @@ struct World {
     std::vector<std::uint32_t> near, near_cell;  // N: particles in a non-empty cell, and the cell
     std::vector<std::uint32_t> near_entry;       // N: the cell entry their obstacle walk starts at
     std::vector<LaneContact<T>> near_contact;    // N: and that entry's separation, normal, v·n
+    std::vector<std::uint32_t> touching;         // N: the offsets into those of the ones that walk
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 
@@ -67,17 +68,21 @@ bool same_state(const State<T>& a, const State<T>& b) {
 }
 
 // Step by step against the port; the run must include steps where one particle meets
-// several obstacles (their impulses add in obstacle order).
+// several obstacles (their impulses add in obstacle order). With events recorded (the
+// walks note each contact) and without (the bench's path).
 template <class T>
 void expect_port_bits(const std::string& scalar) {
     const Plan<T> plan = compile_plan<T>(crowded_scene(scalar, 500));
     book::Simulation<T> port = book::make_simulation(plan);
     World<T> fast = make_world(plan, true);
+    World<T> quiet = make_world(plan, false);
     long long multiple = 0, obstacle_events = 0;
     for (int k = 1; k <= 150; ++k) {
         port.UpdateSimulation();
         step(fast);
+        step(quiet);
         ASSERT_TRUE(same_state(book::units_state(port), fast.state)) << scalar << " step " << k;
+        ASSERT_TRUE(same_state(book::units_state(port), quiet.state)) << scalar << " step " << k << ", no events";
         std::vector<int> per_particle(plan.particle_count(), 0);
         for (const ImpactEvent& e : fast.events) {
             if (e.kind != EventKind::obstacle) continue;
@@ -89,6 +94,19 @@ void expect_port_bits(const std::string& scalar) {
     EXPECT_GT(obstacle_events, 1000) << scalar;
     EXPECT_GT(multiple, 10) << scalar;
 }
+
+// The lane pass reads one cache line per block (float; two in double) only if every block
+// starts a line, whatever the alignment the allocator gave the vector.
+template <class T>
+void expect_blocks_start_cache_lines(const std::string& scalar) {
+    const ObstacleGrid<T> g = build_obstacle_grid(compile_plan<T>(crowded_scene(scalar, 10)));
+    ASSERT_GT(g.blocks.size(), 1000u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(g.block(0)) % 64, 0u) << scalar;
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(g.block(1)) % 64, 0u) << scalar;
+}
+
+TEST(ObstacleGrid, BlocksStartCacheLinesFloat) { expect_blocks_start_cache_lines<float>("float"); }
+TEST(ObstacleGrid, BlocksStartCacheLinesDouble) { expect_blocks_start_cache_lines<double>("double"); }
 
 TEST(ObstacleGrid, FastPathMatchesAllPairsPortListing) { expect_port_bits<float>("listing"); }
 TEST(ObstacleGrid, FastPathMatchesAllPairsPortFloat) { expect_port_bits<float>("float"); }
