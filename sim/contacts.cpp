@@ -146,7 +146,7 @@ std::uint32_t entry_after(const WalkView<T>& v, std::uint32_t c, std::uint32_t k
 // particle's position and impact sums stay in registers for the walk and are stored at
 // its end: the same float operations in the same order.
 template <class T, ResponseMode R, bool Listing>
-void obstacle_contacts_of(World<T>& w, const WalkView<T>& v, std::size_t i, std::uint32_t c, std::uint32_t e,
+EULERLAB_HOT_INLINE inline void obstacle_contacts_of(World<T>& w, const WalkView<T>& v, std::size_t i, std::uint32_t c, std::uint32_t e,
                           LaneContact<T> at, T h, double h_wide) {
     const T r = v.radius[i], inv_m = v.inv_mass[i], vx = v.vx[i], vy = v.vy[i];
     T x = v.x[i], y = v.y[i], ix = v.ix[i], iy = v.iy[i];
@@ -277,12 +277,17 @@ void obstacle_contacts(World<T>& w, T h, double h_wide) {
             touching[walks] = static_cast<std::uint32_t>(q);
             walks += near_entry[q] != no_entry;
         }
+        // The walks too are compiled for each instruction set path: scalar, but AVX's
+        // three-operand forms spare the register copies of SSE's two-operand ones
+        // (cachegrind: 2.6 M of the crowded layout's 218 M instructions at 10^4 particles).
         const WalkView<T> view = walk_view(w);
-        for (std::size_t t = 0; t < walks; ++t) {
-            const std::uint32_t q = touching[t];
-            obstacle_contacts_of<T, R, Listing>(w, view, near[q], near_cell[q], near_entry[q], near_contact[q], h,
-                                                h_wide);
-        }
+        with_active_isa([&]() EULERLAB_HOT_INLINE {
+            for (std::size_t t = 0; t < walks; ++t) {
+                const std::uint32_t q = touching[t];
+                obstacle_contacts_of<T, R, Listing>(w, view, near[q], near_cell[q], near_entry[q], near_contact[q],
+                                                    h, h_wide);
+            }
+        });
     };
     if (std::is_same_v<T, float> && w.plan->listing) lanes_then_walks(std::bool_constant<std::is_same_v<T, float>>{});
     else lanes_then_walks(std::false_type{});
