@@ -237,7 +237,7 @@ private:
     // f(t_, y_): the last consumed step's end derivative, else evaluated.
     const double* derivative_now() {
         if (!f_now_valid_) {
-            if (!particle_rhs(*p_, t_, y_, f_now_)) fail_segment(*p_, t_, "non-finite right-hand side");
+            rhs_or_fail(t_, y_, f_now_);
             f_now_valid_ = true;
         }
         return f_now_;
@@ -324,18 +324,23 @@ private:
     void probe(double t, double* y) {
         std::copy(ya_, ya_ + 4, y);
         const double h = t - ta_;
-        if (h == 0.0) return;
-        for (const Probe& q : probes_) {
-            if (q.t == t) {
-                std::copy(q.y.begin(), q.y.end(), y);
-                return;
-            }
-        }
+        if (h == 0.0 || kept_state(t, y)) return;
         double yerr[4];
         check(gsl_odeiv2_step_reset(probe_), "gsl_odeiv2_step_reset");
         const int status = gsl_odeiv2_step_apply(probe_, ta_, h, y, yerr, start_derivative(), nullptr, &sys_);
         if (status != GSL_SUCCESS) fail_segment(*p_, t, std::string("gsl_odeiv2_step_apply failed: ") + gsl_strerror(status));
         probes_.push_back({t, {y[0], y[1], y[2], y[3]}});
+    }
+
+    // A state of this step already computed at t (a probe or a near-root RK4 step), in y.
+    bool kept_state(double t, double* y) const {
+        for (const Probe& q : probes_) {
+            if (q.t == t) {
+                std::copy(q.y.begin(), q.y.end(), y);
+                return true;
+            }
+        }
+        return false;
     }
 
     // A new step start: its derivative and probes are not known yet.
@@ -480,12 +485,7 @@ private:
             return;
         }
         if (anchor_valid_ && std::fabs(t - anchor_t_) <= kNearSpan * (tb_ - ta_)) {
-            for (const Probe& q : probes_) {
-                if (q.t == t) {
-                    std::copy(q.y.begin(), q.y.end(), y);
-                    return;
-                }
-            }
+            if (kept_state(t, y)) return;
             rk4_from_anchor(t, y);
             probes_.push_back({t, {y[0], y[1], y[2], y[3]}});
             return;
