@@ -53,6 +53,20 @@ void set_one(State<T>& s, const Kinematics<T>& k) {
     s.vy[0] = k.vy;
 }
 
+// The step-doubling verdict on a trial of h: within the tolerance, at the step floor, or
+// across a jump that the error control does not measure.
+inline bool trial_accepted(double err, double h, double h_min, bool uncontrolled) {
+    return err <= 1.0 || h <= h_min || uncontrolled;
+}
+
+// Whether a particle's first trial in a step of dt is the whole step: adaptive_particle's
+// h = min(carried h, dt), taken as the whole remainder when within 1e-9 of it.
+template <class T>
+bool first_trial_is_whole(const World<T>& one, T dt) {
+    const double h = std::min<double>(one.adaptive_h, dt);
+    return h >= static_cast<double>(dt) * (1.0 - 1e-9);
+}
+
 // The step doubling loop of one particle's world over [w.t, w.t + dt]. Returns false when
 // the particle used more than adaptive_trials_per_step trial steps (3 substeps each) in
 // this one step of dt: its tolerance is not met above the step floor (sim/step.h).
@@ -85,7 +99,7 @@ bool adaptive_particle(World<T>& w, T dt) {
         const double err = error_ratio(single, get_one(w.state), rtol, atol);
         const double factor = err > 0.0 ? 0.9 / std::sqrt(err) : 2.0;
         const bool uncontrolled = jumped && jumps_uncontrolled;
-        if (err <= 1.0 || h <= h_min || uncontrolled) {
+        if (trial_accepted(err, h, h_min, uncontrolled)) {
             done += h;
             // Past a jump the error ratio says nothing about the next step: keep h.
             const double next = uncontrolled && err > 1.0 ? 1.0 : std::clamp(factor, 0.2, 2.0);
@@ -100,6 +114,68 @@ bool adaptive_particle(World<T>& w, T dt) {
     return true;
 }
 
+template <class T>
+Kinematics<T> kinematics_at(const State<T>& s, std::size_t i) {
+    return {s.x[i], s.y[i], s.vx[i], s.vy[i]};
+}
+
+// The first trial of the step for every particle at once, when at least a quarter of them
+// (and two) take it with the whole step dt. Those particles' trials are then one and the
+// same step h = dt from the same state at the same time t0 = w.t, first of dt and then two
+// of dt/2, which step_stages can take for all of them in one world: its stages treat the
+// particles independently (one particle's numbers do not depend on the others', as the
+// bit-identical thread blocks rely on too), so each particle gets the numbers its own
+// world gives, and the events of each, in the same order (a stable split by particle of
+// each stage's events in stage order). Particles whose trial was accepted are done for the
+// step: a whole step accepted leaves the carried h as it is (adaptive_particle). The
+// others (not whole, or rejected) are stepped in their own worlds from the start, which
+// repeats a rejected trial and then goes on as before. The others' numbers in the shared
+// world are thrown away; that costs less than their stages' fixed cost would save when a
+// quarter of the particles take part. Returns whether the trial was taken.
+template <class T>
+bool first_trial_together(World<T>& w, AdaptiveParticles<T>& a, T dt) {
+    const std::size_t n = w.state.size();
+    a.whole.assign(n, 0);
+    std::size_t whole = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (first_trial_is_whole(a.worlds[i], dt)) {
+            a.whole[i] = 1;
+            ++whole;
+        }
+    if (whole < 2 || 4 * whole < n) return false;
+    if (!a.together.plan) a.together = make_world(*w.plan, true, w.grid);
+    World<T>& g = a.together;
+    const RunDef& run = w.plan->run;
+    const double h = static_cast<double>(dt);
+    a.start = w.state;
+    g.state = a.start;
+    g.events.clear();
+    step_stages(g, IntegratorKind::symplectic, w.t, dt);
+    a.single = g.state;
+    a.accepted.assign(n, 0);  // jumped in the single step, for now
+    for (const ImpactEvent& e : g.events) a.accepted[e.id] = 1;
+    g.events.clear();
+    g.state = a.start;
+    const T hh = static_cast<T>(h / 2);
+    step_stages(g, IntegratorKind::symplectic, w.t, hh);
+    step_stages(g, IntegratorKind::symplectic, w.t + h / 2, hh);
+    // The events by particle, each particle's in the order the stages gave them.
+    a.first.assign(n + 1, 0);
+    for (const ImpactEvent& e : g.events) ++a.first[e.id + 1];
+    for (std::size_t i = 0; i < n; ++i) a.first[i + 1] += a.first[i];
+    a.fill.assign(a.first.begin(), a.first.end() - 1);
+    a.by_particle.resize(g.events.size());
+    for (const ImpactEvent& e : g.events) a.by_particle[a.fill[e.id]++] = e;
+    const bool jumps_uncontrolled = run.collisions != CollisionMode::split;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool jumped = a.accepted[i] != 0 || a.first[i + 1] != a.first[i];
+        const double err = error_ratio(kinematics_at(a.single, i), kinematics_at(g.state, i), run.adaptive_rtol,
+                                       run.adaptive_tolerance);
+        a.accepted[i] = a.whole[i] && trial_accepted(err, h, h * 1e-6, jumped && jumps_uncontrolled);
+    }
+    return true;
+}
+
 }  // namespace
 
 template <class T>
@@ -107,7 +183,21 @@ void adaptive_step(World<T>& w, T dt) {
     AdaptiveParticles<T>& a = particles_of(w);
     State<T>& s = w.state;
     const std::size_t ev0 = w.events.size();
+    const bool together = first_trial_together(w, a, dt);
     for (std::size_t i = 0; i < s.size(); ++i) {
+        if (together && a.accepted[i]) {
+            const Kinematics<T> out = kinematics_at(a.together.state, i);
+            s.x[i] = out.x;
+            s.y[i] = out.y;
+            s.vx[i] = out.vx;
+            s.vy[i] = out.vy;
+            w.substeps += 3;
+            ++a.accepted_together;
+            if (w.record_events)
+                w.events.insert(w.events.end(), a.by_particle.begin() + std::ptrdiff_t(a.first[i]),
+                                a.by_particle.begin() + std::ptrdiff_t(a.first[i + 1]));
+            continue;
+        }
         World<T>& one = a.worlds[i];
         set_one(one.state, Kinematics<T>{s.x[i], s.y[i], s.vx[i], s.vy[i]});
         one.t = w.t;

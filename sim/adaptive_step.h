@@ -16,7 +16,9 @@
 //
 // Each particle is stepped in a one-particle world of its own (its slice of the plan), so
 // every stage of the step (contacts of any mode, responses, wrap) is the same code as for
-// the other integrators.
+// the other integrators. The first trial of an outer step is taken by all particles at
+// once where enough of them start it with the whole step (sim/adaptive_step.cpp): the
+// same numbers, without the stages' fixed cost per particle.
 #pragma once
 
 #include <memory>
@@ -30,6 +32,15 @@ template <class T>
 struct AdaptiveParticles {
     std::vector<std::unique_ptr<Plan<T>>> plans;  // one particle each; the worlds point at them
     std::vector<World<T>> worlds;
+    // The first trial taken by every particle together: its world (the outer world's plan),
+    // the start and one-step states, and per particle whether it took the trial, whether
+    // the trial was accepted, and its events (particle i's: by_particle[first[i], first[i+1])).
+    World<T> together;
+    State<T> start, single;
+    std::vector<unsigned char> whole, accepted;
+    std::vector<std::size_t> first, fill;
+    EventLog by_particle;
+    long long accepted_together = 0;  // particle trials finished in the shared world (tests)
 };
 
 // One outer step of dt for every particle.

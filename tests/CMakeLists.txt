@@ -4,6 +4,7 @@ add_executable(eulerlab_tests
   test_rng.cpp
   test_libc_rand.cpp
   test_integrators.cpp
+  test_adaptive_together.cpp
   test_contacts.cpp
   test_book_port.cpp
   test_obstacle_grid.cpp
