@@ -18,7 +18,9 @@ AdaptiveParticles<T>& particles_of(World<T>& w) {
         for (std::size_t i = 0; i < n; ++i) {
             a->plans.push_back(std::make_unique<Plan<T>>(slice_plan(*w.plan, i, i + 1)));
             // Events always recorded: they tell the error control that a contact happened.
-            a->worlds.push_back(make_world(*a->plans.back(), true));
+            // The outer world's broadphase serves every particle of its plan (a grid is
+            // built for particles at least as large, sim/world.h), so it is not built again.
+            a->worlds.push_back(make_world(*a->plans.back(), true, w.grid));
         }
         w.adaptive_particles = a;
     }
