@@ -9,6 +9,7 @@
 #include "sim/scene_limits.h"
 
 #include "sim/blocked_world.h"
+#include "sim/step_clock.h"
 
 namespace eulerlab {
 
@@ -31,11 +32,7 @@ std::optional<long long> step_count(double t_end, double dt) {
     return static_cast<long long>(r);
 }
 
-double step_time(long long k, double dt) {
-    const double inv = std::round(1.0 / dt);
-    if (inv >= 1.0 && std::fabs(inv * dt - 1.0) < 1e-12) return double(k) / inv;
-    return double(k) * dt;
-}
+double step_time(long long k, double dt) { return StepClock{}.time(k, dt); }
 
 template <class T>
 RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const SampleSink<T>& sink) {

@@ -110,7 +110,7 @@ void step(World<T>& w) {
         default: full_step(w, w.plan->run.integrator, w.t, dt, w.plan->run.dt); break;
     }
     ++w.steps;
-    w.t = step_time(w.steps, w.plan->run.dt);
+    w.t = w.clock.time(w.steps, w.plan->run.dt);
 }
 
 template void step_stages(World<float>&, IntegratorKind, double, float);

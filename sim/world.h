@@ -13,6 +13,7 @@
 #include "sim/cell_contacts.h"
 #include "sim/obstacle_grid.h"
 #include "sim/plan.h"
+#include "sim/step_clock.h"
 
 namespace eulerlab {
 
@@ -58,6 +59,7 @@ struct World {
     std::vector<PendingContact<T>> pending;
     double t = 0.0;                    // s
     long long steps = 0;               // outer steps taken
+    StepClock clock;                   // t of each outer step (step_time)
     long long substeps = 0;            // inner steps (substep, adaptive), for the cost
     T adaptive_h = T(0);               // adaptive: step carried to the next outer step
     std::optional<std::size_t> stalled;  // adaptive: the particle that exhausted the substep budget
