@@ -25,11 +25,16 @@ set arrow 2 from diverges, graph 0 to diverges, graph 1 nohead dt 3 lw 1.5 lc rg
 set arrow 3 from 0.1, graph 0 to 0.1, graph 1 nohead dt 4 lw 1.5 lc rgb "gray30"
 set label 3 "book's dt = 0.1 s" at 0.099, 2.45 right font ",9"
 if (win_lo == win_lo) { set object 1 rect from win_lo, graph 0 to win_hi, graph 1 fc rgb "#2e7d32" fs transparent solid 0.25 noborder behind }
-sel_b(s) = strcol(1) eq "smoke_wind" && strcol(2) eq "book" && $5 == 1
-sel_d(s) = strcol(1) eq "smoke_wind" && strcol(2) eq "book" && $5 == 0
-plot data using (sel_b(0) ? $3 : NaN):7 every ::1 with dots lc rgb "#000000" notitle, \
-     data using (sel_b(0) ? $3 : NaN):7 every ::1 with points pt 7 ps 0.15 lc rgb "#000000" title "speeds after the transient (bounded runs)", \
-     data using (sel_d(0) ? $3 : NaN):(2.3) every ::1 with points pt 2 ps 0.4 lc rgb "#c0392b" title "run from rest diverged", \
+# The book scheme's rows in the book's wind in one pass over the CSV, as a block of the
+# columns drawn (their text as written, so the same numbers): dt, bounded, u. The three
+# layers then read those rows alone instead of the whole file each.
+set table $book separator comma
+plot data using (strcol(3)):(strcol(5)):(strcol(7)) every ::1 with table \
+     if (strcol(1) eq "smoke_wind" && strcol(2) eq "book")
+unset table
+plot $book using ($2 == 1 ? $1 : NaN):3 with dots lc rgb "#000000" notitle, \
+     $book using ($2 == 1 ? $1 : NaN):3 with points pt 7 ps 0.15 lc rgb "#000000" title "speeds after the transient (bounded runs)", \
+     $book using ($2 == 0 ? $1 : NaN):(2.3) with points pt 2 ps 0.4 lc rgb "#c0392b" title "run from rest diverged", \
      NaN with lines dt 2 lw 1.5 lc rgb "#1f4e9a" title "linear limit m/(k v_{eq})", \
      NaN with lines dt 3 lw 1.5 lc rgb "#c0392b" title "first divergence from rest", \
      NaN with boxes fs solid 0.25 lc rgb "#2e7d32" title "bounded again"

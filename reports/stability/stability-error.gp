@@ -20,6 +20,16 @@ points = "7 5 9 11 13 4 6 8"
 # ARGB: the fitted lines are drawn wide and see-through beneath the points.
 translucent(c) = "#b0".c[2:7]
 sel(i) = strcol(1) eq scene && strcol(2) eq word(names, i) && strcol(3) eq "double"
+# This scene's double rows in one pass over the CSV, as a block of the columns the error
+# panel reads (their text as written, so the same numbers): integrator (its number in
+# names), h, stable, in_fit, yard_error, yard_floor, yard_ok. Its passes then read a
+# fraction of the rows instead of the whole file each.
+which(n) = sum [j=1:8] (n eq word(names, j) ? j : 0)
+set table $rows separator comma
+plot data using (which(strcol(2))):(strcol(6)):(strcol(9)):(strcol(19)):(strcol(21)):(strcol(22)):(strcol(23)) \
+     every ::1 with table if (strcol(1) eq scene && strcol(3) eq "double")
+unset table
+row(i) = $1 == i
 closed = (scene eq "drag" || scene eq "free")
 yard = closed ? "the closed form" : "the reference"
 mode = (strstrt(scene, "_swept") > 0 ? "swept contacts, impulse" : \
@@ -48,12 +58,12 @@ set ylabel "max position error against ".yard." (m)"
 set key outside right top vertical box font ",10" spacing 1.1 title "integrator"
 guide(x, p, a) = x >= 1e-4 && x <= 0.2 && a * (x / 0.2)**p > 1e-12 ? a * (x / 0.2)**p : NaN
 set samples 50
-plot for [i=1:8] data using (sel(i) && $23 == 1 ? $6 : NaN):21 every ::1 with linespoints lw 1.5 ps 1.0 \
+plot for [i=1:8] $rows using (row(i) && $7 == 1 ? $2 : NaN):5 with linespoints lw 1.5 ps 1.0 \
          pt int(word(points, i)) lc rgb word(colors, i) title word(names, i), \
-     for [i=1:8] data using (sel(i) && $9 == 1 && $23 == 0 ? $6 : NaN):22 every ::1 with points pt 10 ps 1.1 lc rgb word(colors, i) notitle, \
+     for [i=1:8] $rows using (row(i) && $3 == 1 && $7 == 0 ? $2 : NaN):6 with points pt 10 ps 1.1 lc rgb word(colors, i) notitle, \
      for [i=1:8] fits skip 1 using (sel(i) ? $4 : NaN):5 with lines lw 9 lc rgb translucent(word(colors, i)) notitle, \
-     data using (strcol(1) eq scene && strcol(2) eq "euler" && strcol(3) eq "double" ? $6 : NaN):22 every ::1 with lines lw 1.5 dt 2 lc rgb "gray50" notitle, \
-     for [i=1:8] data using (sel(i) && $19 == 1 ? $6 : NaN):21 every ::1 with points pt 6 ps 2.2 lc rgb "gray30" notitle, \
+     $rows using (row(2) ? $2 : NaN):6 with lines lw 1.5 dt 2 lc rgb "gray50" notitle, \
+     for [i=1:8] $rows using (row(i) && $4 == 1 ? $2 : NaN):5 with points pt 6 ps 2.2 lc rgb "gray30" notitle, \
      guide(x, 1, 30.0) with lines dt 4 lw 1.2 lc rgb "black" notitle, \
      guide(x, 2, 3e-2) with lines dt 4 lw 1.2 lc rgb "black" notitle, \
      guide(x, 4, 3e-6) with lines dt 4 lw 1.2 lc rgb "black" notitle
