@@ -27,10 +27,10 @@ void accel(const Plan<T>& p, std::size_t i, T vx, T vy, const Slide<T>& sl, T& a
 }
 
 template <class T>
-Kinematics<T> heun(const Plan<T>& p, std::size_t i, Kinematics<T> s, T h, const Slide<T>& sl) {
+Kinematics<T> heun(const Plan<T>& p, std::size_t i, Kinematics<T> s, T h, const Slide<T>& sl, const Accel<T>& a0) {
     const T half = h / T(2);
-    T ax0, ay0, ax1, ay1;
-    accel(p, i, s.vx, s.vy, sl, ax0, ay0);
+    const T ax0 = a0.x, ay0 = a0.y;
+    T ax1, ay1;
     const T svx = s.vx + ax0 * h, svy = s.vy + ay0 * h;
     accel(p, i, svx, svy, sl, ax1, ay1);
     s.x = s.x + (s.vx + svx) * half;
@@ -41,10 +41,9 @@ Kinematics<T> heun(const Plan<T>& p, std::size_t i, Kinematics<T> s, T h, const 
 }
 
 template <class T>
-Kinematics<T> rk4(const Plan<T>& p, std::size_t i, Kinematics<T> s, T h, const Slide<T>& sl) {
+Kinematics<T> rk4(const Plan<T>& p, std::size_t i, Kinematics<T> s, T h, const Slide<T>& sl, const Accel<T>& a0) {
     const T half = h / T(2), sixth = h / T(6);
-    T ax, ay;
-    accel(p, i, s.vx, s.vy, sl, ax, ay);
+    T ax = a0.x, ay = a0.y;
     T ax_sum = ax, ay_sum = ay, vx_sum = s.vx, vy_sum = s.vy;
     T svx = s.vx + ax * half, svy = s.vy + ay * half;
     for (int stage = 2; stage <= 3; ++stage) {
@@ -99,12 +98,18 @@ Kinematics<T> implicit_drag(const Plan<T>& p, std::size_t i, Kinematics<T> s, T 
 }  // namespace
 
 template <class T>
+Accel<T> start_accel(const Plan<T>& p, std::size_t i, const Kinematics<T>& s, const Slide<T>& sl) {
+    Accel<T> a;
+    accel(p, i, s.vx, s.vy, sl, a.x, a.y);
+    return a;
+}
+
+template <class T>
 Kinematics<T> advance_particle(const Plan<T>& p, std::size_t i, IntegratorKind kind, Kinematics<T> s, T h,
-                               const Slide<T>& sl) {
-    T ax, ay;
+                               const Slide<T>& sl, const Accel<T>& a0) {
+    const T ax = a0.x, ay = a0.y;
     switch (kind) {
         case IntegratorKind::euler:
-            accel(p, i, s.vx, s.vy, sl, ax, ay);
             s.x = s.x + s.vx * h;
             s.y = s.y + s.vy * h;
             s.vx = s.vx + ax * h;
@@ -114,45 +119,34 @@ Kinematics<T> advance_particle(const Plan<T>& p, std::size_t i, IntegratorKind k
         case IntegratorKind::symplectic:
         case IntegratorKind::adaptive:
         case IntegratorKind::substep:
-            accel(p, i, s.vx, s.vy, sl, ax, ay);
             s.vx = s.vx + ax * h;
             s.vy = s.vy + ay * h;
             s.x = s.x + s.vx * h;
             s.y = s.y + s.vy * h;
             return s;
-        case IntegratorKind::heun: return heun(p, i, s, h, sl);
-        case IntegratorKind::rk4: return rk4(p, i, s, h, sl);
-        case IntegratorKind::implicit: return implicit_drag(p, i, s, h, sl);
+        case IntegratorKind::heun: return heun(p, i, s, h, sl, a0);
+        case IntegratorKind::rk4: return rk4(p, i, s, h, sl, a0);
+        case IntegratorKind::implicit: return implicit_drag(p, i, s, h, sl);  // its own first evaluation
     }
     return s;
 }
 
 template <class T>
-PositionPolynomial position_polynomial(const Plan<T>& p, std::size_t i, IntegratorKind kind, const Kinematics<T>& s,
-                                       const Slide<T>& sl) {
-    T ax, ay;
-    accel(p, i, s.vx, s.vy, sl, ax, ay);
-    PositionPolynomial q;
-    double f = 1.0;  // c2 = f a0
-    switch (kind) {
-        case IntegratorKind::euler: f = 0.0; break;
-        case IntegratorKind::heun: f = 0.5; break;
-        case IntegratorKind::rk4: f = 0.5; q.exact = !p.has_aero_drag(); break;
-        case IntegratorKind::implicit: q.exact = !p.has_aero_drag(); break;
-        default: break;
-    }
-    q.c2x = f * double(ax);
-    q.c2y = f * double(ay);
-    return q;
+Kinematics<T> advance_particle(const Plan<T>& p, std::size_t i, IntegratorKind kind, Kinematics<T> s, T h,
+                               const Slide<T>& sl) {
+    // The implicit step evaluates its own (a0 unused).
+    return advance_particle(p, i, kind, s, h, sl, kind == IntegratorKind::implicit ? Accel<T>{} : start_accel(p, i, s, sl));
 }
 
+template Accel<float> start_accel(const Plan<float>&, std::size_t, const Kinematics<float>&, const Slide<float>&);
+template Accel<double> start_accel(const Plan<double>&, std::size_t, const Kinematics<double>&, const Slide<double>&);
+template Kinematics<float> advance_particle(const Plan<float>&, std::size_t, IntegratorKind, Kinematics<float>, float,
+                                            const Slide<float>&, const Accel<float>&);
+template Kinematics<double> advance_particle(const Plan<double>&, std::size_t, IntegratorKind, Kinematics<double>,
+                                             double, const Slide<double>&, const Accel<double>&);
 template Kinematics<float> advance_particle(const Plan<float>&, std::size_t, IntegratorKind, Kinematics<float>, float,
                                             const Slide<float>&);
 template Kinematics<double> advance_particle(const Plan<double>&, std::size_t, IntegratorKind, Kinematics<double>,
                                              double, const Slide<double>&);
-template PositionPolynomial position_polynomial(const Plan<float>&, std::size_t, IntegratorKind,
-                                                const Kinematics<float>&, const Slide<float>&);
-template PositionPolynomial position_polynomial(const Plan<double>&, std::size_t, IntegratorKind,
-                                                const Kinematics<double>&, const Slide<double>&);
 
 }  // namespace eulerlab

@@ -204,13 +204,13 @@ double secant_entry(G gap, double lo, double glo, double hi, double ghi) {
     return hi;
 }
 
-// The state after a sub-step of length u; `end` caches the one after the whole sub-step
-// (u = left), which every surface may ask for.
+// The state after a sub-step of length u from s (a0: start_accel there); `end` caches
+// the one after the whole sub-step (u = left), which every surface may ask for.
 template <class T>
-Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Slide<T>& sl, double u, double left,
-                          std::optional<Kinematics<T>>& end) {
-    if (u != left) return advance_particle(q.p, q.i, q.kind, s, T(u), sl);
-    if (!end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl);
+Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
+                          double u, double left, std::optional<Kinematics<T>>& end) {
+    if (u != left) return advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0);
+    if (!end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl, a0);
     return *end;
 }
 
@@ -218,7 +218,7 @@ Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Sl
 // (0, left]; NaN when none. A particle that starts inside the shell can only enter it
 // after leaving it, which the polynomial shows (its turning inside is return_time's).
 template <class T>
-double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
+double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
                   const PositionPolynomial& pp, bool on_surface, double left, double reach,
                   std::optional<Kinematics<T>>& end, double shell = 0.0) {
     if (!on_surface && gap_above(q, target, s, reach, shell)) return NAN;
@@ -229,12 +229,12 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
     if (pp.exact || (shell > 0.0 && g0 < 0.0 && !e.found)) return e.found ? e.time : NAN;
     // The step itself: gap after one integrator step of length u.
     auto gap = [&](double u) {
-        return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl), shell);
+        return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0), shell);
     };
     double hi = NAN, ghi = NAN;
     for (double u : {e.found ? e.time : NAN, left}) {
         if (std::isnan(u)) continue;
-        const double g = gap_of(q, target, state_after(q, s, sl, u, left, end), shell);
+        const double g = gap_of(q, target, state_after(q, s, sl, a0, u, left, end), shell);
         if (!(g > 0.0)) { hi = u; ghi = g; break; }
     }
     if (std::isnan(hi)) return NAN;
@@ -258,7 +258,7 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
 // quartic, so v·n is sampled at the middle and the end of each such piece; the first
 // sample that turned brackets the turn with the one before, narrowed on the step itself.
 template <class T>
-double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
+double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
                    const PositionPolynomial& pp, double shell, double left, std::optional<Kinematics<T>>& end) {
     double c[5];
     gap_polynomial(q, target, s, pp, false, c, shell);
@@ -270,7 +270,7 @@ double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, con
     double from = 0.0;
     for (int k = 0; k <= n && std::isnan(hi); ++k) {
         for (double u : {0.5 * (from + cuts[k]), cuts[k]}) {
-            const Kinematics<T> x = state_after(q, s, sl, u, left, end);
+            const Kinematics<T> x = state_after(q, s, sl, a0, u, left, end);
             if (!(gap_of(q, target, x, shell) < 0.0)) return NAN;  // out of the shell first
             const double r = radial_rate(q, target, x);
             if (!(r > 0.0)) {
@@ -285,7 +285,7 @@ double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, con
     }
     if (std::isnan(hi)) return NAN;
     if (!(rlo > 0.0)) return lo;  // not moving out at the start (a zero normal speed's rounding)
-    auto rate = [&](double u) { return radial_rate(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl)); };
+    auto rate = [&](double u) { return radial_rate(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0)); };
     return secant_entry(rate, lo, rlo, hi, rhi);
 }
 
@@ -533,7 +533,8 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         }
         if (!(left > T(0))) return s;
         if (contacts >= kMaxSplitContacts) return advance_particle(p, q.i, q.kind, s, left, sl);
-        const PositionPolynomial pp = position_polynomial(p, q.i, q.kind, s, sl);
+        const Accel<T> a0 = start_accel(p, q.i, s, sl);  // every step of this sub-step starts here
+        const PositionPolynomial pp = position_polynomial(p, q.kind, a0);
         double best = NAN;
         int target = kNone;
         std::optional<Kinematics<T>> end;
@@ -558,12 +559,12 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             // far >= rho), so neither return_time nor the surface's entry is asked for.
             // Skipped here, a far surface costs this test and no call.
             if (!(j == on && shell == 0.0) && gap_above(q, j, s, reach, shell)) continue;
-            double u = entry_time(q, j, s, sl, pp, j == on && shell == 0.0, ls, reach, end, shell);
+            double u = entry_time(q, j, s, sl, a0, pp, j == on && shell == 0.0, ls, reach, end, shell);
             if (shell > 0.0 && !gap_above(q, j, s, 0.0, shell) && gap_of(q, j, s, shell) < 0.0) {
                 // Inside the shell: the turn towards the obstacle, and (should the sampled
                 // turn be missed) the surface itself.
-                for (const double v : {return_time(q, j, s, sl, pp, shell, ls, end),
-                                       entry_time(q, j, s, sl, pp, j == on, ls, reach, end)})
+                for (const double v : {return_time(q, j, s, sl, a0, pp, shell, ls, end),
+                                       entry_time(q, j, s, sl, a0, pp, j == on, ls, reach, end)})
                     if (!std::isnan(v) && !(v >= u)) u = v;
             }
             if (!std::isnan(u) && !(u >= best)) {
@@ -572,7 +573,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             }
         }
         if (target == kNone) {
-            s = end ? *end : advance_particle(p, q.i, q.kind, s, left, sl);
+            s = end ? *end : advance_particle(p, q.i, q.kind, s, left, sl, a0);
             if (sl.on && slid_on != kGround) {  // back onto the curved surface it slides on
                 place_on(q, slid_on, s);
                 T nx, ny;
@@ -584,7 +585,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             return s;
         }
         const T u = std::min(static_cast<T>(best), left);
-        s = advance_particle(p, q.i, q.kind, s, u, sl);
+        s = advance_particle(p, q.i, q.kind, s, u, sl, a0);
         left -= u;
         done += double(u);
         make_contact(w, q, target, s, t + done);
