@@ -99,18 +99,26 @@ bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, dou
 //   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
 // the bound above. The choice holds for one position (a loop's s changes only at a
 // contact, and the choice is then made again).
+// One choice serves the loops of a particle's step (resting_state's, the shells' at a
+// sub-step's start, the entries'): made for a limit, it serves every smaller one at the
+// same position. gap_above(q, j, s, L, shell) implies it for any 0 <= l <= L (far_j
+// shrinks and stays > 0), so what it skips the smaller loop's choice skips too, and an
+// obstacle it lists that the smaller choice would skip fails that loop's own test there
+// as well (each loop tests gap_above with its limit first, or outside_shell, before
+// acting on an obstacle): the loop acts on the same obstacles in the same order.
 template <class T>
 struct ObstacleChoice {
     bool made = false;
     T x = T(0), y = T(0);
+    double limit = 0.0;
     GridCandidates near;
 };
 
 template <class T>
 int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
     if (!q.grid) return after + 1;
-    if (!ch.made || !(s.x == ch.x && s.y == ch.y))
-        ch = {true, s.x, s.y, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+    if (!ch.made || !(s.x == ch.x && s.y == ch.y) || !(limit <= ch.limit))
+        ch = {true, s.x, s.y, limit, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
     if (ch.near.every) return after + 1;
     for (const std::uint32_t* e = ch.near.list; e != ch.near.end; ++e)
         if (int(*e) > after) return int(*e);
@@ -440,7 +448,7 @@ void make_contact(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& 
 // pushing surface along which the particle would slide into a second one it touches (a
 // notch: the reference's consistent set of reactions is then the pair).
 template <class T>
-bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& slid_on) {
+bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& slid_on, ObstacleChoice<T>& near) {
     const Plan<T>& p = q.p;
     const double touch = touch_distance<T>(q.scale);
     int pushing = 0;
@@ -450,7 +458,6 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
     int leaning = 0;
     const int first = p.ground ? kGround : 0;
     // The obstacles that can be touched, from s as it is when each is looked at.
-    ObstacleChoice<T> near;
     for (int j = first == kGround ? kGround : next_obstacle(q, s, touch, -1, near); j < int(p.obstacles.size());
          j = next_obstacle(q, s, touch, j, near)) {
         if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
@@ -512,17 +519,17 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
     double done = 0.0;
     int contacts = 0;
     int on = kNone;  // surface the particle was just put on
+    ObstacleChoice<T> near;  // the obstacles near s, for the loops below and resting_state's
     while (true) {
         Slide<T> sl;
         int slid_on = kNone;
-        if (!resting_state(q, s, sl, slid_on)) return s;  // held in a corner
+        if (!resting_state(q, s, sl, slid_on, near)) return s;  // held in a corner
         if (slid_on != kNone) on = slid_on;
         // Contacts already at the start of the sub-step (spawned inside the surface or its
         // shell, wrapped in): put on the surface and given the impulse.
         // The surfaces whose shell it can be in, from s as it is when each is looked at.
-        ObstacleChoice<T> inside;
-        for (int j = first == kGround ? kGround : next_obstacle(q, s, 0.0, -1, inside);
-             j < last && contacts < kMaxSplitContacts; j = next_obstacle(q, s, 0.0, j, inside)) {
+        for (int j = first == kGround ? kGround : next_obstacle(q, s, 0.0, -1, near);
+             j < last && contacts < kMaxSplitContacts; j = next_obstacle(q, s, 0.0, j, near)) {
             if (j == on || j == slid_on || outside_shell(q, j, s, shell_of(q, j))) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
@@ -546,9 +553,8 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
                              1e-12;
         // The obstacles within reach, and the surface just left (whose entry is searched
         // without the reach test).
-        ObstacleChoice<T> within;
         const auto next = [&](int j) {
-            const int n = next_obstacle(q, s, reach, j, within);
+            const int n = next_obstacle(q, s, reach, j, near);
             return on > j && on < n ? on : n;
         };
         for (int j = first == kGround ? kGround : next(-1); j < last; j = next(j)) {
