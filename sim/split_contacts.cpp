@@ -114,11 +114,21 @@ struct ObstacleChoice {
     GridCandidates near;
 };
 
+// The choice for s and `limit` in ch, made again only when ch does not serve them.
 template <class T>
-int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
+[[gnu::noinline]] void remake_choice(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
+    ch = {true, s.x, s.y, limit, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+}
+
+template <class T>
+void choose_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
+    if (!ch.made || !(s.x == ch.x && s.y == ch.y) || !(limit <= ch.limit)) remake_choice(q, s, limit, ch);
+}
+
+template <class T>
+inline int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
     if (!q.grid) return after + 1;
-    if (!ch.made || !(s.x == ch.x && s.y == ch.y) || !(limit <= ch.limit))
-        ch = {true, s.x, s.y, limit, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+    choose_obstacles(q, s, limit, ch);
     if (ch.near.every) return after + 1;
     for (const std::uint32_t* e = ch.near.list; e != ch.near.end; ++e)
         if (int(*e) > after) return int(*e);
