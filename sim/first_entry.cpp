@@ -10,14 +10,41 @@ namespace {
 constexpr int kMaxDegree = 4;
 constexpr int kBisections = 2000;  // enough to reach adjacent doubles from any bracket in [0, 1e300]
 
+// poly_eval for a degree known at compile time: the same products and sums in the same
+// order, unrolled (the bisections below spend most of their time here).
+template <int N>
+double eval_degree(const double* c, double s) {
+    double v = c[N];
+    for (int k = N - 1; k >= 0; --k) v = v * s + c[k];
+    return v;
+}
+
 // Narrows [lo, hi] with gap(lo) > 0 >= gap(hi) (or the reverse, by `rising`) to adjacent
 // doubles; returns hi.
-double bisect(const double* c, int n, double lo, double hi, bool rising) {
+template <int N>
+double bisect_degree(const double* c, double lo, double hi, bool rising) {
     for (int k = 0; k < kBisections; ++k) {
         const double m = 0.5 * (lo + hi);
         if (!(m > lo && m < hi)) break;
-        const bool positive = poly_eval(c, n, m) > 0.0;
+        const bool positive = eval_degree<N>(c, m) > 0.0;
         if (positive != rising) lo = m;
+        else hi = m;
+    }
+    return hi;
+}
+
+double bisect(const double* c, int n, double lo, double hi, bool rising) {
+    switch (n) {
+        case 1: return bisect_degree<1>(c, lo, hi, rising);
+        case 2: return bisect_degree<2>(c, lo, hi, rising);
+        case 3: return bisect_degree<3>(c, lo, hi, rising);
+        case 4: return bisect_degree<4>(c, lo, hi, rising);
+        default: break;  // beyond kMaxDegree: not called so
+    }
+    for (int k = 0; k < kBisections; ++k) {
+        const double m = 0.5 * (lo + hi);
+        if (!(m > lo && m < hi)) break;
+        if ((poly_eval(c, n, m) > 0.0) != rising) lo = m;
         else hi = m;
     }
     return hi;
