@@ -99,18 +99,36 @@ bool outside_shell(const Particle<T>& q, int target, const Kinematics<T>& s, dou
 //   |p - c_j| >= dist(c_j, cell) + dist(p, cell's edge) > (R_j + r + tol_j)·(1 + 1e-4) + 1.000001·limit,
 // the bound above. The choice holds for one position (a loop's s changes only at a
 // contact, and the choice is then made again).
+// One choice serves the loops of a particle's step (resting_state's, the shells' at a
+// sub-step's start, the entries'): made for a limit, it serves every smaller one at the
+// same position. gap_above(q, j, s, L, shell) implies it for any 0 <= l <= L (far_j
+// shrinks and stays > 0), so what it skips the smaller loop's choice skips too, and an
+// obstacle it lists that the smaller choice would skip fails that loop's own test there
+// as well (each loop tests gap_above with its limit first, or outside_shell, before
+// acting on an obstacle): the loop acts on the same obstacles in the same order.
 template <class T>
 struct ObstacleChoice {
     bool made = false;
     T x = T(0), y = T(0);
+    double limit = 0.0;
     GridCandidates near;
 };
 
+// The choice for s and `limit` in ch, made again only when ch does not serve them.
 template <class T>
-int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
+[[gnu::noinline]] void remake_choice(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
+    ch = {true, s.x, s.y, limit, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+}
+
+template <class T>
+void choose_obstacles(const Particle<T>& q, const Kinematics<T>& s, double limit, ObstacleChoice<T>& ch) {
+    if (!ch.made || !(s.x == ch.x && s.y == ch.y) || !(limit <= ch.limit)) remake_choice(q, s, limit, ch);
+}
+
+template <class T>
+inline int next_obstacle(const Particle<T>& q, const Kinematics<T>& s, double limit, int after, ObstacleChoice<T>& ch) {
     if (!q.grid) return after + 1;
-    if (!ch.made || !(s.x == ch.x && s.y == ch.y))
-        ch = {true, s.x, s.y, grid_candidates(*q.grid, s.x, s.y, 1.000001 * limit)};
+    choose_obstacles(q, s, limit, ch);
     if (ch.near.every) return after + 1;
     for (const std::uint32_t* e = ch.near.list; e != ch.near.end; ++e)
         if (int(*e) > after) return int(*e);
@@ -204,13 +222,13 @@ double secant_entry(G gap, double lo, double glo, double hi, double ghi) {
     return hi;
 }
 
-// The state after a sub-step of length u; `end` caches the one after the whole sub-step
-// (u = left), which every surface may ask for.
+// The state after a sub-step of length u from s (a0: start_accel there); `end` caches
+// the one after the whole sub-step (u = left), which every surface may ask for.
 template <class T>
-Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Slide<T>& sl, double u, double left,
-                          std::optional<Kinematics<T>>& end) {
-    if (u != left) return advance_particle(q.p, q.i, q.kind, s, T(u), sl);
-    if (!end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl);
+Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
+                          double u, double left, std::optional<Kinematics<T>>& end) {
+    if (u != left) return advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0);
+    if (!end) end = advance_particle(q.p, q.i, q.kind, s, T(left), sl, a0);
     return *end;
 }
 
@@ -218,7 +236,7 @@ Kinematics<T> state_after(const Particle<T>& q, const Kinematics<T>& s, const Sl
 // (0, left]; NaN when none. A particle that starts inside the shell can only enter it
 // after leaving it, which the polynomial shows (its turning inside is return_time's).
 template <class T>
-double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
+double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
                   const PositionPolynomial& pp, bool on_surface, double left, double reach,
                   std::optional<Kinematics<T>>& end, double shell = 0.0) {
     if (!on_surface && gap_above(q, target, s, reach, shell)) return NAN;
@@ -229,12 +247,12 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
     if (pp.exact || (shell > 0.0 && g0 < 0.0 && !e.found)) return e.found ? e.time : NAN;
     // The step itself: gap after one integrator step of length u.
     auto gap = [&](double u) {
-        return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl), shell);
+        return gap_of(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0), shell);
     };
     double hi = NAN, ghi = NAN;
     for (double u : {e.found ? e.time : NAN, left}) {
         if (std::isnan(u)) continue;
-        const double g = gap_of(q, target, state_after(q, s, sl, u, left, end), shell);
+        const double g = gap_of(q, target, state_after(q, s, sl, a0, u, left, end), shell);
         if (!(g > 0.0)) { hi = u; ghi = g; break; }
     }
     if (std::isnan(hi)) return NAN;
@@ -258,7 +276,7 @@ double entry_time(const Particle<T>& q, int target, const Kinematics<T>& s, cons
 // quartic, so v·n is sampled at the middle and the end of each such piece; the first
 // sample that turned brackets the turn with the one before, narrowed on the step itself.
 template <class T>
-double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl,
+double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, const Slide<T>& sl, const Accel<T>& a0,
                    const PositionPolynomial& pp, double shell, double left, std::optional<Kinematics<T>>& end) {
     double c[5];
     gap_polynomial(q, target, s, pp, false, c, shell);
@@ -270,7 +288,7 @@ double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, con
     double from = 0.0;
     for (int k = 0; k <= n && std::isnan(hi); ++k) {
         for (double u : {0.5 * (from + cuts[k]), cuts[k]}) {
-            const Kinematics<T> x = state_after(q, s, sl, u, left, end);
+            const Kinematics<T> x = state_after(q, s, sl, a0, u, left, end);
             if (!(gap_of(q, target, x, shell) < 0.0)) return NAN;  // out of the shell first
             const double r = radial_rate(q, target, x);
             if (!(r > 0.0)) {
@@ -285,7 +303,7 @@ double return_time(const Particle<T>& q, int target, const Kinematics<T>& s, con
     }
     if (std::isnan(hi)) return NAN;
     if (!(rlo > 0.0)) return lo;  // not moving out at the start (a zero normal speed's rounding)
-    auto rate = [&](double u) { return radial_rate(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl)); };
+    auto rate = [&](double u) { return radial_rate(q, target, advance_particle(q.p, q.i, q.kind, s, T(u), sl, a0)); };
     return secant_entry(rate, lo, rlo, hi, rhi);
 }
 
@@ -440,7 +458,7 @@ void make_contact(World<T>& w, const Particle<T>& q, int target, Kinematics<T>& 
 // pushing surface along which the particle would slide into a second one it touches (a
 // notch: the reference's consistent set of reactions is then the pair).
 template <class T>
-bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& slid_on) {
+bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& slid_on, ObstacleChoice<T>& near) {
     const Plan<T>& p = q.p;
     const double touch = touch_distance<T>(q.scale);
     int pushing = 0;
@@ -450,7 +468,6 @@ bool resting_state(const Particle<T>& q, Kinematics<T>& s, Slide<T>& sl, int& sl
     int leaning = 0;
     const int first = p.ground ? kGround : 0;
     // The obstacles that can be touched, from s as it is when each is looked at.
-    ObstacleChoice<T> near;
     for (int j = first == kGround ? kGround : next_obstacle(q, s, touch, -1, near); j < int(p.obstacles.size());
          j = next_obstacle(q, s, touch, j, near)) {
         if (gap_above(q, j, s, touch) || !(std::fabs(gap_of(q, j, s)) <= touch)) continue;
@@ -512,17 +529,17 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
     double done = 0.0;
     int contacts = 0;
     int on = kNone;  // surface the particle was just put on
+    ObstacleChoice<T> near;  // the obstacles near s, for the loops below and resting_state's
     while (true) {
         Slide<T> sl;
         int slid_on = kNone;
-        if (!resting_state(q, s, sl, slid_on)) return s;  // held in a corner
+        if (!resting_state(q, s, sl, slid_on, near)) return s;  // held in a corner
         if (slid_on != kNone) on = slid_on;
         // Contacts already at the start of the sub-step (spawned inside the surface or its
         // shell, wrapped in): put on the surface and given the impulse.
         // The surfaces whose shell it can be in, from s as it is when each is looked at.
-        ObstacleChoice<T> inside;
-        for (int j = first == kGround ? kGround : next_obstacle(q, s, 0.0, -1, inside);
-             j < last && contacts < kMaxSplitContacts; j = next_obstacle(q, s, 0.0, j, inside)) {
+        for (int j = first == kGround ? kGround : next_obstacle(q, s, 0.0, -1, near);
+             j < last && contacts < kMaxSplitContacts; j = next_obstacle(q, s, 0.0, j, near)) {
             if (j == on || j == slid_on || outside_shell(q, j, s, shell_of(q, j))) continue;
             T nx, ny;
             normal_of(q, j, s, nx, ny);
@@ -533,7 +550,8 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
         }
         if (!(left > T(0))) return s;
         if (contacts >= kMaxSplitContacts) return advance_particle(p, q.i, q.kind, s, left, sl);
-        const PositionPolynomial pp = position_polynomial(p, q.i, q.kind, s, sl);
+        const Accel<T> a0 = start_accel(p, q.i, s, sl);  // every step of this sub-step starts here
+        const PositionPolynomial pp = position_polynomial(p, q.kind, a0);
         double best = NAN;
         int target = kNone;
         std::optional<Kinematics<T>> end;
@@ -545,9 +563,8 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
                              1e-12;
         // The obstacles within reach, and the surface just left (whose entry is searched
         // without the reach test).
-        ObstacleChoice<T> within;
         const auto next = [&](int j) {
-            const int n = next_obstacle(q, s, reach, j, within);
+            const int n = next_obstacle(q, s, reach, j, near);
             return on > j && on < n ? on : n;
         };
         for (int j = first == kGround ? kGround : next(-1); j < last; j = next(j)) {
@@ -558,12 +575,12 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             // far >= rho), so neither return_time nor the surface's entry is asked for.
             // Skipped here, a far surface costs this test and no call.
             if (!(j == on && shell == 0.0) && gap_above(q, j, s, reach, shell)) continue;
-            double u = entry_time(q, j, s, sl, pp, j == on && shell == 0.0, ls, reach, end, shell);
+            double u = entry_time(q, j, s, sl, a0, pp, j == on && shell == 0.0, ls, reach, end, shell);
             if (shell > 0.0 && !gap_above(q, j, s, 0.0, shell) && gap_of(q, j, s, shell) < 0.0) {
                 // Inside the shell: the turn towards the obstacle, and (should the sampled
                 // turn be missed) the surface itself.
-                for (const double v : {return_time(q, j, s, sl, pp, shell, ls, end),
-                                       entry_time(q, j, s, sl, pp, j == on, ls, reach, end)})
+                for (const double v : {return_time(q, j, s, sl, a0, pp, shell, ls, end),
+                                       entry_time(q, j, s, sl, a0, pp, j == on, ls, reach, end)})
                     if (!std::isnan(v) && !(v >= u)) u = v;
             }
             if (!std::isnan(u) && !(u >= best)) {
@@ -572,7 +589,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             }
         }
         if (target == kNone) {
-            s = end ? *end : advance_particle(p, q.i, q.kind, s, left, sl);
+            s = end ? *end : advance_particle(p, q.i, q.kind, s, left, sl, a0);
             if (sl.on && slid_on != kGround) {  // back onto the curved surface it slides on
                 place_on(q, slid_on, s);
                 T nx, ny;
@@ -584,7 +601,7 @@ Kinematics<T> split_particle(World<T>& w, const Particle<T>& q, Kinematics<T> s,
             return s;
         }
         const T u = std::min(static_cast<T>(best), left);
-        s = advance_particle(p, q.i, q.kind, s, u, sl);
+        s = advance_particle(p, q.i, q.kind, s, u, sl, a0);
         left -= u;
         done += double(u);
         make_contact(w, q, target, s, t + done);
