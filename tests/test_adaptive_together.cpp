@@ -88,7 +88,9 @@ void check_modes(const char* scalar) {
                 const long long steps = std::llround(5.0 / dt);
                 const Together t = expect_alone_equals_together<T>(s, steps, what);
                 EXPECT_GT(t.accepted, 0) << what << ": the shared trial was never taken";
-                if (dt > 0.01) EXPECT_GT(t.substeps, 3 * t.accepted) << what << ": no particle was stepped alone";
+                if (dt > 0.01) {
+                    EXPECT_GT(t.substeps, 3 * t.accepted) << what << ": no particle was stepped alone";
+                }
             }
 }
 
