@@ -54,6 +54,7 @@ void run_scene(const Scene& scene, const RunArgs& a) {
         j["particles"] = plan.particle_count();
         j["obstacles"] = plan.obstacles.size();
         j["threads"] = r.threads;
+        j["blocks"] = r.blocks;
         j["steps"] = r.steps;
         j["substeps"] = r.substeps;
         j["events"] = r.events.size();

@@ -7,7 +7,7 @@
 namespace eulerlab {
 
 int resolve_threads(int requested, std::size_t particles, IntegratorKind integrator) {
-    if (integrator == IntegratorKind::substep || integrator == IntegratorKind::adaptive) return 1;
+    if (integrator == IntegratorKind::substep) return 1;
     const std::size_t most = std::max<std::size_t>(1, particles);
     if (requested > 0) return static_cast<int>(std::min<std::size_t>(std::size_t(requested), most));
     const std::size_t by_size = std::max<std::size_t>(1, particles / auto_block_particles);
@@ -19,7 +19,7 @@ BlockedWorld<T> make_blocked_world(const Plan<T>& plan, bool record_events, int 
     BlockedWorld<T> bw;
     const std::size_t n = plan.particle_count();
     const std::size_t workers = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1, std::max<std::size_t>(n, 1));
-    const bool one_step_size = plan.run.integrator == IntegratorKind::substep || plan.run.integrator == IntegratorKind::adaptive;
+    const bool one_step_size = plan.run.integrator == IntegratorKind::substep;
     const std::size_t by_cache = one_step_size ? 1 : (n + cache_block_particles - 1) / cache_block_particles;
     // A whole number of blocks per thread: with 5 blocks on 2 threads one thread steps 3
     // while the other waits after 2, and two threads run at most 5/3 of one.

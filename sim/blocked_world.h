@@ -15,8 +15,10 @@
 // extra block) and at most that many particles per block; the blocks are shared out to
 // the threads in contiguous runs.
 //
-// Substep and adaptive share one step size over all particles (the worst particle sets
-// it), so splitting them would change their numbers: they always run as one block.
+// Substep shares one step size over all particles (the worst particle sets it), so
+// splitting it would change its numbers: it always runs as one block. The adaptive
+// integrator keeps one step size per particle (sim/adaptive_step.h) and splits like the
+// others: a particle's steps do not depend on which block it is in.
 #pragma once
 
 #include <cstddef>
@@ -32,7 +34,7 @@ namespace eulerlab {
 
 // Threads a run uses. requested > 0: that many (at most one per particle); 0: the
 // machine's cores, but at most one per auto_block_particles particles, because a block
-// smaller than that costs more in hand-over than it saves. 1 for substep and adaptive.
+// smaller than that costs more in hand-over than it saves. 1 for substep.
 inline constexpr std::size_t auto_block_particles = 1000;
 int resolve_threads(int requested, std::size_t particles, IntegratorKind integrator);
 

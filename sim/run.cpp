@@ -72,7 +72,8 @@ RunOutcome run_simulation(const Plan<T>& plan, const RunOptions& opt, const Samp
     out.steps = bw.steps;
     out.substeps = substeps(bw);
     out.cpu_seconds = cpu;
-    out.threads = bw.size();
+    out.threads = static_cast<std::size_t>(bw.threads);
+    out.blocks = bw.size();
     out.event_count += static_cast<long long>(out.events.size());
     return out;
 }

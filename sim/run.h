@@ -30,7 +30,8 @@ struct RunOutcome {
     long long steps = 0;              // outer steps of dt
     long long substeps = 0;           // inner steps (substep, adaptive)
     double cpu_seconds = 0.0;         // stepping and the stability check, without the sinks (all threads)
-    std::size_t threads = 1;          // blocks the particles were stepped in (sim/blocked_world.h)
+    std::size_t threads = 1;          // threads the particles were stepped on
+    std::size_t blocks = 1;           // blocks they were stepped in (sim/blocked_world.h)
     std::optional<Instability> instability;
     bool stopped = false;             // RunOptions::keep_going said stop (no sample after it)
     EventLog events;                  // when recorded and kept

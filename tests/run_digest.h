@@ -28,7 +28,7 @@ struct Fnv1a {
 
 struct RunDigest {
     std::uint64_t samples = 0, events = 0;
-    std::size_t sample_count = 0, event_count = 0, threads = 0;
+    std::size_t sample_count = 0, event_count = 0, threads = 0, blocks = 0;
     long long steps = 0;
 };
 
@@ -53,6 +53,7 @@ RunDigest digest_run(Scene s, int threads, bool record_events = true) {
     d.events = he.h;
     d.event_count = r.events.size();
     d.threads = r.threads;
+    d.blocks = r.blocks;
     d.steps = r.steps;
     return d;
 }

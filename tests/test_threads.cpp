@@ -24,7 +24,8 @@ void expect_same_for_1_2_3_threads(const Scene& s, bool expect_events) {
     }
     for (int threads : {2, 3}) {
         const RunDigest d = digest_run<T>(s, threads);
-        EXPECT_EQ(d.threads, std::size_t(threads));  // the split did happen
+        EXPECT_EQ(d.threads, std::size_t(threads));
+        EXPECT_EQ(d.blocks, std::size_t(threads));  // the split did happen (one block per thread at 200 particles)
         EXPECT_EQ(d.samples, one.samples) << threads << " threads";
         EXPECT_EQ(d.event_count, one.event_count) << threads << " threads";
         EXPECT_EQ(d.events, one.events) << threads << " threads";
@@ -64,6 +65,48 @@ TEST(Threads, Rk4SweptIsBitIdenticalFor1_2_3Threads) {
     s.run.response = ResponseMode::impulse;
     s.run.scalar = ScalarKind::f64;
     expect_same_for_1_2_3_threads<double>(s, true);
+}
+
+// The adaptive integrator steps each particle with its own step size, so it splits like
+// the fixed-step ones (substep, whose one step size the worst particle sets, does not).
+// Spawned among book-text's obstacles so that the 10 s see contacts of particles in
+// different blocks within the same steps; split contacts keep the error control on.
+Scene adaptive_among_obstacles(CollisionMode collisions) {
+    Scene s = preset("book-text.toml", 200, 10.0);
+    s.particles->spawn_min = {312.0, 130.0};
+    s.particles->spawn_max = {712.0, 330.0};
+    s.run.integrator = IntegratorKind::adaptive;
+    s.run.collisions = collisions;
+    s.run.response = ResponseMode::impulse;
+    s.run.scalar = ScalarKind::f64;
+    return s;
+}
+
+TEST(Threads, AdaptiveSweptIsBitIdenticalFor1_2_3Threads) {
+    expect_same_for_1_2_3_threads<double>(adaptive_among_obstacles(CollisionMode::swept), true);
+}
+
+TEST(Threads, AdaptiveSplitIsBitIdenticalFor1_2_3Threads) {
+    expect_same_for_1_2_3_threads<double>(adaptive_among_obstacles(CollisionMode::split), true);
+}
+
+TEST(Threads, SubstepStaysOneBlock) {
+    Scene s = preset("book-text.toml", 200, 10.0);
+    s.run.integrator = IntegratorKind::substep;
+    s.run.threads = 3;
+    const RunDigest d = digest_run<float>(s, 3);
+    EXPECT_EQ(d.threads, 1u);
+    EXPECT_EQ(d.blocks, 1u);
+}
+
+// A run reports the threads it ran on and, apart, the cache blocks: 5000 particles on two
+// threads are 3 blocks of at most 2048 rounded up to 2 per thread (sim/blocked_world.h).
+TEST(Threads, RunCountsThreadsAndBlocksApart) {
+    Scene s = preset("book-code.toml", 5000, 0.2);
+    s.run.threads = 2;
+    const RunOutcome r = run_simulation<float>(compile_plan<float>(s), RunOptions{}, [](double, const State<float>&) {});
+    EXPECT_EQ(r.threads, 2u);
+    EXPECT_EQ(r.blocks, 4u);
 }
 
 TEST(Threads, TheSameUnstableParticleIsReportedForAnySplit) {
