@@ -40,26 +40,40 @@ double error_ratio(const Kinematics<T>& a, const Kinematics<T>& b, double rtol, 
                      scaled(a.vy, b.vy, rtol, atol)});
 }
 
-// The one particle of a one-particle world, as four numbers: the trial steps save and
-// restore it without copying (and allocating) the world's arrays.
+// Particle i of a state as four numbers: the trial steps save and restore a one-particle
+// world's particle without copying (and allocating) the world's arrays.
 template <class T>
-Kinematics<T> get_one(const State<T>& s) {
-    return {s.x[0], s.y[0], s.vx[0], s.vy[0]};
+Kinematics<T> kinematics_at(const State<T>& s, std::size_t i) {
+    return {s.x[i], s.y[i], s.vx[i], s.vy[i]};
 }
 
 template <class T>
-void set_one(State<T>& s, const Kinematics<T>& k) {
-    s.x[0] = k.x;
-    s.y[0] = k.y;
-    s.vx[0] = k.vx;
-    s.vy[0] = k.vy;
+void put_at(State<T>& s, std::size_t i, const Kinematics<T>& k) {
+    s.x[i] = k.x;
+    s.y[i] = k.y;
+    s.vx[i] = k.vx;
+    s.vy[i] = k.vy;
 }
 
-// The step-doubling verdict on a trial of h: within the tolerance, at the step floor, or
-// across a jump that the error control does not measure.
-inline bool trial_accepted(double err, double h, double h_min, bool uncontrolled) {
-    return err <= 1.0 || h <= h_min || uncontrolled;
-}
+// The step-doubling rule of one outer step of dt: the run's tolerances, the step floor,
+// and whether a jump (a discrete or swept contact, a wrap) is accepted as it is.
+struct TrialRule {
+    double rtol, atol, h_min;
+    bool jumps_uncontrolled;
+
+    TrialRule(const RunDef& run, double dt)
+        : rtol(run.adaptive_rtol), atol(run.adaptive_tolerance), h_min(dt * 1e-6),
+          jumps_uncontrolled(run.collisions != CollisionMode::split) {}
+
+    template <class T>
+    double error(const Kinematics<T>& single, const Kinematics<T>& halves) const {
+        return error_ratio(single, halves, rtol, atol);
+    }
+    // Within the tolerance, at the step floor, or across a jump the error control does not measure.
+    bool accepts(double err, double h, bool jumped) const {
+        return err <= 1.0 || h <= h_min || (jumped && jumps_uncontrolled);
+    }
+};
 
 // Whether a particle's first trial in a step of dt is the whole step: adaptive_particle's
 // h = min(carried h, dt), taken as the whole remainder when within 1e-9 of it.
@@ -74,10 +88,7 @@ bool first_trial_is_whole(const World<T>& one, T dt) {
 // this one step of dt: its tolerance is not met above the step floor (sim/step.h).
 template <class T>
 bool adaptive_particle(World<T>& w, T dt) {
-    const RunDef& run = w.plan->run;
-    const double rtol = run.adaptive_rtol, atol = run.adaptive_tolerance;
-    const bool jumps_uncontrolled = run.collisions != CollisionMode::split;
-    const double h_min = static_cast<double>(dt) * 1e-6;
+    const TrialRule rule(w.plan->run, static_cast<double>(dt));
     double done = 0.0;
     double h = std::min<double>(w.adaptive_h, dt);
     Kinematics<T> start, single;
@@ -86,22 +97,22 @@ bool adaptive_particle(World<T>& w, T dt) {
         if (h >= remaining * (1.0 - 1e-9)) h = remaining;
         const double t0 = w.t + done;
         const std::size_t ev0 = w.events.size();
-        start = get_one(w.state);
+        start = kinematics_at(w.state, 0);
         step_stages(w, IntegratorKind::symplectic, t0, static_cast<T>(h));
-        single = get_one(w.state);
+        single = kinematics_at(w.state, 0);
         const bool jumped_single = w.events.size() != ev0;
         w.events.resize(ev0);
-        set_one(w.state, start);
+        put_at(w.state, 0, start);
         const T hh = static_cast<T>(h / 2);
         step_stages(w, IntegratorKind::symplectic, t0, hh);
         step_stages(w, IntegratorKind::symplectic, t0 + h / 2, hh);
         w.substeps += 3;
         if (w.substeps > 3 * adaptive_trials_per_step) return false;
         const bool jumped = jumped_single || w.events.size() != ev0;
-        const double err = error_ratio(single, get_one(w.state), rtol, atol);
+        const double err = rule.error(single, kinematics_at(w.state, 0));
         const double factor = err > 0.0 ? 0.9 / std::sqrt(err) : 2.0;
-        const bool uncontrolled = jumped && jumps_uncontrolled;
-        if (trial_accepted(err, h, h_min, uncontrolled)) {
+        const bool uncontrolled = jumped && rule.jumps_uncontrolled;
+        if (rule.accepts(err, h, jumped)) {
             done += h;
             // Past a jump the error ratio says nothing about the next step: keep h.
             const double next = uncontrolled && err > 1.0 ? 1.0 : std::clamp(factor, 0.2, 2.0);
@@ -109,16 +120,11 @@ bool adaptive_particle(World<T>& w, T dt) {
             h = static_cast<double>(w.adaptive_h);
         } else {
             w.events.resize(ev0);
-            set_one(w.state, start);
-            h = std::max(h_min, h * std::clamp(factor, 0.2, 0.9));
+            put_at(w.state, 0, start);
+            h = std::max(rule.h_min, h * std::clamp(factor, 0.2, 0.9));
         }
     }
     return true;
-}
-
-template <class T>
-Kinematics<T> kinematics_at(const State<T>& s, std::size_t i) {
-    return {s.x[i], s.y[i], s.vx[i], s.vy[i]};
 }
 
 // The first trial of the step for every particle at once, when at least a quarter of them
@@ -147,15 +153,15 @@ bool first_trial_together(World<T>& w, AdaptiveParticles<T>& a, T dt) {
     if (whole < 2 || 4 * whole < n) return false;
     if (!a.together.plan) a.together = make_world(*w.plan, true, w.grid);
     World<T>& g = a.together;
-    const RunDef& run = w.plan->run;
     const double h = static_cast<double>(dt);
+    const TrialRule rule(w.plan->run, h);
     a.start = w.state;
     g.state = a.start;
     g.events.clear();
     step_stages(g, IntegratorKind::symplectic, w.t, dt);
     a.single = g.state;
-    a.accepted.assign(n, 0);  // jumped in the single step, for now
-    for (const ImpactEvent& e : g.events) a.accepted[e.id] = 1;
+    a.jumped.assign(n, 0);  // in the single step; the half steps' events are counted below
+    for (const ImpactEvent& e : g.events) a.jumped[e.id] = 1;
     g.events.clear();
     g.state = a.start;
     const T hh = static_cast<T>(h / 2);
@@ -168,12 +174,11 @@ bool first_trial_together(World<T>& w, AdaptiveParticles<T>& a, T dt) {
     a.fill.assign(a.first.begin(), a.first.end() - 1);
     a.by_particle.resize(g.events.size());
     for (const ImpactEvent& e : g.events) a.by_particle[a.fill[e.id]++] = e;
-    const bool jumps_uncontrolled = run.collisions != CollisionMode::split;
+    a.accepted.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-        const bool jumped = a.accepted[i] != 0 || a.first[i + 1] != a.first[i];
-        const double err = error_ratio(kinematics_at(a.single, i), kinematics_at(g.state, i), run.adaptive_rtol,
-                                       run.adaptive_tolerance);
-        a.accepted[i] = a.whole[i] && trial_accepted(err, h, h * 1e-6, jumped && jumps_uncontrolled);
+        const bool jumped = a.jumped[i] != 0 || a.first[i + 1] != a.first[i];
+        const double err = rule.error(kinematics_at(a.single, i), kinematics_at(g.state, i));
+        a.accepted[i] = a.whole[i] && rule.accepts(err, h, jumped);
     }
     return true;
 }
@@ -188,11 +193,7 @@ void adaptive_step(World<T>& w, T dt) {
     const bool together = first_trial_together(w, a, dt);
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (together && a.accepted[i]) {
-            const Kinematics<T> out = kinematics_at(a.together.state, i);
-            s.x[i] = out.x;
-            s.y[i] = out.y;
-            s.vx[i] = out.vx;
-            s.vy[i] = out.vy;
+            put_at(s, i, kinematics_at(a.together.state, i));
             w.substeps += 3;
             ++a.accepted_together;
             if (w.record_events)
@@ -201,16 +202,12 @@ void adaptive_step(World<T>& w, T dt) {
             continue;
         }
         World<T>& one = a.worlds[i];
-        set_one(one.state, Kinematics<T>{s.x[i], s.y[i], s.vx[i], s.vy[i]});
+        put_at(one.state, 0, kinematics_at(s, i));
         one.t = w.t;
         one.events.clear();
         one.substeps = 0;
         const bool finished = adaptive_particle(one, dt);
-        const Kinematics<T> out = get_one(one.state);
-        s.x[i] = out.x;
-        s.y[i] = out.y;
-        s.vx[i] = out.vx;
-        s.vy[i] = out.vy;
+        put_at(s, i, kinematics_at(one.state, 0));
         w.substeps += one.substeps;
         if (!finished) {
             w.stalled = i;

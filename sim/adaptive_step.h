@@ -34,10 +34,11 @@ struct AdaptiveParticles {
     std::vector<World<T>> worlds;
     // The first trial taken by every particle together: its world (the outer world's plan),
     // the start and one-step states, and per particle whether it took the trial, whether
-    // the trial was accepted, and its events (particle i's: by_particle[first[i], first[i+1])).
+    // it met a jump, whether the trial was accepted, and its events (particle i's:
+    // by_particle[first[i], first[i+1])).
     World<T> together;
     State<T> start, single;
-    std::vector<unsigned char> whole, accepted;
+    std::vector<unsigned char> whole, jumped, accepted;
     std::vector<std::size_t> first, fill;
     EventLog by_particle;
     long long accepted_together = 0;  // particle trials finished in the shared world (tests)
