@@ -13,6 +13,12 @@ if (exists("table")) { set table table } else { \
   set termoption noenhanced; \
   set multiplot layout 1,2 title title font ",12" }
 set datafile separator ","
+# No floating-point exception handler around each expression evaluated on a data row:
+# gnuplot otherwise wraps every such expression in a sigsetjmp and two sigaction calls
+# (system calls), a large share of its CPU time on long tables. Nothing here can raise
+# SIGFPE: gnuplot tests integer division by zero itself (the row is undefined), and
+# x86-64 runs with floating-point traps masked.
+set datafile nofpe_trap
 set key outside below font ",9"
 set title "height: simulator (points) over reference (line)"
 set xlabel "t (s)"

@@ -14,6 +14,12 @@
 if (fmt eq "svg") { set terminal svg size 1000,900 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 1000,900 font "sans,11"; set output out.".png" }
 set datafile separator ","
+# No floating-point exception handler around each expression evaluated on a data row:
+# gnuplot otherwise wraps every such expression in a sigsetjmp and two sigaction calls
+# (system calls), a large share of its CPU time on long tables. Nothing here can raise
+# SIGFPE: gnuplot tests integer division by zero itself (the row is undefined), and
+# x86-64 runs with floating-point traps masked.
+set datafile nofpe_trap
 names = "book euler symplectic heun rk4 adaptive implicit substep"
 colors = "#000000 #c0392b #e67e22 #2e7d32 #1f4e9a #8e44ad #16a085 #7f8c8d"
 points = "7 5 9 11 13 4 6 8"

@@ -16,6 +16,12 @@
 if (fmt eq "svg") { set terminal svg size 1200,740 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 1200,740 font "sans,11"; set output out.".png" }
 set datafile separator ","
+# No floating-point exception handler around each expression evaluated on a data row:
+# gnuplot otherwise wraps every such expression in a sigsetjmp and two sigaction calls
+# (system calls), a large share of its CPU time on long tables. Nothing here can raise
+# SIGFPE: gnuplot tests integer division by zero itself (the row is undefined), and
+# x86-64 runs with floating-point traps masked.
+set datafile nofpe_trap
 set grid lc rgb "#dddddd"
 set logscale xy
 set format y "10^{%L}"

@@ -7,6 +7,12 @@
 if (fmt eq "svg") { set terminal svg size 900,620 dynamic font "sans,12"; set output out.".svg" } \
 else { set terminal pngcairo size 900,620 font "sans,11"; set output out.".png" }
 set datafile separator ","
+# No floating-point exception handler around each expression evaluated on a data row:
+# gnuplot otherwise wraps every such expression in a sigsetjmp and two sigaction calls
+# (system calls), a large share of its CPU time on long tables. Nothing here can raise
+# SIGFPE: gnuplot tests integer division by zero itself (the row is undefined), and
+# x86-64 runs with floating-point traps masked.
+set datafile nofpe_trap
 set grid ytics lc rgb "#dddddd"
 set xrange [0.4:4.6]
 set yrange [0:*]
